@@ -1,6 +1,6 @@
 #include "oneshot_calib/core/board.h"
 
-namespace oneshot_calib {
+namespace oneshot_calib::core {
 
 cv::Point2d Board::centroid() const {
   cv::Point2d sum(0.0, 0.0);
@@ -8,4 +8,4 @@ cv::Point2d Board::centroid() const {
   return corners_px.empty() ? sum : sum * (1.0 / static_cast<double>(corners_px.size()));
 }
 
-}  // namespace oneshot_calib
+}  // namespace oneshot_calib::core

@@ -3,7 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-namespace oneshot_calib {
+namespace oneshot_calib::core {
 
 cv::Matx33d CameraModel::K() const { return cv::Matx33d(fx, 0, cx, 0, fy, cy, 0, 0, 1); }
 
@@ -97,4 +97,4 @@ StereoRig StereoRig::kitti_2011_09_26() {
   return rig;
 }
 
-}  // namespace oneshot_calib
+}  // namespace oneshot_calib::core

@@ -3,7 +3,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-namespace oneshot_calib {
+namespace oneshot_calib::core {
 
 /// Inner corners of one checkerboard in one image.
 ///
@@ -22,4 +22,4 @@ struct Board {
   cv::Point2d centroid() const;
 };
 
-}  // namespace oneshot_calib
+}  // namespace oneshot_calib::core

@@ -19,7 +19,7 @@
 
 #include "oneshot_calib/core/board.h"
 
-namespace oneshot_calib {
+namespace oneshot_calib::core {
 
 /// Options of the detector; units in the names or comments.
 struct DetectorOptions {
@@ -68,4 +68,4 @@ class BoardDetector {
   DetectorOptions options_;
 };
 
-}  // namespace oneshot_calib
+}  // namespace oneshot_calib::core

@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-namespace oneshot_calib {
+namespace oneshot_calib::core {
 
 struct CameraModel {
   int width_px = 0;   ///< image width [px]
@@ -55,4 +55,4 @@ struct StereoRig {
   static StereoRig kitti_2011_09_26();
 };
 
-}  // namespace oneshot_calib
+}  // namespace oneshot_calib::core

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace oneshot_calib {
+namespace oneshot_calib::core {
 
 /// Base of every error the core throws.
 class Error : public std::runtime_error {
@@ -30,4 +30,4 @@ class CalibrationError : public Error {
   using Error::Error;
 };
 
-}  // namespace oneshot_calib
+}  // namespace oneshot_calib::core
