@@ -1,0 +1,20 @@
+#pragma once
+/// Stage 1 of the detector: smoothed float image and its Sobel gradients.
+#include <opencv2/core.hpp>
+
+namespace oneshot_calib::core {
+
+/// Gradients of the smoothed image, all CV_32FC1 of the image's size.
+/// gx = d I / d u and gy = d I / d v in grey levels per pixel (Sobel / 8).
+struct ImageGradients {
+  cv::Mat gx;
+  cv::Mat gy;
+  cv::Mat magnitude;  ///< sqrt(gx^2 + gy^2)
+};
+
+/// Converts a grey image (CV_8UC1; CV_16UC1 scaled by 1/256 to 8-bit grey levels;
+/// CV_32FC1 taken as grey levels) to float, applies a 5x5 Gaussian of the given
+/// sigma and the 3x3 Sobel operator. Throws InvalidInputError on other types.
+ImageGradients computeImageGradients(const cv::Mat& grey, double gaussian_sigma_px);
+
+}  // namespace oneshot_calib::core

@@ -1,0 +1,126 @@
+#include "oneshot_calib/core/grid_assembler.h"
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <map>
+#include <queue>
+#include <utility>
+
+namespace oneshot_calib::core {
+namespace {
+
+/// Undirected adjacency with the grid step each link stands for.
+struct Link {
+  int to;
+  int drow, dcol;
+};
+
+std::vector<std::vector<Link>> buildAdjacency(const std::vector<CornerCandidate>& corners) {
+  std::vector<std::vector<Link>> adj(corners.size());
+  for (size_t i = 0; i < corners.size(); ++i) {
+    const int r = corners[i].right_neighbour, d = corners[i].down_neighbour;
+    const int self = static_cast<int>(i);
+    if (r >= 0) {
+      adj[i].push_back({r, 0, 1});
+      adj[r].push_back({self, 0, -1});
+    }
+    if (d >= 0) {
+      adj[i].push_back({d, 1, 0});
+      adj[d].push_back({self, -1, 0});
+    }
+  }
+  return adj;
+}
+
+/// Largest all-occupied rectangle of an occupancy matrix (histogram method).
+/// Returns (top, left, rows, cols).
+std::array<int, 4> largestFullRectangle(const std::vector<std::vector<int>>& cells) {
+  const int rows = static_cast<int>(cells.size()), cols = static_cast<int>(cells[0].size());
+  std::vector<int> height(cols, 0);
+  std::array<int, 4> best{0, 0, 0, 0};
+  long best_area = 0;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) height[c] = cells[r][c] >= 0 ? height[c] + 1 : 0;
+    for (int c = 0; c < cols; ++c) {
+      int h = INT_MAX;
+      for (int c2 = c; c2 < cols && height[c2] > 0; ++c2) {
+        h = std::min(h, height[c2]);
+        const long area = static_cast<long>(h) * (c2 - c + 1);
+        if (area > best_area) {
+          best_area = area;
+          best = {r - h + 1, c, h, c2 - c + 1};
+        }
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<CornerGrid> assembleGrids(const std::vector<CornerCandidate>& corners, int min_rows, int min_cols) {
+  const std::vector<std::vector<Link>> adj = buildAdjacency(corners);
+  std::vector<bool> visited(corners.size(), false);
+  std::vector<CornerGrid> grids;
+  for (size_t seed = 0; seed < corners.size(); ++seed) {
+    if (visited[seed] || adj[seed].empty()) continue;
+    std::map<int, std::pair<int, int>> cell_of;  // corner -> (row, col)
+    std::map<std::pair<int, int>, int> corner_at;
+    bool consistent = true;
+    std::queue<int> queue;
+    queue.push(static_cast<int>(seed));
+    visited[seed] = true;
+    cell_of[static_cast<int>(seed)] = {0, 0};
+    corner_at[{0, 0}] = static_cast<int>(seed);
+    while (!queue.empty()) {
+      const int i = queue.front();
+      queue.pop();
+      const auto [row, col] = cell_of[i];
+      for (const Link& l : adj[i]) {
+        const std::pair<int, int> cell{row + l.drow, col + l.dcol};
+        const auto known = cell_of.find(l.to);
+        if (known != cell_of.end()) {
+          consistent = consistent && known->second == cell;
+          continue;
+        }
+        const auto occupied = corner_at.find(cell);
+        if (occupied != corner_at.end() && occupied->second != l.to) consistent = false;
+        cell_of[l.to] = cell;
+        corner_at[cell] = l.to;
+        if (!visited[l.to]) {
+          visited[l.to] = true;
+          queue.push(l.to);
+        }
+      }
+    }
+    if (!consistent) continue;
+    int r0 = INT_MAX, c0 = INT_MAX, r1 = INT_MIN, c1 = INT_MIN;
+    for (const auto& [corner, cell] : cell_of) {
+      r0 = std::min(r0, cell.first);
+      r1 = std::max(r1, cell.first);
+      c0 = std::min(c0, cell.second);
+      c1 = std::max(c1, cell.second);
+    }
+    if (r1 - r0 + 1 < min_rows || c1 - c0 + 1 < min_cols) continue;
+    std::vector<std::vector<int>> cells(r1 - r0 + 1, std::vector<int>(c1 - c0 + 1, -1));
+    const bool parity0 = corners[seed].positive;
+    for (const auto& [corner, cell] : cell_of) {
+      const bool expected = parity0 != (((cell.first + cell.second) & 1) != 0);
+      consistent = consistent && corners[corner].positive == expected;
+      cells[cell.first - r0][cell.second - c0] = corner;
+    }
+    if (!consistent) continue;
+    const auto [top, left, rows, cols] = largestFullRectangle(cells);
+    if (rows < min_rows || cols < min_cols) continue;
+    CornerGrid grid;
+    grid.rows = rows;
+    grid.cols = cols;
+    for (int r = top; r < top + rows; ++r)
+      for (int c = left; c < left + cols; ++c) grid.corners.push_back(cells[r][c]);
+    grids.push_back(std::move(grid));
+  }
+  return grids;
+}
+
+}  // namespace oneshot_calib::core
