@@ -24,7 +24,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey) const {
   const std::vector<EdgeSegment> segments = groupEdgeSegments(edges, options_.min_segment_length_px);
   std::vector<CornerCandidate> candidates = findCornerCandidates(segments, options_);
 
-  const CornerRefiner refiner(edges, segments, options_);
+  const CornerRefiner refiner(gradients, edges, segments, options_);
   std::vector<RefinedCorner> refined(candidates.size());
   std::vector<bool> dropped(candidates.size());
   for (size_t i = 0; i < candidates.size(); ++i) dropped[i] = !refiner.refine(candidates[i], &refined[i]);

@@ -62,7 +62,7 @@ std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool h
   for (size_t ia = 0; ia < segs.size(); ++ia) {
     const EdgeSegment& a = segs[ia];
     if (isHorizontal(a.edge_class) != horizontal) continue;
-    const double search = 2.0 + o.max_end_gap_ratio * a.length_px;
+    const double search = o.max_end_gap_px + o.max_end_gap_ratio * a.length_px;
     starts.forEachNear(a.end_px, search, [&](int ib) {
       const EdgeSegment& b = segs[ib];
       if (isPositive(b.edge_class) == isPositive(a.edge_class)) return;
@@ -70,7 +70,7 @@ std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool h
       if (std::max(a.length_px, b.length_px) > o.max_segment_length_ratio * min_len) return;
       const cv::Point2d gap = b.start_px - a.end_px;
       const double gap_px = std::hypot(gap.x, gap.y);
-      if (gap_px > 2.0 + o.max_end_gap_ratio * min_len) return;
+      if (gap_px > o.max_end_gap_px + o.max_end_gap_ratio * min_len) return;
       if (a.direction.dot(b.direction) < cos_max) return;
       if (gap.dot(a.direction) < -1.5) return;  // overlapping, not meeting end to start
       const double lateral = std::max(std::fabs(cross(a.direction, b.start_px - a.centroid_px)),
@@ -95,6 +95,67 @@ std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool h
     junctions.push_back(j);
   }
   return junctions;
+}
+
+/// Corners where one of the four segments is missing (occluded, or too short to
+/// survive): a junction left unmatched meets the end of a single perpendicular
+/// segment. `vertical` tells whether the junctions are V junctions.
+void addThreeSegmentCorners(const std::vector<EdgeSegment>& segs, const std::vector<Junction>& junctions,
+                            const std::vector<bool>& junction_used, bool vertical, const DetectorOptions& o,
+                            std::vector<CornerCandidate>* corners) {
+  std::vector<bool> low_end_used(segs.size(), false), high_end_used(segs.size(), false);
+  for (const CornerCandidate& c : *corners) {
+    for (int s : {c.left, c.up}) if (s >= 0) high_end_used[s] = true;
+    for (int s : {c.right, c.down}) if (s >= 0) low_end_used[s] = true;
+  }
+  PointBuckets ends(kBucketCell);
+  for (size_t i = 0; i < segs.size(); ++i)
+    if (isHorizontal(segs[i].edge_class) == vertical) {
+      ends.add(segs[i].start_px, static_cast<int>(2 * i));
+      ends.add(segs[i].end_px, static_cast<int>(2 * i + 1));
+    }
+  for (size_t ij = 0; ij < junctions.size(); ++ij) {
+    if (junction_used[ij]) continue;
+    const Junction& j = junctions[ij];
+    const bool positive = isPositive(segs[j.first].edge_class);
+    double best = 1e9;
+    CornerCandidate best_corner;
+    ends.forEachNear(j.point_px, o.max_end_gap_px + 0.5 * j.min_length_px, [&](int id) {
+      const int is = id / 2;
+      const bool at_high_end = (id & 1) != 0;  // the segment ends at the corner: it is the left / up one
+      if (at_high_end ? high_end_used[is] : low_end_used[is]) return;
+      const EdgeSegment& seg = segs[is];
+      // Sign rule of a checkerboard corner: sign(left) = sign(up) != sign(right) = sign(down).
+      if ((isPositive(seg.edge_class) == positive) != at_high_end) return;
+      if (std::max(seg.length_px, j.min_length_px) > o.max_segment_length_ratio * std::min(seg.length_px, j.min_length_px)) return;
+      const double denom = cross(j.direction, seg.direction);
+      if (std::fabs(denom) < 0.5) return;
+      const double lambda = cross(seg.centroid_px - j.point_px, seg.direction) / denom;
+      const cv::Point2d p = j.point_px + lambda * j.direction;
+      const cv::Point2d tip = at_high_end ? seg.end_px : seg.start_px;
+      const double d_j = std::hypot(p.x - j.point_px.x, p.y - j.point_px.y);
+      const double d_s = std::hypot(p.x - tip.x, p.y - tip.y);
+      if (d_j > 1.5 + 0.35 * std::min(j.min_length_px, seg.length_px) || d_s > o.max_end_gap_px + o.max_end_gap_ratio * seg.length_px) return;
+      // The segment must point away from the corner.
+      if ((at_high_end ? -1.0 : 1.0) * (seg.centroid_px - p).dot(seg.direction) <= 0.0) return;
+      if (d_j + d_s >= best) return;
+      best = d_j + d_s;
+      CornerCandidate c;
+      c.position_px = p;
+      int& low = vertical ? c.up : c.left;
+      int& high = vertical ? c.down : c.right;
+      low = j.first;
+      high = j.second;
+      int& single = vertical ? (at_high_end ? c.left : c.right) : (at_high_end ? c.up : c.down);
+      single = is;
+      c.positive = positive;
+      best_corner = c;
+    });
+    if (best > 1e8) continue;
+    for (int s : {best_corner.left, best_corner.up}) if (s >= 0) high_end_used[s] = true;
+    for (int s : {best_corner.right, best_corner.down}) if (s >= 0) low_end_used[s] = true;
+    corners->push_back(best_corner);
+  }
 }
 
 }  // namespace
@@ -143,6 +204,8 @@ std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>
     c.positive = isPositive(segments[c.left].edge_class);
     corners.push_back(c);
   }
+  addThreeSegmentCorners(segments, h, h_used, false, options, &corners);
+  addThreeSegmentCorners(segments, v, v_used, true, options, &corners);
   return corners;
 }
 
@@ -151,13 +214,13 @@ void linkCornerCandidates(std::vector<CornerCandidate>* corners, const std::vect
   for (size_t i = 0; i < corners->size(); ++i) {
     if (dropped[i]) continue;
     const CornerCandidate& c = (*corners)[i];
-    ends_at[c.left] = ends_at[c.up] = static_cast<int>(i);
+    for (int s : {c.left, c.up}) if (s >= 0) ends_at[s] = static_cast<int>(i);
   }
   for (size_t i = 0; i < corners->size(); ++i) {
     CornerCandidate& c = (*corners)[i];
     c.right_neighbour = c.down_neighbour = -1;
     if (dropped[i]) continue;
-    const int r = ends_at[c.right], d = ends_at[c.down];
+    const int r = c.right >= 0 ? ends_at[c.right] : -1, d = c.down >= 0 ? ends_at[c.down] : -1;
     if (r >= 0 && (*corners)[r].positive != c.positive) c.right_neighbour = r;
     if (d >= 0 && (*corners)[d].positive != c.positive) c.down_neighbour = d;
   }

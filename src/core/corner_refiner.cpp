@@ -1,6 +1,7 @@
 #include "oneshot_calib/core/corner_refiner.h"
 
 #include <Eigen/Dense>
+#include <opencv2/imgproc.hpp>
 #include <algorithm>
 #include <cmath>
 
@@ -63,16 +64,17 @@ double evaluate(const ModelFit& fit, const EdgeModel& model, double s) {
 
 }  // namespace
 
-CornerRefiner::CornerRefiner(const EdgePixels& edges, const std::vector<EdgeSegment>& segments,
-                             const DetectorOptions& options)
-    : edges_(edges), segments_(segments), options_(options) {}
+CornerRefiner::CornerRefiner(const ImageGradients& gradients, const EdgePixels& edges,
+                             const std::vector<EdgeSegment>& segments, const DetectorOptions& options)
+    : gradients_(gradients), edges_(edges), segments_(segments), options_(options) {}
 
 std::vector<CornerRefiner::Sample> CornerRefiner::collectSamples(int segment, bool before, const cv::Point2d& origin,
                                                                  const cv::Point2d& t, const cv::Point2d& n) const {
+  std::vector<Sample> samples;
+  if (segment < 0) return samples;
   const EdgeSegment& seg = segments_[segment];
   const double far = (before ? seg.start_px - origin : seg.end_px - origin).dot(t);
   const double exclusion = std::clamp(0.3 * seg.length_px, 1.0, options_.corner_exclusion_px);
-  std::vector<Sample> samples;
   for (int i : seg.pixels) {
     const EdgePixel& p = edges_.pixels[i];
     const cv::Point2d q = cv::Point2d(p.point_px) - origin;
@@ -90,20 +92,23 @@ bool CornerRefiner::fitEdge(int before, int after, const cv::Point2d& origin, co
   const cv::Point2d n(-t.y, t.x);
   const std::vector<Sample> lo = collectSamples(before, true, origin, t, n);
   const std::vector<Sample> hi = collectSamples(after, false, origin, t, n);
-  if (lo.empty() || hi.empty() || lo.size() + hi.size() < 3) return false;
+  const bool one_sided = before < 0 || after < 0;
+  if ((!one_sided && (lo.empty() || hi.empty())) || lo.size() + hi.size() < 3) return false;
   std::vector<Sample> all(lo);
   all.insert(all.end(), hi.begin(), hi.end());
 
   const size_t min_side = std::min(lo.size(), hi.size());
   EdgeModel model;
-  model.step = min_side >= 2;
-  model.quadratic = options_.fit_curvature && min_side >= static_cast<size_t>(options_.curvature_min_points);
+  model.step = !one_sided && min_side >= 2;
+  model.quadratic = !one_sided && options_.fit_curvature && min_side >= static_cast<size_t>(options_.curvature_min_points);
   const double cos_max = std::cos(options_.max_gradient_angle_deg * CV_PI / 180.0);
 
-  // RANSAC on the straight model with a step: two points from one side, one from the other.
+  // RANSAC on the straight model with a step: two points from one side, one from
+  // the other (a straight line through two points of one side when one-sided).
   EdgeModel minimal;
   minimal.step = model.step;
   const size_t minimal_size = minimal.terms();
+  const bool sample_two_first = minimal.step || one_sided;
   cv::RNG rng(0x5eed + before * 7919 + after);
   std::vector<bool> best_inliers;
   size_t best_count = 0;
@@ -111,21 +116,23 @@ bool CornerRefiner::fitEdge(int before, int after, const cv::Point2d& origin, co
   for (int it = 0; it < options_.ransac_iterations; ++it) {
     ss.clear();
     dd.clear();
-    const bool two_low = rng.uniform(0, 2) == 0;
+    const bool two_low = one_sided ? !lo.empty() : rng.uniform(0, 2) == 0;
     const std::vector<Sample>& a = (two_low && lo.size() >= 2) || hi.size() < 2 ? lo : hi;
     const std::vector<Sample>& b = &a == &lo ? hi : lo;
     const int i0 = rng.uniform(0, static_cast<int>(a.size()));
     ss.push_back(a[i0].s);
     dd.push_back(a[i0].d);
-    if (minimal_size == 3) {
+    if (sample_two_first) {
       int i1 = rng.uniform(0, static_cast<int>(a.size()) - 1);
       if (i1 >= i0) ++i1;
       ss.push_back(a[i1].s);
       dd.push_back(a[i1].d);
     }
-    const int j = rng.uniform(0, static_cast<int>(b.size()));
-    ss.push_back(b[j].s);
-    dd.push_back(b[j].d);
+    if (!one_sided) {
+      const int j = rng.uniform(0, static_cast<int>(b.size()));
+      ss.push_back(b[j].s);
+      dd.push_back(b[j].d);
+    }
     ModelFit trial;
     if (!leastSquares(ss, dd, minimal, &trial)) continue;
     const cv::Point2d normal = n - trial.coeffs(1) * t;
@@ -156,7 +163,7 @@ bool CornerRefiner::fitEdge(int before, int after, const cv::Point2d& origin, co
     inliers_lo += all[k].s < 0;
   }
   const size_t inliers_min_side = std::min(inliers_lo, ss.size() - inliers_lo);
-  if (inliers_min_side == 0) return false;
+  if (inliers_min_side == 0 && !one_sided) return false;
   model.step = model.step && inliers_min_side >= 2;
   model.quadratic = model.quadratic && inliers_min_side >= static_cast<size_t>(options_.curvature_min_points);
   ModelFit result;
@@ -199,8 +206,8 @@ bool CornerRefiner::intersect(const EdgeFit& h, const EdgeFit& v, const cv::Poin
 
 bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out) const {
   cv::Point2d position = c.position_px;
-  cv::Point2d t_h = segments_[c.left].direction + segments_[c.right].direction;
-  cv::Point2d t_v = segments_[c.up].direction + segments_[c.down].direction;
+  cv::Point2d t_h = direction(c.left) + direction(c.right);
+  cv::Point2d t_v = direction(c.up) + direction(c.down);
   t_h *= 1.0 / std::hypot(t_h.x, t_h.y);
   t_v *= 1.0 / std::hypot(t_v.x, t_v.y);
   // Two passes: the second re-centres the local frames on the first estimate.
@@ -214,10 +221,37 @@ bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out) const {
     t_h *= 1.0 / std::hypot(t_h.x, t_h.y);
     t_v *= 1.0 / std::hypot(t_v.x, t_v.y);
   }
-  const double min_length = std::min({segments_[c.left].length_px, segments_[c.right].length_px,
-                                      segments_[c.up].length_px, segments_[c.down].length_px});
+  double min_length = 1e9;
+  for (int s : {c.left, c.right, c.up, c.down})
+    if (s >= 0) min_length = std::min(min_length, segments_[s].length_px);
   const cv::Point2d moved = out->position_px - c.position_px;
-  return std::hypot(moved.x, moved.y) <= std::max(2.0, 0.5 * min_length);
+  return std::hypot(moved.x, moved.y) <= std::max(2.0, 0.5 * min_length) &&
+         quadrantsAlternate(c, out->position_px, t_h, t_v);
+}
+
+bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point2d& p, const cv::Point2d& t_h,
+                                       const cv::Point2d& t_v) const {
+  const auto reach = [&](int a, int b) {
+    double l = 0;
+    for (int s : {a, b}) if (s >= 0) l = std::max(l, segments_[s].length_px);
+    return 0.4 * l;
+  };
+  const cv::Point2d dh = reach(c.left, c.right) * t_h, dv = reach(c.up, c.down) * t_v;
+  const auto at = [&](const cv::Point2d& q) {
+    cv::Mat patch;
+    cv::getRectSubPix(gradients_.smoothed, cv::Size(1, 1), cv::Point2f(q), patch);
+    return static_cast<double>(patch.at<float>(0, 0));
+  };
+  const double tl = at(p - dh - dv), tr = at(p + dh - dv), bl = at(p - dh + dv), br = at(p + dh + dv);
+  // positive: the top-left quadrant is dark, so TL and BR are dark, TR and BL bright.
+  const double dark = c.positive ? std::max(tl, br) : std::max(tr, bl);
+  const double bright = c.positive ? std::min(tr, bl) : std::min(tl, br);
+  const double range = std::max({tl, tr, bl, br}) - std::min({tl, tr, bl, br});
+  return bright - dark > std::max(options_.min_gradient, 0.25 * range);
+}
+
+cv::Point2d CornerRefiner::direction(int segment) const {
+  return segment >= 0 ? segments_[segment].direction : cv::Point2d(0, 0);
 }
 
 }  // namespace oneshot_calib::core

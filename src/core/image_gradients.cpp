@@ -16,11 +16,10 @@ ImageGradients computeImageGradients(const cv::Mat& grey, double gaussian_sigma_
     case CV_32F: image = grey; break;
     default: throw InvalidInputError("unsupported image depth " + std::to_string(grey.depth()) + " (expected 8U, 16U or 32F)");
   }
-  cv::Mat smoothed;
-  cv::GaussianBlur(image, smoothed, cv::Size(5, 5), gaussian_sigma_px, gaussian_sigma_px, cv::BORDER_REPLICATE);
   ImageGradients g;
-  cv::Sobel(smoothed, g.gx, CV_32F, 1, 0, 3, 1.0 / 8.0, 0.0, cv::BORDER_REPLICATE);
-  cv::Sobel(smoothed, g.gy, CV_32F, 0, 1, 3, 1.0 / 8.0, 0.0, cv::BORDER_REPLICATE);
+  cv::GaussianBlur(image, g.smoothed, cv::Size(5, 5), gaussian_sigma_px, gaussian_sigma_px, cv::BORDER_REPLICATE);
+  cv::Sobel(g.smoothed, g.gx, CV_32F, 1, 0, 3, 1.0 / 8.0, 0.0, cv::BORDER_REPLICATE);
+  cv::Sobel(g.smoothed, g.gy, CV_32F, 0, 1, 3, 1.0 / 8.0, 0.0, cv::BORDER_REPLICATE);
   cv::magnitude(g.gx, g.gy, g.magnitude);
   return g;
 }

@@ -24,15 +24,16 @@ namespace oneshot_calib::core {
 /// Options of the detector; units in the names or comments.
 struct DetectorOptions {
   /// Sigma of the 5x5 Gaussian applied before the Sobel filter [px].
-  double gaussian_sigma_px = 1.0;
+  double gaussian_sigma_px = 0.8;
   /// Edge pixels need a gradient magnitude of at least this [grey levels / px].
   double min_gradient = 8.0;
   /// Segments shorter than this are dropped [px].
-  double min_segment_length_px = 3.0;
+  double min_segment_length_px = 1.5;
   /// Two collinear segments meeting at a corner may differ in length by this factor.
   double max_segment_length_ratio = 3.0;
-  /// Ends of segments meeting at a corner may be this far apart, relative to the
-  /// shorter segment's length (plus 2 px).
+  /// Ends of two segments meeting at a corner may be max_end_gap_px plus
+  /// max_end_gap_ratio times the shorter segment's length apart [px].
+  double max_end_gap_px = 3.0;
   double max_end_gap_ratio = 0.6;
   /// Segments meeting at a corner must be collinear within this angle [deg].
   double max_collinear_angle_deg = 25.0;

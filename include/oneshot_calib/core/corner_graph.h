@@ -13,15 +13,19 @@ namespace oneshot_calib::core {
 
 struct CornerCandidate {
   cv::Point2d position_px;  ///< estimate: intersection of the two segment pairs' lines
-  int left = -1, right = -1, up = -1, down = -1;  ///< segment indices
+  /// Segment indices; at most one of the four is -1 (a side occluded or lost).
+  int left = -1, right = -1, up = -1, down = -1;
   /// Neighbouring corners (indices into the candidate list), -1 if none.
   int right_neighbour = -1, down_neighbour = -1;
-  bool positive = false;  ///< class sign of the left segment (= sign of the up segment)
+  /// Sign of the left and up segments (the right and down ones have the other):
+  /// true when the top-left quadrant is dark.
+  bool positive = false;
 };
 
 /// Finds X-junctions among the segments (options: max_end_gap_ratio,
 /// max_segment_length_ratio, max_collinear_angle_deg). Each segment end takes part
-/// in at most one corner.
+/// in at most one corner. Where a junction finds no partner junction, a single
+/// perpendicular segment ending at it makes a three-segment corner.
 std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>& segments,
                                                   const DetectorOptions& options);
 

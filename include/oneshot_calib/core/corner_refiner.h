@@ -19,6 +19,7 @@
 #include "oneshot_calib/core/corner_graph.h"
 #include "oneshot_calib/core/edge_pixels.h"
 #include "oneshot_calib/core/edge_segments.h"
+#include "oneshot_calib/core/image_gradients.h"
 
 namespace oneshot_calib::core {
 
@@ -29,10 +30,13 @@ struct RefinedCorner {
 
 class CornerRefiner {
  public:
-  CornerRefiner(const EdgePixels& edges, const std::vector<EdgeSegment>& segments, const DetectorOptions& options);
+  CornerRefiner(const ImageGradients& gradients, const EdgePixels& edges, const std::vector<EdgeSegment>& segments,
+                const DetectorOptions& options);
 
-  /// False if an edge has too few consistent points or the corner moves
-  /// implausibly far from its candidate position.
+  /// False if an edge has too few consistent points, the corner moves implausibly
+  /// far from its candidate position, or its four quadrants do not alternate
+  /// dark / bright as the corner's edge signs say. A corner with a missing segment
+  /// fits that edge from one side only, as a straight line.
   bool refine(const CornerCandidate& candidate, RefinedCorner* out) const;
 
  private:
@@ -50,7 +54,11 @@ class CornerRefiner {
                                      const cv::Point2d& n) const;
   bool fitEdge(int before, int after, const cv::Point2d& origin, const cv::Point2d& t, EdgeFit* fit) const;
   static bool intersect(const EdgeFit& h, const EdgeFit& v, const cv::Point2d& start, RefinedCorner* out);
+  cv::Point2d direction(int segment) const;
+  bool quadrantsAlternate(const CornerCandidate& c, const cv::Point2d& p, const cv::Point2d& t_h,
+                          const cv::Point2d& t_v) const;
 
+  const ImageGradients& gradients_;
   const EdgePixels& edges_;
   const std::vector<EdgeSegment>& segments_;
   DetectorOptions options_;

@@ -7,6 +7,7 @@ namespace oneshot_calib::core {
 /// Gradients of the smoothed image, all CV_32FC1 of the image's size.
 /// gx = d I / d u and gy = d I / d v in grey levels per pixel (Sobel / 8).
 struct ImageGradients {
+  cv::Mat smoothed;  ///< the Gaussian-smoothed image [grey levels]
   cv::Mat gx;
   cv::Mat gy;
   cv::Mat magnitude;  ///< sqrt(gx^2 + gy^2)
