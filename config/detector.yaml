@@ -1,0 +1,32 @@
+# Private parameters of board_detector_node: one per field of
+# core::DetectorOptions (include/oneshot_calib/core/board_detector.h), same names,
+# the struct's defaults. Loaded by launch/board_detector.launch.
+
+# Sigma of the 5x5 Gaussian applied before the Sobel filter [px].
+gaussian_sigma_px: 1.0
+# Edge pixels need at least this gradient magnitude [grey levels / px].
+min_gradient: 8.0
+# Edge segments shorter than this are dropped [px].
+min_segment_length_px: 3.0
+# Two collinear segments meeting at a corner may differ in length by this factor [-].
+max_segment_length_ratio: 3.0
+# Segment ends meeting at a corner may be this far apart, relative to the shorter
+# segment's length, plus 2 px [-].
+max_end_gap_ratio: 0.6
+# Segments meeting at a corner must be collinear within this angle [deg].
+max_collinear_angle_deg: 25.0
+# Edge points closer than this to a corner (along the line) are left out of its
+# line fits; the X-junction blurs them [px].
+corner_exclusion_px: 2.0
+# RANSAC line fits: iterations [-] and inlier distance [px].
+ransac_iterations: 40
+ransac_inlier_px: 0.35
+# A line's inliers need a gradient perpendicular to it within this angle [deg].
+max_gradient_angle_deg: 20.0
+# Fit a quadratic (lens-bent) edge instead of a straight line when each side of the
+# corner has at least curvature_min_points edge points [-].
+fit_curvature: true
+curvature_min_points: 6
+# Smallest board returned [inner corners].
+min_rows: 3
+min_cols: 3

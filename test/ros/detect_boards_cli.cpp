@@ -1,0 +1,123 @@
+/// gtest for detect_boards_cli.test: runs `rosrun oneshot_calib detect_boards` on
+/// drawn images and checks its JSON, annotated image, messages and exit codes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "../support/drawn_checkerboard.h"
+#include "oneshot_calib/core/detection_json.h"
+
+namespace core = oneshot_calib::core;
+
+namespace {
+
+struct Run {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream file(path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+class DetectBoardsCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char pattern[] = "/tmp/detect_boards_cli_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+
+  Run run(const std::string& args) const {
+    const std::string command =
+        "rosrun oneshot_calib detect_boards " + args + " >'" + path("out.txt") + "' 2>'" + path("err.txt") + "'";
+    Run r;
+    const int status = std::system(command.c_str());
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(path("out.txt"));
+    r.err = slurp(path("err.txt"));
+    return r;
+  }
+
+  std::string dir_;
+};
+
+TEST_F(DetectBoardsCli, WritesJsonAndAnnotatedImage) {
+  const auto board = oneshot_calib::test::drawCheckerboard(cv::Size(320, 240), cv::Point(70, 60), 5, 7, 20, 0.8);
+  ASSERT_TRUE(cv::imwrite(path("board.png"), board.image));
+  const Run r = run(path("board.png") + " --json " + path("d.json") + " --annotated " + path("a.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  const core::ImageDetections d = core::readDetectionsJson(path("d.json"));
+  EXPECT_EQ(d.image, path("board.png"));
+  EXPECT_EQ(d.width_px, 320);
+  EXPECT_EQ(d.height_px, 240);
+  EXPECT_GT(d.detect_ms, 0.0);
+  ASSERT_EQ(d.boards.size(), 1u);
+  EXPECT_EQ(d.boards[0].rows, 5);
+  EXPECT_EQ(d.boards[0].cols, 7);
+  ASSERT_EQ(d.boards[0].corners_px.size(), 35u);
+  for (size_t i = 0; i < 35; ++i) EXPECT_LT(cv::norm(d.boards[0].corners_px[i] - board.truth.corners_px[i]), 0.1);
+  const cv::Mat annotated = cv::imread(path("a.png"), cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(annotated.type(), CV_8UC3);
+  EXPECT_EQ(annotated.size(), board.image.size());
+}
+
+TEST_F(DetectBoardsCli, PrintsJsonToStdoutWithoutJsonOption) {
+  const auto board = oneshot_calib::test::drawCheckerboard(cv::Size(200, 160), cv::Point(40, 30), 3, 4, 20, 0.8);
+  ASSERT_TRUE(cv::imwrite(path("small.png"), board.image));
+  const Run r = run(path("small.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const core::ImageDetections d = core::detectionsFromJson(r.out);
+  ASSERT_EQ(d.boards.size(), 1u);
+  EXPECT_EQ(d.boards[0].rows, 3);
+  EXPECT_EQ(d.boards[0].cols, 4);
+}
+
+TEST_F(DetectBoardsCli, NoBoardGivesAnEmptyListAndAWarning) {
+  ASSERT_TRUE(cv::imwrite(path("blank.png"), cv::Mat(120, 160, CV_8UC1, cv::Scalar(128))));
+  const Run r = run(path("blank.png") + " --json " + path("d.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(core::readDetectionsJson(path("d.json")).boards.empty());
+  EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("blank.png"), std::string::npos) << r.err;
+}
+
+TEST_F(DetectBoardsCli, UnreadableInputIsOneLineNamingTheFileAndExitCode2) {
+  std::ofstream(path("text.png")) << "this is not an image\n";
+  for (const std::string& name : {std::string("missing.png"), std::string("text.png")}) {
+    const Run r = run(path(name) + " --json " + path("d.json"));
+    EXPECT_EQ(r.exit_code, 2) << name;
+    EXPECT_NE(r.err.find(path(name)), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
+    EXPECT_FALSE(std::ifstream(path("d.json")).good()) << name;
+  }
+}
+
+TEST_F(DetectBoardsCli, BadArgumentsExitWith1) {
+  EXPECT_EQ(run("").exit_code, 1);
+  EXPECT_EQ(run("a.png --json").exit_code, 1);
+  EXPECT_EQ(run("a.png --frobnicate").exit_code, 1);
+  EXPECT_EQ(run("a.png b.png").exit_code, 1);
+  EXPECT_EQ(run("--help").exit_code, 0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
