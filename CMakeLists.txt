@@ -65,14 +65,17 @@ install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # --- tests ----------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  # build_ws/src/oneshot_calib is a link: ../shared sits beside the real checkout.
-  get_filename_component(REAL_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} REALPATH)
+  # build_ws/src/oneshot_calib holds links into the checkout: ../shared sits beside the
+  # real checkout, the folder of the file package.xml links to.
+  get_filename_component(REAL_PACKAGE_XML ${CMAKE_CURRENT_SOURCE_DIR}/package.xml REALPATH)
+  get_filename_component(REAL_SOURCE_DIR ${REAL_PACKAGE_XML} DIRECTORY)
   # Core tests: one gtest binary per test/core/test_<name>.cpp, no ROS master.
   file(GLOB CORE_TESTS CONFIGURE_DEPENDS test/core/test_*.cpp)
   foreach(src ${CORE_TESTS})
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(core_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(core_${name} oneshot_calib_core)
+    # gtest_main supplies main() (a test file may still define its own).
+    target_link_libraries(core_${name} oneshot_calib_core GTest::gtest_main)
     target_compile_definitions(core_${name} PRIVATE
       ONESHOT_SHARED_DATA_DIR="${REAL_SOURCE_DIR}/../shared/data")
   endforeach()

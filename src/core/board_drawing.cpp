@@ -1,5 +1,6 @@
 #include "oneshot_calib/core/board_drawing.h"
 
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -67,9 +68,14 @@ void drawBoard(cv::Mat& canvas, const Board& board, const cv::Scalar& colour) {
   cv::rectangle(canvas, fixedPoint(first - cv::Point2d(half_px, half_px)),
                 fixedPoint(first + cv::Point2d(half_px, half_px)), colour, 2, cv::LINE_AA, kShiftBits);
   const std::string label = std::to_string(board.id) + ": " + std::to_string(board.rows) + "x" + std::to_string(board.cols);
-  const cv::Point anchor(cvRound(first.x) + 6, cvRound(first.y) - 6);
-  cv::putText(canvas, label, anchor, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-  cv::putText(canvas, label, anchor, cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1, cv::LINE_AA);
+  constexpr double kFontScale = 0.45;
+  int baseline = 0;
+  const cv::Size text = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, kFontScale, 3, &baseline);
+  // Above and right of the first corner, moved inside the image where it would leave it.
+  const cv::Point anchor(std::clamp(cvRound(first.x) + 6, 0, std::max(0, canvas.cols - text.width)),
+                         std::clamp(cvRound(first.y) - 6, text.height, std::max(text.height, canvas.rows - baseline)));
+  cv::putText(canvas, label, anchor, cv::FONT_HERSHEY_SIMPLEX, kFontScale, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+  cv::putText(canvas, label, anchor, cv::FONT_HERSHEY_SIMPLEX, kFontScale, colour, 1, cv::LINE_AA);
 }
 
 }  // namespace

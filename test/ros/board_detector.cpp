@@ -165,7 +165,7 @@ TEST_F(BoardDetectorNodeTest, PublishesTheAnnotatedImageWhileSubscribed) {
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "board_detector_test");
+  ros::init(argc, argv, "board_detector_node_test");
   ros::NodeHandle nh;
   return RUN_ALL_TESTS();
 }

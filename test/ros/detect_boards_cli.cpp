@@ -18,7 +18,7 @@ namespace core = oneshot_calib::core;
 
 namespace {
 
-struct Run {
+struct ToolRun {
   int exit_code = -1;
   std::string out, err;
 };
@@ -41,10 +41,10 @@ class DetectBoardsCli : public ::testing::Test {
 
   std::string path(const std::string& name) const { return dir_ + "/" + name; }
 
-  Run run(const std::string& args) const {
+  ToolRun run(const std::string& args) const {
     const std::string command =
         "rosrun oneshot_calib detect_boards " + args + " >'" + path("out.txt") + "' 2>'" + path("err.txt") + "'";
-    Run r;
+    ToolRun r;
     const int status = std::system(command.c_str());
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     r.out = slurp(path("out.txt"));
@@ -58,7 +58,7 @@ class DetectBoardsCli : public ::testing::Test {
 TEST_F(DetectBoardsCli, WritesJsonAndAnnotatedImage) {
   const auto board = oneshot_calib::test::drawCheckerboard(cv::Size(320, 240), cv::Point(70, 60), 5, 7, 20, 0.8);
   ASSERT_TRUE(cv::imwrite(path("board.png"), board.image));
-  const Run r = run(path("board.png") + " --json " + path("d.json") + " --annotated " + path("a.png"));
+  const ToolRun r = run(path("board.png") + " --json " + path("d.json") + " --annotated " + path("a.png"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "");
   const core::ImageDetections d = core::readDetectionsJson(path("d.json"));
@@ -79,7 +79,7 @@ TEST_F(DetectBoardsCli, WritesJsonAndAnnotatedImage) {
 TEST_F(DetectBoardsCli, PrintsJsonToStdoutWithoutJsonOption) {
   const auto board = oneshot_calib::test::drawCheckerboard(cv::Size(200, 160), cv::Point(40, 30), 3, 4, 20, 0.8);
   ASSERT_TRUE(cv::imwrite(path("small.png"), board.image));
-  const Run r = run(path("small.png"));
+  const ToolRun r = run(path("small.png"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const core::ImageDetections d = core::detectionsFromJson(r.out);
   ASSERT_EQ(d.boards.size(), 1u);
@@ -89,7 +89,7 @@ TEST_F(DetectBoardsCli, PrintsJsonToStdoutWithoutJsonOption) {
 
 TEST_F(DetectBoardsCli, NoBoardGivesAnEmptyListAndAWarning) {
   ASSERT_TRUE(cv::imwrite(path("blank.png"), cv::Mat(120, 160, CV_8UC1, cv::Scalar(128))));
-  const Run r = run(path("blank.png") + " --json " + path("d.json"));
+  const ToolRun r = run(path("blank.png") + " --json " + path("d.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(core::readDetectionsJson(path("d.json")).boards.empty());
   EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
@@ -99,7 +99,7 @@ TEST_F(DetectBoardsCli, NoBoardGivesAnEmptyListAndAWarning) {
 TEST_F(DetectBoardsCli, UnreadableInputIsOneLineNamingTheFileAndExitCode2) {
   std::ofstream(path("text.png")) << "this is not an image\n";
   for (const std::string& name : {std::string("missing.png"), std::string("text.png")}) {
-    const Run r = run(path(name) + " --json " + path("d.json"));
+    const ToolRun r = run(path(name) + " --json " + path("d.json"));
     EXPECT_EQ(r.exit_code, 2) << name;
     EXPECT_NE(r.err.find(path(name)), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
