@@ -8,7 +8,7 @@ PACKAGES=(
   libcv-bridge-dev libimage-transport-dev libtf2-ros-dev libtf2-geometry-msgs-dev
   libcamera-calibration-parsers-dev librosbag-dev python3-rosbag python3-rostest
   libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
-  libceres-dev libopencv-dev libeigen3-dev libgtest-dev
+  libceres-dev libopencv-dev libeigen3-dev libgtest-dev rosbash python3-roslaunch
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

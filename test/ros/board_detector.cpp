@@ -8,6 +8,7 @@
 #include <cv_bridge/cv_bridge.h>
 #include <opencv2/imgproc.hpp>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
 
@@ -127,20 +128,40 @@ TEST_F(BoardDetectorNodeTest, ConvertsEverySupportedEncodingToGrey) {
   for (size_t i = 0; i < encodings.size(); ++i) expectBoardFound(encodings[i], ros::Time(2000 + i, 0));
 }
 
-TEST_F(BoardDetectorNodeTest, DropsBadImagesAndKeepsAnswering) {
-  const ros::Time float_stamp(3000, 0), yuv_stamp(3001, 0), empty_stamp(3002, 0);
-  image_pub_.publish(boardImage(enc::TYPE_32FC3, float_stamp));
-  image_pub_.publish(boardImage(enc::YUV422, yuv_stamp));
-  sensor_msgs::Image empty;
-  empty.header.stamp = empty_stamp;
-  empty.encoding = enc::MONO8;
-  image_pub_.publish(empty);
-  expectBoardFound(enc::MONO8, ros::Time(3003, 0));
-  for (const auto& m : received_) {
-    EXPECT_NE(m->header.stamp, float_stamp);
-    EXPECT_NE(m->header.stamp, yuv_stamp);
-    EXPECT_NE(m->header.stamp, empty_stamp);
+TEST_F(BoardDetectorNodeTest, DropsBadImagesWithAWarningAndKeepsAnswering) {
+  std::vector<rosgraph_msgs::LogConstPtr> logs;
+  ros::Subscriber log_sub = nh_.subscribe<rosgraph_msgs::Log>(
+      "/rosout", 100, [&](const rosgraph_msgs::LogConstPtr& msg) { logs.push_back(msg); });
+  // Our own /rosout publisher and the node's.
+  ASSERT_TRUE(waitFor([&] { return log_sub.getNumPublishers() >= 2; }));
+
+  sensor_msgs::ImagePtr empty(new sensor_msgs::Image);
+  empty->encoding = enc::MONO8;
+  sensor_msgs::ImagePtr truncated = boardImage(enc::MONO8, ros::Time());
+  truncated->data.resize(truncated->data.size() / 2);
+  const std::vector<sensor_msgs::ImagePtr> bad = {boardImage(enc::TYPE_32FC3, ros::Time()),
+                                                  boardImage(enc::YUV422, ros::Time()), empty, truncated};
+  std::vector<ros::Time> bad_stamps;
+  for (size_t i = 0; i < bad.size(); ++i) {
+    bad[i]->header.stamp = ros::Time(3000 + i, 0);
+    bad_stamps.push_back(bad[i]->header.stamp);
+    image_pub_.publish(bad[i]);
+    // Answered after the bad image (same connection, in order): the node lives on.
+    expectBoardFound(enc::MONO8, ros::Time(3100 + i, 0));
   }
+  for (const auto& m : received_) {
+    for (const ros::Time& stamp : bad_stamps) EXPECT_NE(m->header.stamp, stamp) << "a bad image was answered";
+  }
+  // The first problem is warned about by name (later ones fall in the throttle period).
+  EXPECT_TRUE(waitFor([&] {
+    for (const auto& log : logs) {
+      if (log->name == "/board_detector" && log->level == rosgraph_msgs::Log::WARN &&
+          log->msg.find("unsupported encoding '32FC3'") != std::string::npos) {
+        return true;
+      }
+    }
+    return false;
+  }, 5.0)) << "no warning naming the unsupported encoding";
 }
 
 TEST_F(BoardDetectorNodeTest, PublishesTheAnnotatedImageWhileSubscribed) {
