@@ -9,6 +9,7 @@ namespace oneshot_calib::core {
 namespace {
 
 constexpr double kMinResidualSigmaPx = 0.005;  ///< floor of an edge fit's residual sigma [px]
+constexpr double kPriorEdgeSigmaPx = 0.05;     ///< edge point noise assumed for fits without redundancy [px]
 
 /// Terms of the edge model d(s).
 struct EdgeModel {
@@ -46,7 +47,10 @@ bool leastSquares(const std::vector<double>& s, const std::vector<double>& d, co
   if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) return false;
   const Eigen::VectorXd x = ldlt.solve(A.transpose() * y);
   const double rss = (A * x - y).squaredNorm();
-  const double sigma2 = std::max(n > k ? rss / (n - k) : 0.0, kMinResidualSigmaPx * kMinResidualSigmaPx);
+  // With fewer than two degrees of freedom the residuals say little: assume the
+  // prior edge noise instead.
+  const double floor_px = n - k >= 2 ? kMinResidualSigmaPx : kPriorEdgeSigmaPx;
+  const double sigma2 = std::max(n > k ? rss / (n - k) : 0.0, floor_px * floor_px);
   const Eigen::MatrixXd cov = ldlt.solve(Eigen::MatrixXd::Identity(k, k));
   fit->coeffs.setZero();
   fit->coeffs.head(k) = x;
@@ -75,14 +79,28 @@ std::vector<CornerRefiner::Sample> CornerRefiner::collectSamples(int segment, bo
   const EdgeSegment& seg = segments_[segment];
   const double far = (before ? seg.start_px - origin : seg.end_px - origin).dot(t);
   const double exclusion = std::clamp(0.3 * seg.length_px, 1.0, options_.corner_exclusion_px);
+  // Distance of a point from the nearer end of the usable span: from the corner
+  // itself and from the segment's far end (the next corner).
+  std::vector<std::pair<double, Sample>> scored;
   for (int i : seg.pixels) {
     const EdgePixel& p = edges_.pixels[i];
     const cv::Point2d q = cv::Point2d(p.point_px) - origin;
     const double s = q.dot(t);
-    const bool keep = before ? (s <= -exclusion && s >= far + exclusion) : (s >= exclusion && s <= far - exclusion);
-    if (!keep) continue;
     const double g = std::hypot(p.gradient.x, p.gradient.y);
-    samples.push_back({s, q.dot(n), cv::Point2d(p.gradient.x / g, p.gradient.y / g)});
+    const double centrality = before ? std::min(-s, s - far) : std::min(s, far - s);
+    scored.push_back({centrality, {s, q.dot(n), cv::Point2d(p.gradient.x / g, p.gradient.y / g)}});
+  }
+  for (const auto& [centrality, sample] : scored)
+    if (centrality >= exclusion) samples.push_back(sample);
+  // A short segment keeps at least its two most central points.
+  constexpr size_t kMinSamples = 2;
+  if (samples.size() < kMinSamples) {
+    const size_t keep = std::min(kMinSamples, scored.size());
+    std::partial_sort(scored.begin(), scored.begin() + keep, scored.end(),
+                      [](const auto& a, const auto& b) { return a.first > b.first; });
+    samples.clear();
+    for (size_t k = 0; k < keep; ++k)
+      if (scored[k].first > 0.0) samples.push_back(scored[k].second);
   }
   return samples;
 }
@@ -151,7 +169,7 @@ bool CornerRefiner::fitEdge(int before, int after, const cv::Point2d& origin, co
     }
     if (best_count == all.size()) break;
   }
-  if (best_count < minimal_size + 1) return false;
+  if (best_count < minimal_size) return false;
 
   ss.clear();
   dd.clear();
@@ -231,10 +249,16 @@ bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out) const {
 
 bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point2d& p, const cv::Point2d& t_h,
                                        const cv::Point2d& t_v) const {
+  // Half a square side along each edge: the mean length of the edge's segments.
   const auto reach = [&](int a, int b) {
-    double l = 0;
-    for (int s : {a, b}) if (s >= 0) l = std::max(l, segments_[s].length_px);
-    return 0.4 * l;
+    double sum = 0;
+    int n = 0;
+    for (int s : {a, b})
+      if (s >= 0) {
+        sum += segments_[s].length_px;
+        ++n;
+      }
+    return 0.5 * sum / n;
   };
   const cv::Point2d dh = reach(c.left, c.right) * t_h, dv = reach(c.up, c.down) * t_v;
   const auto at = [&](const cv::Point2d& q) {
