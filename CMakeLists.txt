@@ -72,7 +72,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(src ${CORE_TESTS})
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(core_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(core_${name} oneshot_calib_core)
+    target_link_libraries(core_${name} oneshot_calib_core GTest::gtest_main)
     target_compile_definitions(core_${name} PRIVATE
       ONESHOT_SHARED_DATA_DIR="${REAL_SOURCE_DIR}/../shared/data")
   endforeach()

@@ -1,10 +1,11 @@
 #pragma once
 /// Rectification of a calibrated stereo rig, in KITTI's form.
 ///
-/// A raw left point X_0 maps into the rectified left frame as R_rect_00 X_0 and is
-/// projected with P_rect_00; a raw right point X_1 maps as R_rect_01 X_1 and is
-/// projected with P_rect_01, whose fourth column is (-fx * baseline_m, 0, 0):
-/// both rectified cameras share K, rows are aligned, the right camera sits at
+/// A raw left point X_0 maps into the rectified left frame as R_rect_00 X_0; P_rect_00
+/// and P_rect_01 both project that rectified left-frame point (KITTI's devkit), the
+/// fourth column of P_rect_01 being (-fx * baseline_m, 0, 0). A raw right point X_1
+/// rotates as R_rect_01 X_1 = R_rect_00 X_0 + (-baseline_m, 0, 0), projected with
+/// the shared left 3x3 block K_rect: rows are aligned, the right camera sits at
 /// +baseline on the rectified x axis.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
