@@ -76,6 +76,13 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(core_${name} PRIVATE
       ONESHOT_SHARED_DATA_DIR="${REAL_SOURCE_DIR}/../shared/data")
   endforeach()
+  # ROS-library tests without a master: one gtest per test/ros_gtest/test_<name>.cpp.
+  file(GLOB ROS_GTESTS CONFIGURE_DEPENDS test/ros_gtest/test_*.cpp)
+  foreach(src ${ROS_GTESTS})
+    get_filename_component(name ${src} NAME_WE)
+    catkin_add_gtest(ros_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(ros_${name} oneshot_calib_ros GTest::gtest_main)
+  endforeach()
   # Node tests: test/ros/<name>.test with a gtest node test/ros/<name>.cpp.
   file(GLOB ROS_TESTS CONFIGURE_DEPENDS test/ros/*.test)
   foreach(launch ${ROS_TESTS})

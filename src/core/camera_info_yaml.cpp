@@ -2,6 +2,8 @@
 
 #include <Eigen/Dense>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <opencv2/core/eigen.hpp>
 #include <vector>
 
@@ -25,12 +27,19 @@ void writeEigen(std::FILE* out, const char* key, const Eigen::Matrix<double, Row
 class YamlReader {
  public:
   explicit YamlReader(const std::string& path) : path_(path) {
+    std::ifstream in(path);
+    if (!in) throw IoError(path + ": cannot open");
+    std::ostringstream text;
+    text << in.rdbuf();
+    // cv::FileStorage wants a YAML directive; camera_calibration_parsers writes none.
+    std::string contents = text.str();
+    if (contents.rfind("%YAML", 0) != 0) contents = "%YAML:1.0\n" + contents;
     try {
-      storage_.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
+      storage_.open(contents, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     } catch (const cv::Exception& e) {
-      throw IoError(path + ": not a YAML file (" + e.msg + ")");
+      throw IoError(path + ": not a YAML file (" + e.err + ")");
     }
-    if (!storage_.isOpened()) throw IoError(path + ": cannot open");
+    if (!storage_.isOpened()) throw IoError(path + ": not a YAML file");
   }
 
   cv::FileNode node(const std::string& key) const {

@@ -2,7 +2,9 @@
 /// Calibrations shared by the rectification tests.
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <gtest/gtest.h>
 #include <string>
+#include <unistd.h>
 
 #include "oneshot_calib/core/kitti_calibration.h"
 #include "oneshot_calib/core/stereo_rectification.h"
@@ -42,6 +44,11 @@ inline KittiCalibration perturbedKittiCalibration() {
   rig.T_01_m.x() -= 0.004;
   calibration.rectification = computeRectification(rig);
   return calibration;
+}
+
+/// A per-process file name in gtest's temporary folder.
+inline std::string temporaryPath(const std::string& name) {
+  return testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
 }
 
 inline std::string sharedKittiCalibrationPath() {

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 #include <vector>
 
 #include "oneshot_calib/core/errors.h"
@@ -14,10 +13,6 @@
 
 namespace oneshot_calib::core {
 namespace {
-
-std::string temporaryPath(const std::string& name) {
-  return testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
-}
 
 std::vector<std::string> lines(const std::string& path) {
   std::ifstream in(path);
@@ -38,7 +33,7 @@ void expectSameCamera(const CameraModel& a, const CameraModel& b, double toleran
 
 TEST(KittiCalibration, WriteThenReadGivesTheWrittenNumbers) {
   const KittiCalibration original = test::kittiRigCalibration();
-  const std::string path = temporaryPath("calib_cam_to_cam.txt");
+  const std::string path = test::temporaryPath("calib_cam_to_cam.txt");
   writeKittiCalibration(path, original);
   const KittiCalibration read = readKittiCalibration(path);
   EXPECT_EQ(read.calib_time, original.calib_time);
@@ -56,7 +51,7 @@ TEST(KittiCalibration, WriteThenReadGivesTheWrittenNumbers) {
   EXPECT_LT((a.P_rect_00 - b.P_rect_00).cwiseAbs().maxCoeff(), 1e-6 * b.P_rect_00.cwiseAbs().maxCoeff());
   EXPECT_LT((a.P_rect_01 - b.P_rect_01).cwiseAbs().maxCoeff(), 1e-6 * b.P_rect_01.cwiseAbs().maxCoeff());
   // Numbers read back are written back identically.
-  const std::string again = temporaryPath("calib_cam_to_cam_again.txt");
+  const std::string again = test::temporaryPath("calib_cam_to_cam_again.txt");
   writeKittiCalibration(again, read);
   EXPECT_EQ(lines(again), lines(path));
   std::remove(path.c_str());
@@ -79,7 +74,7 @@ TEST(KittiCalibration, ReadsKittisOwnFileAndWritesItsFormat) {
 
   // Our file has KITTI's lines for cameras 00 and 01 (T_00 aside: KITTI's is
   // 1e-16 round-off, ours exactly zero), in the same order.
-  const std::string path = temporaryPath("kitti_again.txt");
+  const std::string path = test::temporaryPath("kitti_again.txt");
   writeKittiCalibration(path, calibration);
   const std::vector<std::string> ours = lines(path);
   const std::vector<std::string> kitti = lines(kitti_path);
@@ -96,14 +91,14 @@ TEST(KittiCalibration, ReadsKittisOwnFileAndWritesItsFormat) {
 }
 
 TEST(KittiCalibration, MissingOrMalformedKeysNameFileAndKey) {
-  const std::string good = temporaryPath("good.txt");
+  const std::string good = test::temporaryPath("good.txt");
   writeKittiCalibration(good, test::kittiRigCalibration());
   std::ostringstream text;
   for (const std::string& line : lines(good)) text << line << "\n";
   const std::string full = text.str();
 
   const auto expectError = [&](const std::string& contents, const std::string& expected_fragment) {
-    const std::string path = temporaryPath("bad.txt");
+    const std::string path = test::temporaryPath("bad.txt");
     writeText(path, contents);
     try {
       readKittiCalibration(path);
@@ -123,7 +118,7 @@ TEST(KittiCalibration, MissingOrMalformedKeysNameFileAndKey) {
   const size_t k00_end = full.find('\n', k00);
   expectError(full.substr(0, k00) + "K_00: 1 2 3 0 1 2 0 0 1\n" + full.substr(k00_end + 1), "K_00");
   try {
-    readKittiCalibration(temporaryPath("does_not_exist.txt"));
+    readKittiCalibration(test::temporaryPath("does_not_exist.txt"));
     ADD_FAILURE() << "no error for a missing file";
   } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find("does_not_exist.txt"), std::string::npos);
@@ -133,7 +128,7 @@ TEST(KittiCalibration, MissingOrMalformedKeysNameFileAndKey) {
 
 TEST(KittiOdometryCalibration, WritesP0AndP1As12Numbers) {
   const StereoRectification rectification = test::kittiRigCalibration().rectification;
-  const std::string path = temporaryPath("calib.txt");
+  const std::string path = test::temporaryPath("calib.txt");
   writeKittiOdometryCalibration(path, rectification);
   const std::vector<std::string> text = lines(path);
   ASSERT_EQ(text.size(), 2U);

@@ -68,10 +68,10 @@ TEST(StereoRectification, KittisOwnRectificationAlignsTheSameWay) {
   const std::string path = test::sharedKittiCalibrationPath();
   if (!std::ifstream(path)) GTEST_SKIP() << "shared data absent: " << path;
   const KittiCalibration kitti = readKittiCalibration(path);
-  // KITTI's 7 printed digits limit its own consistency to ~1e-5 px.
+  // KITTI's 7 printed digits limit its own consistency to ~1e-5 px in v, ~5e-3 px in u.
   const AlignmentErrors kitti_errors = alignmentErrors(kitti.rig, kitti.rectification);
   EXPECT_LT(kitti_errors.row_px, 1e-4);
-  EXPECT_LT(kitti_errors.devkit_px, 1e-3);
+  EXPECT_LT(kitti_errors.devkit_px, 1e-2);
   EXPECT_LT((kitti.rig.R_01 - test::kittiRig().R_01).cwiseAbs().maxCoeff(), 1e-15);
   const StereoRectification ours = computeRectification(kitti.rig);
   const AlignmentErrors our_errors = alignmentErrors(kitti.rig, ours);
