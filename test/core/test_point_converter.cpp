@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <random>
 
 #include "oneshot_calib/core/errors.h"
@@ -42,6 +43,37 @@ TEST(PointConverter, RoundTripsAreExactInsideTheImage) {
     EXPECT_GT(count, 5000);
     EXPECT_LT(worst, 1e-6) << toString(side);
   }
+}
+
+TEST(PointConverter, RoundTripsAreExactWithKittisOwnFile) {
+  // KITTI's printed rotations are 1e-7 off orthonormal; the round trip must not care.
+  const std::string path = test::sharedKittiCalibrationPath();
+  if (!std::ifstream(path)) GTEST_SKIP() << "shared data absent: " << path;
+  const KittiCalibration kitti = readKittiCalibration(path);
+  for (const StereoSide side : {StereoSide::kLeft, StereoSide::kRight}) {
+    const PointConverter converter(RectifiedCamera::fromCalibration(kitti, side));
+    double worst = 0.0;
+    for (double v = 0.0; v < 375.0; v += 9.7) {
+      for (double u = 0.0; u < 1242.0; u += 13.3) {
+        Eigen::Vector2d raw, back;
+        ASSERT_TRUE(converter.convert({u, v}, PixelSpace::kRectifiedA, PixelSpace::kRaw, &raw));
+        ASSERT_TRUE(converter.convert(raw, PixelSpace::kRaw, PixelSpace::kRectifiedA, &back));
+        worst = std::max(worst, (back - Eigen::Vector2d(u, v)).norm());
+      }
+    }
+    EXPECT_LT(worst, 1e-6) << toString(side);
+  }
+}
+
+TEST(PointConverter, RejectsPointsBeyondTheFoldOfTheDistortion) {
+  // KITTI's barrel distortion folds back beyond ~1.2 normalised radius: a raw pixel
+  // far outside the image has a spurious undistorted root on the image's far side.
+  const KittiCalibration calibration = test::kittiRigCalibration();
+  const PointConverter converter(RectifiedCamera::fromCalibration(calibration, StereoSide::kLeft));
+  Eigen::Vector2d out;
+  EXPECT_FALSE(converter.convert({-500.0, -500.0}, PixelSpace::kRaw, PixelSpace::kRectifiedA, &out));
+  EXPECT_FALSE(converter.convert({-3000.0, -1500.0}, PixelSpace::kRectifiedA, PixelSpace::kRaw, &out));
+  EXPECT_TRUE(converter.convert({-20.0, -20.0}, PixelSpace::kRaw, PixelSpace::kRectifiedA, &out));
 }
 
 TEST(PointConverter, RectifiedRowsOfTrueStereoPointsAlign) {

@@ -24,9 +24,11 @@ class RectifiedCamera {
   static RectifiedCamera fromCalibration(const KittiCalibration& calibration, StereoSide side);
 
   /// Raw distorted pixel -> rectified pixel; false if the undistortion does not
-  /// converge or the ray points behind the rectified camera.
+  /// converge, lands beyond the radius where the distortion folds back, or the
+  /// ray points behind the rectified camera.
   bool rawToRectified(const Eigen::Vector2d& uv_raw_px, Eigen::Vector2d* uv_rect_px) const;
-  /// Rectified pixel -> raw distorted pixel; false if the ray points behind the raw camera.
+  /// Rectified pixel -> raw distorted pixel; false if the ray points behind the raw
+  /// camera or beyond the radius where the distortion folds back.
   bool rectifiedToRaw(const Eigen::Vector2d& uv_rect_px, Eigen::Vector2d* uv_raw_px) const;
 
   /// For every rectified pixel its raw position (CV_32FC1 each, rectified size),
@@ -43,7 +45,7 @@ class RectifiedCamera {
   CameraModel raw_;
   Eigen::Matrix3d R_rect_;
   Eigen::Matrix<double, 3, 4> P_rect_;
-  Eigen::Matrix3d K_rect_inverse_;
+  Eigen::Matrix3d ray_from_rect_;  ///< (K_rect R_rect)^-1
   cv::Size size_rect_px_;
 };
 

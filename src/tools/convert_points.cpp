@@ -1,0 +1,61 @@
+// convert_points: moves pixel coordinates of one camera between its raw image and
+// its rectified images ("u v" lines on stdin -> "u v" lines on stdout; points
+// without an image become "nan nan", so lines stay paired). See docs/rectification.md.
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "oneshot_calib/core/errors.h"
+#include "oneshot_calib/core/point_converter.h"
+#include "support/calibration_loader.h"
+#include "support/command_line.h"
+
+using namespace oneshot_calib;
+
+namespace {
+
+const char* const kUsage =
+    "convert_points --calib A [--to-calib B] --camera left|right --from raw|rect --to raw|rect < points\n"
+    "  A, B: calib_cam_to_cam.txt or LEFT.yaml,RIGHT.yaml; input 'rect' is A's rectified image,\n"
+    "  output 'rect' is B's with --to-calib, else A's";
+
+int run(int argc, char** argv) {
+  const tools::CommandLine args(argc, argv, {"calib", "to-calib", "camera", "from", "to"});
+  const core::StereoSide side =
+      args.choice("camera", {"left", "right"}, "") == "left" ? core::StereoSide::kLeft : core::StereoSide::kRight;
+  const bool from_raw = args.choice("from", {"raw", "rect"}, "") == "raw";
+  const bool to_raw = args.choice("to", {"raw", "rect"}, "") == "raw";
+  const core::RectifiedCamera a = core::RectifiedCamera::fromCalibration(tools::loadCalibration(args.value("calib")), side);
+  const core::PointConverter converter =
+      args.has("to-calib")
+          ? core::PointConverter(a, core::RectifiedCamera::fromCalibration(
+                                        tools::loadCalibration(args.value("to-calib")), side))
+          : core::PointConverter(a);
+  const core::PixelSpace from = from_raw ? core::PixelSpace::kRaw : core::PixelSpace::kRectifiedA;
+  const core::PixelSpace to = to_raw ? core::PixelSpace::kRaw : core::PixelSpace::kRectifiedB;
+
+  std::string line;
+  for (int number = 1; std::getline(std::cin, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::istringstream in(line);
+    double u = 0.0, v = 0.0;
+    std::string rest;
+    if (!(in >> u >> v) || (in >> rest)) {
+      throw core::InvalidInputError("stdin line " + std::to_string(number) + ": expected 'u v', got '" + line + "'");
+    }
+    Eigen::Vector2d converted;
+    if (converter.convert({u, v}, from, to, &converted)) {
+      std::printf("%.6f %.6f\n", converted.x(), converted.y());
+    } else {
+      std::printf("nan nan\n");
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tools::runTool(kUsage, [&] { return run(argc, argv); });
+}
