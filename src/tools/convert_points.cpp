@@ -1,7 +1,9 @@
 // convert_points: moves pixel coordinates of one camera between its raw image and
 // its rectified images ("u v" lines on stdin -> "u v" lines on stdout; points
-// without an image become "nan nan", so lines stay paired). See docs/rectification.md.
+// without an image become "nan nan", so lines stay paired; "nan nan" stays so).
+// See docs/rectification.md.
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -19,6 +21,13 @@ const char* const kUsage =
     "convert_points --calib A [--to-calib B] --camera left|right --from raw|rect --to raw|rect < points\n"
     "  A, B: calib_cam_to_cam.txt or LEFT.yaml,RIGHT.yaml; input 'rect' is A's rectified image,\n"
     "  output 'rect' is B's with --to-calib, else A's";
+
+/// A number, "nan" included (our own output for points without an image).
+bool parseNumber(const std::string& text, double* value) {
+  char* end = nullptr;
+  *value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
+}
 
 int run(int argc, char** argv) {
   const tools::CommandLine args(argc, argv, {"calib", "to-calib", "camera", "from", "to"});
@@ -39,9 +48,9 @@ int run(int argc, char** argv) {
   for (int number = 1; std::getline(std::cin, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::istringstream in(line);
+    std::string u_text, v_text, rest;
     double u = 0.0, v = 0.0;
-    std::string rest;
-    if (!(in >> u >> v) || (in >> rest)) {
+    if (!(in >> u_text >> v_text) || (in >> rest) || !parseNumber(u_text, &u) || !parseNumber(v_text, &v)) {
       throw core::InvalidInputError("stdin line " + std::to_string(number) + ": expected 'u v', got '" + line + "'");
     }
     Eigen::Vector2d converted;
