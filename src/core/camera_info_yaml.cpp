@@ -135,19 +135,26 @@ CameraInfoCalibration cameraInfoFromKitti(const KittiCalibration& calibration, S
   return info;
 }
 
+CameraInfoCalibration rectifiedCameraInfo(const RectifiedCamera& camera, const std::string& camera_name) {
+  CameraInfoCalibration info;
+  info.camera_name = camera_name;
+  info.model.width_px = camera.rectifiedSize().width;
+  info.model.height_px = camera.rectifiedSize().height;
+  cv::Matx33d K;
+  const Eigen::Matrix3d K_rect = camera.P_rect().leftCols<3>();
+  cv::eigen2cv(K_rect, K);
+  info.model.setK(K);
+  info.P = camera.P_rect();
+  return info;
+}
+
 CameraInfoCalibration rectifiedCameraInfo(const KittiCalibration& calibration, StereoSide side,
                                           const std::string& camera_name) {
-  CameraInfoCalibration info = cameraInfoFromKitti(calibration, side, camera_name);
-  CameraModel rectified;
-  rectified.width_px = calibration.rectification.size_rect_px.width;
-  rectified.height_px = calibration.rectification.size_rect_px.height;
-  cv::Matx33d K;
-  const Eigen::Matrix3d K_rect = info.P.leftCols<3>();
-  cv::eigen2cv(K_rect, K);
-  rectified.setK(K);
-  info.model = rectified;
-  info.R.setIdentity();
-  return info;
+  return rectifiedCameraInfo(RectifiedCamera::fromCalibration(calibration, side), camera_name);
+}
+
+RectifiedCamera rectifiedCamera(const CameraInfoCalibration& info) {
+  return RectifiedCamera(info.model, info.R, info.P, {info.model.width_px, info.model.height_px});
 }
 
 KittiCalibration kittiFromCameraInfos(const CameraInfoCalibration& left, const CameraInfoCalibration& right) {

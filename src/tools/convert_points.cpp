@@ -10,7 +10,7 @@
 
 #include "oneshot_calib/core/errors.h"
 #include "oneshot_calib/core/point_converter.h"
-#include "support/calibration_loader.h"
+#include "oneshot_calib/core/stereo_calibration_file.h"
 #include "support/command_line.h"
 
 using namespace oneshot_calib;
@@ -35,11 +35,12 @@ int run(int argc, char** argv) {
       args.choice("camera", {"left", "right"}, "") == "left" ? core::StereoSide::kLeft : core::StereoSide::kRight;
   const bool from_raw = args.choice("from", {"raw", "rect"}, "") == "raw";
   const bool to_raw = args.choice("to", {"raw", "rect"}, "") == "raw";
-  const core::RectifiedCamera a = core::RectifiedCamera::fromCalibration(tools::loadCalibration(args.value("calib")), side);
+  const core::RectifiedCamera a =
+      core::RectifiedCamera::fromCalibration(core::readStereoCalibration(args.value("calib")), side);
   const core::PointConverter converter =
       args.has("to-calib")
           ? core::PointConverter(a, core::RectifiedCamera::fromCalibration(
-                                        tools::loadCalibration(args.value("to-calib")), side))
+                                        core::readStereoCalibration(args.value("to-calib")), side))
           : core::PointConverter(a);
   const core::PixelSpace from = from_raw ? core::PixelSpace::kRaw : core::PixelSpace::kRectifiedA;
   const core::PixelSpace to = to_raw ? core::PixelSpace::kRaw : core::PixelSpace::kRectifiedB;

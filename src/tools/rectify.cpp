@@ -14,7 +14,7 @@
 #include "oneshot_calib/core/kitti_calibration.h"
 #include "oneshot_calib/core/kitti_odometry_calibration.h"
 #include "oneshot_calib/core/stereo_rectifier.h"
-#include "support/calibration_loader.h"
+#include "oneshot_calib/core/stereo_calibration_file.h"
 #include "support/command_line.h"
 
 namespace fs = std::filesystem;
@@ -96,7 +96,7 @@ int run(int argc, char** argv) {
   if (raw_drive == (args.has("left") || args.has("right"))) {
     throw tools::UsageError("give either --left and --right, or --kitti-raw");
   }
-  core::KittiCalibration target = tools::loadCalibration(args.value("calib"));
+  core::KittiCalibration target = core::readStereoCalibration(args.value("calib"));
   if (args.has("size") || args.has("alpha")) {
     core::RectificationOptions options;
     options.size_rect_px = args.has("size") ? parseSize(args.value("size")) : target.rectification.size_rect_px;
@@ -108,7 +108,7 @@ int run(int argc, char** argv) {
       interpolationFlag(args.choice("interpolation", {"nearest", "linear", "cubic", "lanczos"}, "linear"));
   const core::StereoRectifier rectifier =
       args.has("input-calib")
-          ? core::StereoRectifier(tools::loadCalibration(args.value("input-calib")), target, options)
+          ? core::StereoRectifier(core::readStereoCalibration(args.value("input-calib")), target, options)
           : core::StereoRectifier(target, options);
 
   const fs::path out = args.value("out");

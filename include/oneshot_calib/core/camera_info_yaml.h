@@ -7,6 +7,7 @@
 
 #include "oneshot_calib/core/camera_model.h"
 #include "oneshot_calib/core/kitti_calibration.h"
+#include "oneshot_calib/core/rectified_camera.h"
 #include "oneshot_calib/core/stereo_side.h"
 
 namespace oneshot_calib::core {
@@ -30,8 +31,11 @@ CameraInfoCalibration cameraInfoFromKitti(const KittiCalibration& calibration, S
                                           const std::string& camera_name);
 /// The camera_info of the rectified image: S_rect, K = P_rect's 3x3 block, zero
 /// distortion, R = I, P = P_rect (as image_proc's rectified output implies).
+CameraInfoCalibration rectifiedCameraInfo(const RectifiedCamera& camera, const std::string& camera_name);
 CameraInfoCalibration rectifiedCameraInfo(const KittiCalibration& calibration, StereoSide side,
                                           const std::string& camera_name);
+/// The camera a camera_info describes; its rectified size is its image size (ROS).
+RectifiedCamera rectifiedCamera(const CameraInfoCalibration& info);
 /// The stereo calibration of a left and right camera_info pair (ROS convention:
 /// both P project points of the left rectified frame): R_01 = R_r^T R_l,
 /// T_01 = R_r^T (K_r^-1 P_r[:,3] - K_l^-1 P_l[:,3]), rectified size = raw size.

@@ -1,0 +1,169 @@
+// rostest of stereo_rectifier_node: lazy, picks up a calibration that arrives
+// after the images, keeps encodings, stamps and frame ids, drops images of the
+// wrong size and keeps going, publishes the rectified camera_info.
+#include <gtest/gtest.h>
+
+#include <cv_bridge/cv_bridge.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+
+#include <map>
+#include <opencv2/imgproc.hpp>
+
+#include "oneshot_calib/core/camera_info_yaml.h"
+#include "oneshot_calib/core/camera_rectifier.h"
+#include "oneshot_calib/core/stereo_rectification.h"
+#include "oneshot_calib/ros/camera_info_conversions.h"
+
+namespace oneshot_calib {
+namespace {
+
+/// Everything the node published on one camera's outputs, by stamp.
+struct Received {
+  std::map<double, sensor_msgs::ImageConstPtr> images;
+  std::map<double, sensor_msgs::CameraInfoConstPtr> infos;
+};
+
+class StereoRectifierNodeTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    calibration_.rig = core::StereoRig::kitti_2011_09_26();
+    // ROS rectifies to the raw size.
+    calibration_.rectification = core::computeRectification(calibration_.rig, {cv::Size(1392, 512), 0.0});
+    log_sub_ = nh_.subscribe<rosgraph_msgs::Log>("/rosout", 100, [this](const rosgraph_msgs::LogConstPtr& msg) {
+      if (msg->level == rosgraph_msgs::Log::ERROR) errors_.push_back(msg->msg);
+    });
+    for (const char* side : {"left", "right"}) {
+      Received& received = received_[side];
+      image_subs_.push_back(nh_.subscribe<sensor_msgs::Image>(
+          std::string(side) + "/image_rect", 10,
+          [&received](const sensor_msgs::ImageConstPtr& msg) { received.images[msg->header.stamp.toSec()] = msg; }));
+      info_subs_.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(
+          std::string(side) + "/camera_info_rect", 10, [&received](const sensor_msgs::CameraInfoConstPtr& msg) {
+            received.infos[msg->header.stamp.toSec()] = msg;
+          }));
+      image_pubs_[side] = nh_.advertise<sensor_msgs::Image>(std::string(side) + "/image_raw", 10);
+      info_pubs_[side] = nh_.advertise<sensor_msgs::CameraInfo>(std::string(side) + "/camera_info", 1, true);
+    }
+  }
+
+  /// Waits until `done` holds, spinning; false on timeout.
+  template <typename F>
+  bool waitFor(F done, double timeout_s = 10.0) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
+    while (ros::ok() && ros::WallTime::now() < end) {
+      ros::spinOnce();
+      if (done()) return true;
+      ros::WallDuration(0.05).sleep();
+    }
+    return false;
+  }
+
+  void publishImage(const std::string& side, const cv::Mat& image, const std::string& encoding, double stamp_s) {
+    std_msgs::Header header;
+    header.stamp = ros::Time(stamp_s);
+    header.frame_id = side + "_camera";
+    image_pubs_[side].publish(cv_bridge::CvImage(header, encoding, image).toImageMsg());
+  }
+
+  bool errorContains(const std::string& a, const std::string& b) const {
+    for (const std::string& e : errors_) {
+      if (e.find(a) != std::string::npos && e.find(b) != std::string::npos) return true;
+    }
+    return false;
+  }
+
+  ros::NodeHandle nh_;
+  ros::Subscriber log_sub_;
+  std::vector<std::string> errors_;  ///< ERROR messages on /rosout
+  core::KittiCalibration calibration_;
+  std::map<std::string, Received> received_;
+  std::vector<ros::Subscriber> image_subs_, info_subs_;
+  std::map<std::string, ros::Publisher> image_pubs_, info_pubs_;
+};
+
+TEST_F(StereoRectifierNodeTest, RectifiesOnceCalibratedAndSurvivesBadImages) {
+  // Lazy: the node subscribes to the raw images because we subscribe its outputs.
+  ASSERT_TRUE(waitFor([&] {
+    return image_pubs_["left"].getNumSubscribers() > 0 && image_pubs_["right"].getNumSubscribers() > 0;
+  })) << "the node never subscribed to the raw images";
+
+  cv::Mat left(512, 1392, CV_8UC1), right(512, 1392, CV_8UC3);
+  cv::RNG rng(4);
+  rng.fill(left, cv::RNG::UNIFORM, 0, 256);
+  rng.fill(right, cv::RNG::UNIFORM, 0, 256);
+
+  // No calibration yet: nothing comes out, the node says why.
+  EXPECT_TRUE(waitFor([&] {
+    publishImage("left", left, "mono8", 1.0);
+    return errorContains("no left calibration", "left/camera_info");
+  }));
+  EXPECT_TRUE(received_["left"].images.empty());
+
+  // The calibration arrives later, as the calibrator would latch it.
+  for (const core::StereoSide side : {core::StereoSide::kLeft, core::StereoSide::kRight}) {
+    sensor_msgs::CameraInfo info = toMsg(core::cameraInfoFromKitti(calibration_, side, core::toString(side)));
+    info.header.frame_id = std::string(core::toString(side)) + "_camera";
+    info_pubs_[core::toString(side)].publish(info);
+  }
+  // Repeat until the node has taken the calibration.
+  ASSERT_TRUE(waitFor([&] {
+    publishImage("left", left, "mono8", 2.0);
+    publishImage("right", right, "bgr8", 2.0);
+    return received_["left"].images.count(2.0) > 0 && received_["right"].images.count(2.0) > 0;
+  }));
+
+  // Wrong size: dropped with an error naming both sizes; good images still go through.
+  EXPECT_TRUE(waitFor([&] {
+    publishImage("left", cv::Mat(480, 640, CV_8UC1, cv::Scalar(7)), "mono8", 3.0);
+    return errorContains("640x480", "1392x512");
+  }));
+  ASSERT_TRUE(waitFor([&] {
+    publishImage("left", left, "mono8", 4.0);
+    return received_["left"].images.count(4.0) > 0 && received_["left"].infos.count(4.0) > 0;
+  }));
+  EXPECT_EQ(received_["left"].images.count(3.0), 0U);
+
+  for (const core::StereoSide side : {core::StereoSide::kLeft, core::StereoSide::kRight}) {
+    const std::string name = core::toString(side);
+    const double stamp = side == core::StereoSide::kLeft ? 4.0 : 2.0;
+    ASSERT_TRUE(waitFor([&] { return received_[name].infos.count(stamp) > 0; })) << name;
+    const sensor_msgs::Image& image = *received_[name].images.at(stamp);
+    EXPECT_EQ(image.encoding, side == core::StereoSide::kLeft ? "mono8" : "bgr8");
+    EXPECT_EQ(image.header.frame_id, name + "_camera");
+    EXPECT_EQ(image.width, 1392U);
+    EXPECT_EQ(image.height, 512U);
+    // The same pixels as the core rectifier gives.
+    const core::CameraRectifier rectifier(core::RectifiedCamera::fromCalibration(calibration_, side));
+    const cv::Mat expected = rectifier.rectify(side == core::StereoSide::kLeft ? left : right);
+    EXPECT_EQ(cv::norm(cv_bridge::toCvCopy(image)->image, expected, cv::NORM_INF), 0.0) << name;
+
+    const sensor_msgs::CameraInfo& info = *received_[name].infos.at(stamp);
+    EXPECT_EQ(info.header.frame_id, name + "_camera");
+    EXPECT_EQ(info.width, 1392U);
+    for (const double d : info.D) EXPECT_EQ(d, 0.0);
+    const Eigen::Matrix<double, 3, 4>& P =
+        side == core::StereoSide::kLeft ? calibration_.rectification.P_rect_00 : calibration_.rectification.P_rect_01;
+    for (int i = 0; i < 12; ++i) EXPECT_DOUBLE_EQ(info.P[i], P(i / 4, i % 4)) << name << " P[" << i << "]";
+    EXPECT_DOUBLE_EQ(info.K[0], P(0, 0));
+    EXPECT_DOUBLE_EQ(info.R[0], 1.0);
+  }
+
+  // Lazy: with nobody listening the node lets go of the raw images.
+  for (ros::Subscriber& sub : image_subs_) sub.shutdown();
+  for (ros::Subscriber& sub : info_subs_) sub.shutdown();
+  EXPECT_TRUE(waitFor([&] {
+    return image_pubs_["left"].getNumSubscribers() == 0 && image_pubs_["right"].getNumSubscribers() == 0;
+  })) << "the node kept its raw image subscriptions";
+}
+
+}  // namespace
+}  // namespace oneshot_calib
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "stereo_rectifier_test");
+  return RUN_ALL_TESTS();
+}
