@@ -62,7 +62,8 @@ TEST(CameraInfoYaml, ReadsTheRosCalibratorsLayout) {
                          "distortion_model: plumb_bob\ndistortion_coefficients:\n  rows: 1\n  cols: 5\n"
                          "  data: [-0.1, 0.01, 0.001, -0.002, 0]\n"
                          "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
-                         "projection_matrix:\n  rows: 3\n  cols: 4\n  data: [480, 0, 321, 0, 0, 480, 241, 0, 0, 0, 1, 0]\n";
+                         "projection_matrix:\n  rows: 3\n  cols: 4\n"
+                         "  data: [480, 0, 321, 0, 0, 480, 241, 0, 0, 0, 1, 0]\n";
   const CameraInfoCalibration info = readCameraInfoYaml(path);
   EXPECT_EQ(info.camera_name, "narrow_stereo/left");
   EXPECT_EQ(info.model.width_px, 640);

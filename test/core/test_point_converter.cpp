@@ -19,7 +19,8 @@ TEST(PointConverter, RoundTripsAreExactInsideTheImage) {
   const KittiCalibration a = test::kittiRigCalibration();
   const KittiCalibration b = test::perturbedKittiCalibration();
   for (const StereoSide side : {StereoSide::kLeft, StereoSide::kRight}) {
-    const PointConverter converter(RectifiedCamera::fromCalibration(a, side), RectifiedCamera::fromCalibration(b, side));
+    const PointConverter converter(RectifiedCamera::fromCalibration(a, side),
+                                   RectifiedCamera::fromCalibration(b, side));
     const cv::Size rect_size = a.rectification.size_rect_px;
     const cv::Size raw_size(1392, 512);
     double worst = 0.0;

@@ -140,7 +140,8 @@ TEST(StereoRectifier, ReRectificationEqualsDirectRectification) {
     const RectifierOptions options{c.interpolation, 0.0};
     const StereoRectifier raw_to_a(a, options), raw_to_b(b, options), a_to_b(a, b, options);
     for (const StereoSide side : {StereoSide::kLeft, StereoSide::kRight}) {
-      const cv::Mat raw = smoothRandomImage({1392, 512}, c.blur_sigma_px, CV_32FC1, side == StereoSide::kLeft ? 11 : 12);
+      const uint64_t seed = side == StereoSide::kLeft ? 11 : 12;
+      const cv::Mat raw = smoothRandomImage({1392, 512}, c.blur_sigma_px, CV_32FC1, seed);
       const cv::Mat rect_a = raw_to_a.camera(side).rectify(raw);
       const cv::Mat direct = raw_to_b.camera(side).rectify(raw);
       const cv::Mat composed = a_to_b.camera(side).rectify(rect_a);

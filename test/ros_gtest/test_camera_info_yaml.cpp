@@ -38,7 +38,8 @@ TEST(CameraInfoYamlRos, CameraCalibrationParsersReadOurFiles) {
     for (int i = 0; i < 9; ++i) EXPECT_NEAR(info.R[i], ours.R(i / 3, i % 3), 1e-12);
     for (int i = 0; i < 12; ++i) EXPECT_NEAR(info.P[i], ours.P(i / 4, i % 4), 1e-9);
     // ROS's stereo convention, like KITTI's: the right P carries Tx = -fx' * baseline.
-    const double expected_Tx = side == core::StereoSide::kLeft ? 0.0 : -info.P[0] * calibration.rectification.baseline_m();
+    const double baseline_m = calibration.rectification.baseline_m();
+    const double expected_Tx = side == core::StereoSide::kLeft ? 0.0 : -info.P[0] * baseline_m;
     EXPECT_NEAR(info.P[3], expected_Tx, 1e-9);
     std::remove(path.c_str());
   }
