@@ -111,7 +111,7 @@ bool CornerRefiner::fitEdge(int before, int after, const cv::Point2d& origin, co
   const std::vector<Sample> lo = collectSamples(before, true, origin, t, n);
   const std::vector<Sample> hi = collectSamples(after, false, origin, t, n);
   const bool one_sided = before < 0 || after < 0;
-  if ((!one_sided && (lo.empty() || hi.empty())) || lo.size() + hi.size() < 3) return false;
+  if ((!one_sided && (lo.empty() || hi.empty())) || lo.size() + hi.size() < 2) return false;
   std::vector<Sample> all(lo);
   all.insert(all.end(), hi.begin(), hi.end());
 
