@@ -60,6 +60,52 @@ BoardMatch bestMatch(const Board& truth, const Board& detected) {
   return best;
 }
 
+/// The nearest true corner's (row, col) within max_px of p, or (-1, -1).
+cv::Point2i nearestCorner(const Board& truth, const cv::Point2d& p, double max_px) {
+  cv::Point2i best(-1, -1);
+  double best_px = max_px;
+  for (int r = 0; r < truth.rows; ++r) {
+    for (int c = 0; c < truth.cols; ++c) {
+      const double d = cv::norm(truth.corner(r, c) - p);
+      if (d <= best_px) {
+        best_px = d;
+        best = cv::Point2i(c, r);
+      }
+    }
+  }
+  return best;
+}
+
+/// The match of `detected` as a sub-grid of `truth`: each detected corner lies
+/// within max_px of the true corner an axis-aligned unit-step grid map gives it.
+/// Empty corner_errors_px if it is not one.
+BoardMatch subGridMatch(const Board& truth, const Board& detected, double max_px) {
+  BoardMatch match;
+  if (truth.corners_px.size() != static_cast<size_t>(truth.rows) * truth.cols || detected.rows < 2 ||
+      detected.cols < 2 || detected.corners_px.size() != static_cast<size_t>(detected.rows) * detected.cols) {
+    return match;
+  }
+  // Grid positions (x = col, y = row) of the detection's first corner and its two neighbours.
+  const cv::Point2i origin = nearestCorner(truth, detected.corner(0, 0), max_px);
+  const cv::Point2i along_col = nearestCorner(truth, detected.corner(0, 1), max_px) - origin;
+  const cv::Point2i along_row = nearestCorner(truth, detected.corner(1, 0), max_px) - origin;
+  const auto unit = [](const cv::Point2i& d) { return std::abs(d.x) + std::abs(d.y) == 1; };
+  if (origin.x < 0 || !unit(along_col) || !unit(along_row) || along_col.dot(along_row) != 0) return match;
+  std::vector<double> errors;
+  for (int i = 0; i < detected.rows; ++i) {
+    for (int j = 0; j < detected.cols; ++j) {
+      const cv::Point2i g = origin + i * along_row + j * along_col;
+      if (g.x < 0 || g.y < 0 || g.x >= truth.cols || g.y >= truth.rows) return match;
+      const double e = cv::norm(detected.corner(i, j) - truth.corner(g.y, g.x));
+      if (e > max_px) return match;
+      errors.push_back(e);
+    }
+  }
+  match.same_order = along_col == cv::Point2i(1, 0) && along_row == cv::Point2i(0, 1);
+  match.corner_errors_px = std::move(errors);
+  return match;
+}
+
 }  // namespace
 
 ErrorStats errorStats(std::vector<double> errors_px) {
@@ -106,6 +152,16 @@ DetectionEvaluation evaluateDetections(const std::vector<Board>& truth, const st
     if (!truth_used[t]) result.missed.push_back(static_cast<int>(t));
   }
   for (size_t d = 0; d < detected.size(); ++d) {
+    if (detected_used[d]) continue;
+    for (int t : result.missed) {
+      BoardMatch m = subGridMatch(truth[t], detected[d], options.max_match_rms_px);
+      if (m.corner_errors_px.empty()) continue;
+      m.truth_index = t;
+      m.detected_index = static_cast<int>(d);
+      result.partial.push_back(std::move(m));
+      detected_used[d] = true;
+      break;
+    }
     if (!detected_used[d]) result.false_boards.push_back(static_cast<int>(d));
   }
   result.corners = errorStats(std::move(all_errors));

@@ -73,17 +73,36 @@ TEST(DetectionEvaluation, ReorderedGridsMatchButAreFlagged) {
   }
 }
 
-TEST(DetectionEvaluation, CountsMissedAndFalseBoards) {
+TEST(DetectionEvaluation, CountsMissedPartialAndFalseBoards) {
   const std::vector<core::Board> truth = {grid(3, 3, {0, 0}, 10), grid(4, 6, {100, 0}, 10)};
   const std::vector<core::Board> detected = {
-      grid(3, 3, {0.5, 0.2}, 10),     // matches truth 0
-      grid(3, 6, {100, 0}, 10),       // wrong size: false
-      grid(3, 3, {300, 300}, 10)};    // nowhere near a true board: false
+      grid(3, 3, {0.5, 0.2}, 10),   // matches truth 0
+      grid(3, 5, {110, 10}, 10),    // rows 1-3, cols 1-5 of truth 1: partial
+      grid(3, 3, {300, 300}, 10),   // nowhere near a true board: false
+      grid(3, 3, {100, 0}, 20)};    // every other corner of truth 1: wrong topology, false
   const core::DetectionEvaluation e = core::evaluateDetections(truth, detected);
   ASSERT_EQ(e.matches.size(), 1u);
   EXPECT_EQ(e.matches[0].truth_index, 0);
   EXPECT_EQ(e.missed, std::vector<int>({1}));
-  EXPECT_EQ(e.false_boards, std::vector<int>({1, 2}));
+  ASSERT_EQ(e.partial.size(), 1u);
+  EXPECT_EQ(e.partial[0].truth_index, 1);
+  EXPECT_EQ(e.partial[0].detected_index, 1);
+  EXPECT_TRUE(e.partial[0].same_order);
+  EXPECT_EQ(e.partial[0].corner_errors_px.size(), 15u);
+  EXPECT_EQ(e.false_boards, std::vector<int>({2, 3}));
+  EXPECT_EQ(e.corners.count, 9u);
+}
+
+TEST(DetectionEvaluation, PartialBoardsInAnotherOrderAreFlagged) {
+  const core::Board truth = grid(4, 6, {0, 0}, 10);
+  core::Board part = transposed(grid(3, 4, {20, 10}, 10));
+  const core::DetectionEvaluation e = core::evaluateDetections({truth}, {part});
+  ASSERT_EQ(e.partial.size(), 1u);
+  EXPECT_FALSE(e.partial[0].same_order);
+  // A part hanging over the board's edge is not a part of it.
+  const core::DetectionEvaluation over = core::evaluateDetections({truth}, {grid(3, 4, {30, 10}, 10)});
+  EXPECT_TRUE(over.partial.empty());
+  EXPECT_EQ(over.false_boards, std::vector<int>({0}));
 }
 
 TEST(DetectionEvaluation, EachTrueBoardMatchesOneDetectionTheClosest) {

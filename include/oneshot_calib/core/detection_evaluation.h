@@ -10,7 +10,9 @@ namespace oneshot_calib::core {
 
 struct EvaluationOptions {
   /// A detection matches a true board with the same grid size when the RMS distance
-  /// of their corners, in the best of the grid's symmetric orders, is at most this [px].
+  /// of their corners, in the best of the grid's symmetric orders, is at most this; a
+  /// smaller detection is part of a board when each corner is at most this far from
+  /// its true corner [px].
   double max_match_rms_px = 2.0;
 };
 
@@ -38,12 +40,16 @@ struct BoardMatch {
 struct DetectionEvaluation {
   std::vector<BoardMatch> matches;   ///< sorted by truth_index
   std::vector<int> missed;           ///< true boards no detection matched
-  std::vector<int> false_boards;     ///< detections that match no true board
-  ErrorStats corners;                ///< over the corners of every match
+  /// Detections that are a consistent part of a missed true board (a sub-grid with
+  /// fewer rows or columns, right topology); corner errors in the detection's order.
+  std::vector<BoardMatch> partial;
+  std::vector<int> false_boards;     ///< detections neither matched nor partial
+  ErrorStats corners;                ///< over the corners of every match (not partial ones)
 };
 
-/// Matches detections to true boards one to one, closest pairs first. `truth`
-/// needs only rows, cols and corners_px (in any of the grid's symmetric orders).
+/// Matches detections to true boards one to one, closest pairs first; then finds
+/// which unmatched detections are parts of missed boards. `truth` needs only rows,
+/// cols and corners_px (in any of the grid's symmetric orders).
 DetectionEvaluation evaluateDetections(const std::vector<Board>& truth, const std::vector<Board>& detected,
                                        const EvaluationOptions& options = EvaluationOptions());
 
