@@ -3,15 +3,16 @@
 # the struct's defaults. Loaded by launch/board_detector.launch.
 
 # Sigma of the 5x5 Gaussian applied before the Sobel filter [px].
-gaussian_sigma_px: 1.0
+gaussian_sigma_px: 0.8
 # Edge pixels need at least this gradient magnitude [grey levels / px].
 min_gradient: 8.0
 # Edge segments shorter than this are dropped [px].
-min_segment_length_px: 3.0
+min_segment_length_px: 1.5
 # Two collinear segments meeting at a corner may differ in length by this factor [-].
 max_segment_length_ratio: 3.0
-# Segment ends meeting at a corner may be this far apart, relative to the shorter
-# segment's length, plus 2 px [-].
+# Ends of two segments meeting at a corner may be max_end_gap_px [px] plus
+# max_end_gap_ratio [-] times the shorter segment's length apart.
+max_end_gap_px: 3.0
 max_end_gap_ratio: 0.6
 # Segments meeting at a corner must be collinear within this angle [deg].
 max_collinear_angle_deg: 25.0

@@ -10,28 +10,16 @@
 
 #include "oneshot_calib/BoardDetections.h"
 #include "oneshot_calib/core/board_drawing.h"
+#include "oneshot_calib/core/detector_option_fields.h"
 #include "oneshot_calib/ros/board_conversions.h"
 #include "oneshot_calib/ros/grey_image.h"
 
 namespace oneshot_calib {
 
 core::DetectorOptions detectorOptionsFromParams(const ros::NodeHandle& pnh) {
-  core::DetectorOptions o;
-  pnh.param("gaussian_sigma_px", o.gaussian_sigma_px, o.gaussian_sigma_px);
-  pnh.param("min_gradient", o.min_gradient, o.min_gradient);
-  pnh.param("min_segment_length_px", o.min_segment_length_px, o.min_segment_length_px);
-  pnh.param("max_segment_length_ratio", o.max_segment_length_ratio, o.max_segment_length_ratio);
-  pnh.param("max_end_gap_ratio", o.max_end_gap_ratio, o.max_end_gap_ratio);
-  pnh.param("max_collinear_angle_deg", o.max_collinear_angle_deg, o.max_collinear_angle_deg);
-  pnh.param("corner_exclusion_px", o.corner_exclusion_px, o.corner_exclusion_px);
-  pnh.param("ransac_iterations", o.ransac_iterations, o.ransac_iterations);
-  pnh.param("ransac_inlier_px", o.ransac_inlier_px, o.ransac_inlier_px);
-  pnh.param("max_gradient_angle_deg", o.max_gradient_angle_deg, o.max_gradient_angle_deg);
-  pnh.param("fit_curvature", o.fit_curvature, o.fit_curvature);
-  pnh.param("curvature_min_points", o.curvature_min_points, o.curvature_min_points);
-  pnh.param("min_rows", o.min_rows, o.min_rows);
-  pnh.param("min_cols", o.min_cols, o.min_cols);
-  return o;
+  core::DetectorOptions options;
+  core::forEachDetectorOption(options, [&pnh](const char* name, auto& value) { pnh.param(name, value, value); });
+  return options;
 }
 
 BoardDetectorNode::BoardDetectorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)

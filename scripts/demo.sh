@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The demo on the project's embedded default: installs the dependencies, builds,
+# renders a synthetic KITTI-like stereo scene with exact ground truth (synth_scene),
+# detects the boards in both images (detect_boards) and prints the detection accuracy
+# against the truth (evaluate_detections).
+# Usage: scripts/demo.sh [OUT_DIR]   (default out/demo; extra synth_scene options in
+#        SYNTH_SCENE_ARGS, e.g. SYNTH_SCENE_ARGS="--seed 3 --gain 1.6")
+set -euo pipefail
+export PATH=/usr/bin:$PATH
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+OUT="$(mkdir -p "${1:-$ROOT/out/demo}" && cd "${1:-$ROOT/out/demo}" && pwd)"
+
+"$ROOT/scripts/install_deps.sh"
+"$ROOT/scripts/build.sh"
+set +u; source "$ROOT/build_ws/devel/setup.bash"; set -u
+
+echo "== synth_scene: rendering a synthetic stereo scene into $OUT"
+# shellcheck disable=SC2086
+rosrun oneshot_calib synth_scene --out "$OUT" --seed 1 ${SYNTH_SCENE_ARGS:-}
+for camera in left right; do
+  echo "== detect_boards: $camera.png"
+  rosrun oneshot_calib detect_boards "$OUT/$camera.png" --json "$OUT/${camera}_boards.json" \
+    --annotated "$OUT/${camera}_annotated.png"
+done
+echo "== evaluate_detections"
+rosrun oneshot_calib evaluate_detections "$OUT/ground_truth.yaml" "$OUT/left_boards.json" "$OUT/right_boards.json"
+echo "Images, detections (JSON) and annotated images are in $OUT"

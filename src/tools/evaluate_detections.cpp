@@ -1,0 +1,120 @@
+/// evaluate_detections GROUND_TRUTH.yaml LEFT.json [RIGHT.json]
+///
+/// Compares detect_boards' JSON for the left (and right) image of a synthetic scene
+/// (synth_scene) with the scene's exact ground truth and prints, per camera, boards
+/// found / present, partial boards (a consistent part of a missed board), false
+/// boards, boards in the wrong corner order and the corner errors of the found boards;
+/// then one line per missed, partial, false or reordered board.
+/// Exit codes: 0 done, 1 bad arguments, 2 an input file that cannot be read.
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "oneshot_calib/core/detection_evaluation.h"
+#include "oneshot_calib/core/detection_json.h"
+#include "oneshot_calib/core/errors.h"
+#include "oneshot_calib/core/ground_truth.h"
+
+namespace core = oneshot_calib::core;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: evaluate_detections GROUND_TRUTH.yaml LEFT.json [RIGHT.json]\n"
+    "  GROUND_TRUTH.yaml  synth_scene's ground truth\n"
+    "  LEFT.json, RIGHT.json  detect_boards --json output for the scene's left and right image\n"
+    "exit codes: 0 done, 1 bad arguments, 2 an input file that cannot be read\n";
+
+/// The true boards fully inside a camera's image, as boards in the truth's corner
+/// order (the board frame's: row-major from its top-left inner corner); their indices
+/// in the scene in *scene_index. Boards partly outside the image are counted in *partial.
+std::vector<core::Board> visibleTrueBoards(const core::GroundTruth& truth, int camera,
+                                           std::vector<int>* scene_index, int* partial) {
+  std::vector<core::Board> boards;
+  *partial = 0;
+  for (size_t b = 0; b < truth.scene.boards.size(); ++b) {
+    const core::BoardTarget& target = truth.scene.boards[b];
+    core::Board board;
+    board.id = static_cast<int>(b);
+    board.rows = target.rows;
+    board.cols = target.cols;
+    bool all_in = true;
+    for (const core::ProjectedCorner& c : truth.corners[b][camera]) {
+      all_in = all_in && c.in_image;
+      board.corners_px.emplace_back(c.uv_px.x(), c.uv_px.y());
+    }
+    if (!all_in) {
+      ++*partial;
+      continue;
+    }
+    boards.push_back(std::move(board));
+    scene_index->push_back(static_cast<int>(b));
+  }
+  return boards;
+}
+
+void printCamera(const char* name, const core::GroundTruth& truth, int camera, const core::ImageDetections& d) {
+  std::vector<int> scene_index;
+  int partial = 0;
+  const std::vector<core::Board> present = visibleTrueBoards(truth, camera, &scene_index, &partial);
+  const core::DetectionEvaluation e = core::evaluateDetections(present, d.boards);
+  int reordered = 0;
+  for (const core::BoardMatch& m : e.matches) reordered += m.same_order ? 0 : 1;
+  std::printf("%-6s %6zu/%-6zu %7zu %5zu %7d %7zu %8.4f %8.4f %8.4f %7.1f\n", name, e.matches.size(),
+              present.size(), e.partial.size(), e.false_boards.size(), reordered, e.corners.count, e.corners.rms_px,
+              e.corners.p95_px, e.corners.max_px, d.detect_ms);
+  if (partial > 0) std::printf("  %s: %d true boards partly outside the image, not counted\n", name, partial);
+  for (int t : e.missed) {
+    const core::Board& b = present[t];
+    const cv::Point2d c = b.centroid();
+    std::printf("  %s: missed true board %d (%dx%d, %.1f px squares) at (%.0f, %.0f)\n", name, scene_index[t], b.rows,
+                b.cols, core::meanSquareSizePx(truth.scene.rig, truth.scene.boards[scene_index[t]], camera), c.x, c.y);
+  }
+  for (const core::BoardMatch& m : e.partial) {
+    const core::Board& b = d.boards[m.detected_index];
+    std::printf("  %s: board %d (%dx%d) is part of true board %d%s, corner RMS %.4f px\n", name, b.id, b.rows, b.cols,
+                scene_index[m.truth_index], m.same_order ? "" : " in another corner order",
+                core::errorStats(m.corner_errors_px).rms_px);
+  }
+  for (int f : e.false_boards) {
+    const core::Board& b = d.boards[f];
+    const cv::Point2d c = b.centroid();
+    std::printf("  %s: false board %d (%dx%d) at (%.0f, %.0f)\n", name, b.id, b.rows, b.cols, c.x, c.y);
+  }
+  for (const core::BoardMatch& m : e.matches) {
+    if (m.same_order) continue;
+    const core::Board& b = d.boards[m.detected_index];
+    std::printf("  %s: board %d (%dx%d) matches true board %d only in another corner order\n", name, b.id, b.rows,
+                b.cols, scene_index[m.truth_index]);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (argc < 3 || argc > 4 || argv[1][0] == '-') {
+    std::cerr << kUsage;
+    return 1;
+  }
+  core::GroundTruth truth;
+  std::vector<core::ImageDetections> detections;
+  try {
+    truth = core::readGroundTruth(argv[1]);
+    for (int i = 2; i < argc; ++i) detections.push_back(core::readDetectionsJson(argv[i]));
+  } catch (const core::Error& e) {
+    std::cerr << "evaluate_detections: " << e.what() << "\n";
+    return 2;
+  }
+  std::printf("detections vs ground truth %s (errors: distance to the exact corner [px])\n", argv[1]);
+  std::printf("%-6s %13s %7s %5s %7s %7s %8s %8s %8s %7s\n", "camera", "found/present", "partial", "false",
+              "reorder", "corners", "RMS", "p95", "max", "ms");
+  const char* names[] = {"left", "right"};
+  const int cameras[] = {core::kLeftCamera, core::kRightCamera};
+  for (size_t i = 0; i < detections.size(); ++i) printCamera(names[i], truth, cameras[i], detections[i]);
+  return 0;
+}
