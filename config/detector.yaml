@@ -28,6 +28,9 @@ max_gradient_angle_deg: 20.0
 # corner has at least curvature_min_points edge points [-].
 fit_curvature: true
 curvature_min_points: 6
+# Replace corners that disagree with their row and column neighbours by the grid's
+# prediction, and fuse imprecise corners with it (grid_consistency.h) [-].
+repair_grid_outliers: true
 # Smallest board returned [inner corners].
 min_rows: 3
 min_cols: 3

@@ -8,6 +8,7 @@
 #include "oneshot_calib/core/edge_segments.h"
 #include "oneshot_calib/core/errors.h"
 #include "oneshot_calib/core/grid_assembler.h"
+#include "oneshot_calib/core/grid_consistency.h"
 #include "oneshot_calib/core/image_gradients.h"
 
 namespace oneshot_calib::core {
@@ -39,6 +40,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey) const {
       board.corners_px.push_back(refined[index].position_px);
       board.covariances_px2.push_back(refined[index].covariance_px2);
     }
+    if (options_.repair_grid_outliers) repairGridOutliers(&board, GridConsistencyOptions());
     boards.push_back(std::move(board));
   }
   std::sort(boards.begin(), boards.end(), [](const Board& a, const Board& b) { return a.centroid().x < b.centroid().x; });

@@ -49,6 +49,9 @@ struct DetectorOptions {
   /// the corner has at least curvature_min_points edge points.
   bool fit_curvature = true;
   int curvature_min_points = 6;
+  /// Replace corners that disagree with their row and column neighbours by the
+  /// grid's prediction (grid_consistency.h).
+  bool repair_grid_outliers = true;
   /// Smallest board returned [inner corners].
   int min_rows = 3;
   int min_cols = 3;

@@ -23,6 +23,7 @@ void forEachDetectorOption(Options& options, Visitor&& visit) {
   visit("max_gradient_angle_deg", options.max_gradient_angle_deg);
   visit("fit_curvature", options.fit_curvature);
   visit("curvature_min_points", options.curvature_min_points);
+  visit("repair_grid_outliers", options.repair_grid_outliers);
   visit("min_rows", options.min_rows);
   visit("min_cols", options.min_cols);
 }
