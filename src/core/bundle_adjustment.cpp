@@ -14,7 +14,7 @@ namespace {
 
 /// Largest number of free parameters for which the covariance uses a dense SVD
 /// (robust to poor conditioning); larger problems use sparse QR.
-constexpr int kMaxDenseCovarianceParameters = 1500;
+constexpr int kMaxDenseCovarianceParameters = 150;
 
 ceres::LossFunction* makeLoss(const CalibrationOptions& options) {
   switch (options.robust_loss) {

@@ -1,5 +1,6 @@
 #include "oneshot_calib/core/calibration_report.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -9,10 +10,17 @@
 namespace oneshot_calib::core {
 namespace {
 
+/// A YAML float that every reader resolves as a number: a mantissa with a point
+/// ("1.0e-05", not "1e-05", for YAML 1.1 readers), ".nan" and ".inf" spelt as YAML does.
 std::string number(double value) {
+  if (std::isnan(value)) return ".nan";
+  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
   char text[32];
-  std::snprintf(text, sizeof(text), "%.10g", value);
-  return text;
+  std::snprintf(text, sizeof(text), "%.12g", value);
+  std::string out = text;
+  const size_t exponent = out.find('e');
+  if (exponent != std::string::npos && out.find('.') == std::string::npos) out.insert(exponent, ".0");
+  return out;
 }
 
 std::string quoted(const std::string& text) {
@@ -61,6 +69,8 @@ std::vector<std::string> groups(const CalibrationResult& result) {
 
 std::string calibrationReportYaml(const CalibrationResult& result) {
   std::ostringstream out;
+  // The version directive is what cv::FileStorage recognises YAML by.
+  out << "%YAML 1.2\n---\n";
   out << "parameters:\n";
   for (const std::string& group : groups(result)) out << "  " << group << ": " << parameterGroup(result, group) << "\n";
   out << "rms_px: {left: " << number(result.rms_left_px);

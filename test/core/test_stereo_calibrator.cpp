@@ -1,87 +1,230 @@
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <algorithm>
+#include <cmath>
+#include <random>
 
-#include "oneshot_calib/core/errors.h"
 #include "oneshot_calib/core/stereo_calibrator.h"
 #include "synthetic_stereo_scene.h"
 
 using namespace oneshot_calib;
 using namespace oneshot_calib::core;
 
-TEST(StereoCalibrator, Explore) {
-  synthetic::SyntheticSceneOptions so;
-  so.noise_px = 0.03;
-  const synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(so);
-  printf("left %zu right %zu\n", scene.frame.left.size(), scene.frame.right.size());
-  for (size_t i = 0; i < scene.boards.size(); ++i) printf("board %zu: L%d R%d\n", i, scene.left_of_board[i], scene.right_of_board[i]);
-  CalibrationProblem problem = synthetic::makeProblem(scene);
-  const CalibrationResult result = StereoCalibrator().calibrate(problem);
-  const Eigen::VectorXd truth = [&] {
-    Eigen::VectorXd t(24);
-    const auto& r = scene.rig;
-    const double v[] = {r.left.fx, r.left.fy, r.left.cx, r.left.cy, r.left.k1, r.left.k2, r.left.p1, r.left.p2, r.left.k3,
-                        r.right.fx, r.right.fy, r.right.cx, r.right.cy, r.right.k1, r.right.k2, r.right.p1, r.right.p2, r.right.k3};
-    for (int i = 0; i < 18; ++i) t[i] = v[i];
-    for (int i = 0; i < 3; ++i) t[18 + i] = r.T_01_m[i];
-    Eigen::AngleAxisd aa(r.R_01);
-    Eigen::Vector3d rv = aa.angle() * aa.axis();
-    for (int i = 0; i < 3; ++i) t[21 + i] = rv[i];
-    return t;
-  }();
+namespace {
+
+synthetic::SyntheticScene scene(unsigned seed, double noise_px) {
+  synthetic::SyntheticSceneOptions options;
+  options.seed = seed;
+  options.noise_px = noise_px;
+  return synthetic::makeKittiLikeScene(options);
+}
+
+Eigen::VectorXd reportedValues(const CalibrationResult& result) {
+  Eigen::VectorXd values(result.parameters.size());
+  for (size_t i = 0; i < result.parameters.size(); ++i) values[i] = result.parameters[i].value;
+  return values;
+}
+
+/// Largest |error / sigma| over the reported parameters.
+double worstNormalisedError(const CalibrationResult& result, const Eigen::VectorXd& truth) {
+  double worst = 0.0;
+  for (size_t i = 0; i < result.parameters.size(); ++i)
+    worst = std::max(worst, std::abs(result.parameters[i].value - truth[i]) / result.parameters[i].sigma);
+  return worst;
+}
+
+}  // namespace
+
+TEST(StereoCalibrator, RecoversTheRigExactlyFromNoiseFreeCorners) {
+  const synthetic::SyntheticScene s = scene(1, 0.0);
+  const CalibrationResult result = StereoCalibrator().calibrate(synthetic::makeProblem(s));
+  const Eigen::VectorXd truth = synthetic::reportedTruth(s.rig);
+  ASSERT_EQ(result.parameters.size(), 24u);
   for (size_t i = 0; i < result.parameters.size(); ++i) {
-    const auto& p = result.parameters[i];
-    printf("%-14s %14.8g  sigma %10.3g  err %10.3g  err/sigma %6.2f %s\n", p.fullName().c_str(), p.value, p.sigma,
-           p.value - truth[i], (p.value - truth[i]) / p.sigma, p.weak_reason.c_str());
+    // Relative to the value, or to 1 for the small distortion and pose terms.
+    const double scale = std::max(std::abs(truth[i]), 1.0);
+    EXPECT_NEAR(result.parameters[i].value, truth[i], 1e-6 * scale) << result.parameters[i].fullName();
   }
-  printf("rms %g %g %g  s2 %g iters %d time %g\n", result.rms_left_px, result.rms_right_px, result.rms_total_px,
-         result.residual_variance, result.iterations, result.solve_time_s);
-  for (const auto& w : result.warnings) printf("warning: %s\n", w.c_str());
+  EXPECT_LT(result.rms_total_px, 1e-6);
+  EXPECT_EQ(result.board_poses.size(), 12u);
+  for (const BoardPoseEstimate& pose : result.board_poses) {
+    const int b = static_cast<int>(std::find(s.left_of_board.begin(), s.left_of_board.end(), pose.left_id) -
+                                   s.left_of_board.begin());
+    ASSERT_LT(b, 12);
+    EXPECT_NEAR((pose.t_0b_m - s.boards[b].t_0b_m).norm(), 0.0, 1e-6) << "board " << b;
+    EXPECT_NEAR((pose.R_0b - s.boards[b].R_0b).norm(), 0.0, 1e-7) << "board " << b;
+  }
 }
 
-TEST(StereoCalibrator, Seeds) {
+TEST(StereoCalibrator, NoisyCornersGiveEstimatesWithinAFewSigma) {
+  const synthetic::SyntheticScene s = scene(3, 0.05);
+  const CalibrationResult result = StereoCalibrator().calibrate(synthetic::makeProblem(s));
+  EXPECT_LT(worstNormalisedError(result, synthetic::reportedTruth(s.rig)), 4.0);
+  EXPECT_NEAR(result.residual_variance, 1.0, 0.1);  // the covariances given are right
+  EXPECT_NEAR(result.rms_left_px, 0.05 * std::sqrt(2.0), 0.01);
+  EXPECT_NEAR(result.rms_right_px, 0.05 * std::sqrt(2.0), 0.01);
+  EXPECT_EQ(result.boards.size(), 24u);
+  EXPECT_TRUE(result.warnings.empty());
+  // A single shot leaves the focal lengths only jointly determined.
+  EXPECT_TRUE(result.parameter("left.fx").weakly_constrained);
+  EXPECT_GT(result.parameter("left.fx").sigma, 0.1);
+  EXPECT_LT(result.parameter("left.fx").sigma, 5.0);
+  EXPECT_LT(std::abs(result.parameter("extrinsics.tx").value + 0.537), 0.002);
+}
+
+TEST(StereoCalibrator, SigmasAreHonestAcrossSeeds) {
+  // err / sigma of every parameter over 20 seeds: 95 % within 3, mean square near 1.
   int total = 0, within = 0;
-  double worst_time = 0;
+  double sum_squares = 0.0;
   for (unsigned seed = 1; seed <= 20; ++seed) {
-    synthetic::SyntheticSceneOptions so;
-    so.seed = seed;
-    so.noise_px = seed % 2 ? 0.02 : 0.05;
-    const synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(so);
-    const CalibrationResult result = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
-    const auto& r = scene.rig;
-    const double v[] = {r.left.fx, r.left.fy, r.left.cx, r.left.cy, r.left.k1, r.left.k2, r.left.p1, r.left.p2, r.left.k3,
-                        r.right.fx, r.right.fy, r.right.cx, r.right.cy, r.right.k1, r.right.k2, r.right.p1, r.right.p2, r.right.k3};
-    Eigen::AngleAxisd aa(r.R_01);
-    Eigen::Vector3d rv = aa.angle() * aa.axis();
-    double worst = 0; std::string wn;
-    for (int i = 0; i < 24; ++i) {
-      double t = i < 18 ? v[i] : (i < 21 ? r.T_01_m[i - 18] : rv[i - 21]);
-      double z = (result.parameters[i].value - t) / result.parameters[i].sigma;
-      ++total; within += std::abs(z) < 3;
-      if (std::abs(z) > std::abs(worst)) { worst = z; wn = result.parameters[i].fullName(); }
+    const synthetic::SyntheticScene s = scene(100 + seed, seed % 2 ? 0.02 : 0.05);
+    const CalibrationResult result = StereoCalibrator().calibrate(synthetic::makeProblem(s));
+    const Eigen::VectorXd truth = synthetic::reportedTruth(s.rig);
+    for (size_t i = 0; i < result.parameters.size(); ++i) {
+      const double z = (result.parameters[i].value - truth[i]) / result.parameters[i].sigma;
+      ++total;
+      within += std::abs(z) <= 3.0;
+      sum_squares += z * z;
     }
-    worst_time = std::max(worst_time, result.solve_time_s);
-    printf("seed %u L%zu R%zu worst %s %.2f s2 %.3f it %d t %.3f\n", seed, scene.frame.left.size(), scene.frame.right.size(), wn.c_str(), worst, result.residual_variance, result.iterations, result.solve_time_s);
   }
-  printf("within 3 sigma: %d / %d, worst time %.3f\n", within, total, worst_time);
+  EXPECT_GE(within, 0.95 * total);
+  EXPECT_GT(sum_squares / total, 0.6);
+  EXPECT_LT(sum_squares / total, 1.5);
 }
 
-TEST(StereoCalibrator, NoiseFree) {
-  synthetic::SyntheticSceneOptions so;
-  so.noise_px = 0;
-  const synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(so);
-  const CalibrationResult result = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
-  const auto& r = scene.rig;
-  printf("fx err %g cx err %g k1 err %g k3 err %g tx err %g rms %g it %d\n", result.parameters[0].value - r.left.fx,
-  result.parameters[2].value - r.left.cx, result.parameters[4].value - r.left.k1, result.parameters[8].value - r.left.k3,
-  result.parameters[18].value - r.T_01_m[0], result.rms_total_px, result.iterations);
+TEST(StereoCalibrator, WeightsCornersByTheirCovariances) {
+  // The right image about three times noisier: weighted, the residual variance stays
+  // near 1 and the right camera's sigmas grow; unweighted the variance is in px^2.
+  synthetic::SyntheticScene s = scene(5, 0.02);
+  const CalibrationResult uniform = StereoCalibrator().calibrate(synthetic::makeProblem(s));
+  std::mt19937 rng(9);
+  std::normal_distribution<double> noise(0.0, 0.06);
+  for (Board& b : s.frame.right) {
+    for (cv::Point2d& c : b.corners_px) c += cv::Point2d(noise(rng), noise(rng));
+    const double variance = 0.02 * 0.02 + 0.06 * 0.06;
+    b.covariances_px2.assign(b.corners_px.size(), cv::Vec3d(variance, 0.0, variance));
+  }
+  CalibrationProblem problem = synthetic::makeProblem(s);
+  const CalibrationResult weighted = StereoCalibrator().calibrate(problem);
+  EXPECT_NEAR(weighted.residual_variance, 1.0, 0.15);
+  EXPECT_GT(weighted.parameter("right.k1").sigma, 1.5 * uniform.parameter("right.k1").sigma);
+  EXPECT_LT(worstNormalisedError(weighted, synthetic::reportedTruth(s.rig)), 4.0);
+  problem.options.use_corner_covariances = false;
+  const CalibrationResult unweighted = StereoCalibrator().calibrate(problem);
+  EXPECT_LT(unweighted.residual_variance, 0.01);  // squared pixels, not sigmas
 }
 
-TEST(StereoCalibrator, Mono) {
-  synthetic::SyntheticSceneOptions so;
-  const synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(so);
-  const CalibrationResult result = StereoCalibrator().calibrate(synthetic::makeProblem(scene, false));
-  for (const auto& p : result.parameters) printf("%s %g +- %g %s\n", p.fullName().c_str(), p.value, p.sigma, p.weak_reason.c_str());
+TEST(StereoCalibrator, CalibratesOneCameraInMonoMode) {
+  const synthetic::SyntheticScene s = scene(2, 0.03);
+  const CalibrationResult result = StereoCalibrator().calibrate(synthetic::makeProblem(s, false));
+  ASSERT_EQ(result.parameters.size(), 9u);
+  EXPECT_FALSE(result.stereo);
+  EXPECT_LT(worstNormalisedError(result, synthetic::reportedTruth(s.rig, false)), 4.0);
+  EXPECT_EQ(result.rig.right.fx, 0.0);
+  EXPECT_EQ(result.rms_right_px, 0.0);
+  EXPECT_EQ(result.boards.size(), 12u);
+  // One camera, one shot: the principal point is poorly known.
+  EXPECT_TRUE(result.parameter("left.cx").weakly_constrained);
+}
+
+TEST(StereoCalibrator, UsesBoardsSeenByOneCameraOnly) {
+  synthetic::SyntheticScene s = scene(4, 0.03);
+  const CalibrationResult all = StereoCalibrator().calibrate(synthetic::makeProblem(s));
+  // Two boards lose their right view: 10 pairs and 2 left-only boards.
+  for (int b : {11, 3}) {
+    const int removed = s.right_of_board[b];
+    s.frame.right.erase(s.frame.right.begin() + removed);
+    for (int& r : s.right_of_board) r = r == removed ? -1 : (r > removed ? r - 1 : r);
+  }
+  const CalibrationResult some = StereoCalibrator().calibrate(synthetic::makeProblem(s));
+  EXPECT_EQ(some.board_poses.size(), 12u);
+  EXPECT_EQ(some.boards.size(), 22u);
+  int left_only = 0;
+  for (const BoardPoseEstimate& p : some.board_poses) left_only += p.left_id >= 0 && p.right_id < 0;
+  EXPECT_EQ(left_only, 2);
+  EXPECT_LT(worstNormalisedError(some, synthetic::reportedTruth(s.rig)), 4.0);
+  EXPECT_GT(some.parameter("right.k1").sigma, all.parameter("right.k1").sigma);
+}
+
+TEST(StereoCalibrator, CombinesStaticFramesAndKeepsMovingFramesApart) {
+  CalibrationProblem problem;
+  problem.options.square_m = 0.06;
+  for (unsigned frame = 0; frame < 4; ++frame) problem.frames.push_back(scene(7, 0.04).frame);
+  // Same boards, independent noise: rebuild frames 1-3 with other noise seeds.
+  for (unsigned frame = 1; frame < 4; ++frame) {
+    synthetic::SyntheticSceneOptions options;
+    options.seed = 7;
+    options.noise_px = 0.04;
+    const synthetic::SyntheticScene base = synthetic::makeKittiLikeScene(options);
+    synthetic::SyntheticSceneOptions noisy = options;
+    noisy.seed = 1000 + frame;
+    problem.frames[frame] = synthetic::renderScene(base.rig, base.boards, noisy).frame;
+  }
+  const CalibrationResult single = StereoCalibrator().calibrate(synthetic::makeProblem(scene(7, 0.04)));
+  const CalibrationResult combined = StereoCalibrator().calibrate(problem);
+  EXPECT_EQ(combined.board_poses.size(), 12u);
+  EXPECT_NEAR(combined.parameter("left.fx").sigma / single.parameter("left.fx").sigma, 0.5, 0.1);
+  EXPECT_NEAR(combined.residual_variance, 1.0, 0.15);
+
+  problem.options.static_scene_threshold_px = 0.0;  // every frame its own poses
+  const CalibrationResult separate = StereoCalibrator().calibrate(problem);
+  EXPECT_EQ(separate.board_poses.size(), 48u);
+  EXPECT_EQ(separate.num_free_parameters, combined.num_free_parameters + 3 * 12 * 6);
+}
+
+TEST(StereoCalibrator, NamesABentBoardAndMeasuresItsInfluence) {
+  synthetic::SyntheticScene s = scene(6, 0.03);
+  // Bend board 10 in the left image: its middle columns bulge by up to 0.6 px.
+  Board& bent = s.frame.left[s.left_of_board[10]];
+  for (int r = 0; r < bent.rows; ++r)
+    for (int c = 0; c < bent.cols; ++c) {
+      const double x = 2.0 * c / (bent.cols - 1) - 1.0;
+      bent.corners_px[r * bent.cols + c].x += 0.6 * (1.0 - x * x);
+    }
+  CalibrationProblem problem = synthetic::makeProblem(s);
+  problem.options.leave_one_board_out = true;
+  const CalibrationResult result = StereoCalibrator().calibrate(problem);
+  int outliers = 0;
+  for (const BoardResidual& b : result.boards) {
+    outliers += b.outlier;
+    if (b.outlier) {
+      EXPECT_EQ(b.board_id, bent.id);
+      EXPECT_EQ(b.camera, "left");
+    }
+  }
+  EXPECT_EQ(outliers, 1);
+  ASSERT_EQ(result.warnings.size(), 1u);
+  EXPECT_NE(result.warnings[0].find("board " + std::to_string(bent.id) + " (left camera"), std::string::npos);
+  ASSERT_EQ(result.leave_one_out.size(), 12u);
+  for (const BoardInfluence& influence : result.leave_one_out) ASSERT_TRUE(influence.solved) << influence.reason;
+  // Without the bent board the data are those of the unbent scene without it: both
+  // leave-one-out solutions must agree.
+  const synthetic::SyntheticScene straight = scene(6, 0.03);
+  CalibrationProblem straight_problem = synthetic::makeProblem(straight);
+  straight_problem.options.leave_one_board_out = true;
+  const CalibrationResult reference = StereoCalibrator().calibrate(straight_problem);
+  EXPECT_TRUE(reference.warnings.empty());
+  int target = -1;
+  for (const BoardPoseEstimate& pose : result.board_poses)
+    if (pose.left_id == bent.id) target = pose.target;
+  ASSERT_GE(target, 0);
+  const Eigen::VectorXd values = reportedValues(result) + result.leave_one_out[target].shift;
+  const Eigen::VectorXd straight_values = reportedValues(reference) + reference.leave_one_out[target].shift;
+  for (int i = 0; i < values.size(); ++i)
+    EXPECT_NEAR(values[i], straight_values[i], 1e-3 * result.parameters[i].sigma) << result.parameters[i].fullName();
+  EXPECT_GT(std::abs(result.leave_one_out[target].shift[0]), 0.1 * result.parameters[0].sigma);
+}
+
+TEST(StereoCalibrator, RobustLossResistsAMisdetectedRow) {
+  synthetic::SyntheticScene s = scene(8, 0.03);
+  Board& bad = s.frame.right[s.right_of_board[5]];
+  for (int c = 0; c < bad.cols; ++c) bad.corners_px[(bad.rows - 1) * bad.cols + c].y += 2.0;
+  CalibrationProblem problem = synthetic::makeProblem(s);
+  const Eigen::VectorXd truth = synthetic::reportedTruth(s.rig);
+  EXPECT_GT(worstNormalisedError(StereoCalibrator().calibrate(problem), truth), 5.0);
+  problem.options.robust_loss = RobustLoss::cauchy;
+  problem.options.robust_loss_scale = 3.0;
+  EXPECT_LT(worstNormalisedError(StereoCalibrator().calibrate(problem), truth), 4.0);
 }
 
 int main(int argc, char** argv) {

@@ -11,8 +11,8 @@
 ///   weakly_constrained: [left.k3, ...]
 ///   warnings: ["...", ...]
 ///   leave_one_board_out: [...]   (only when computed)
-/// Mono results have no right or extrinsics entries. Plain YAML 1.2 (no OpenCV
-/// header), readable by cv::FileStorage and yaml-cpp alike.
+/// Mono results have no right or extrinsics entries. Plain YAML after a "%YAML 1.2"
+/// directive, so that cv::FileStorage, yaml-cpp and PyYAML all read it.
 #include <string>
 
 #include "oneshot_calib/core/calibration_result.h"
