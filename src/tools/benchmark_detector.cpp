@@ -1,0 +1,455 @@
+// benchmark_detector: accuracy, completeness and speed of core::BoardDetector on
+// synthetic KITTI-like scenes rendered in memory, side by side with OpenCV's
+// findChessboardCornersSB and cornerSubPix (both given each board's true size and a
+// region around it), corner errors by image region, the speed ratio against one
+// gradient pass, and the real KITTI frame: its boards and a one-shot mono calibration.
+//
+//   benchmark_detector [--seeds N] [--quick] [--conditions a,b,...] [--csv OUT.csv]
+//                      [--kitti PATH]
+//
+// Prints markdown tables (docs/benchmarks.md). Exit codes: 0 every target met,
+// 1 a target missed (or another failure), 2 bad arguments.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "oneshot_calib/core/board_detector.h"
+#include "oneshot_calib/core/detection_evaluation.h"
+#include "oneshot_calib/core/deterministic_rng.h"
+#include "oneshot_calib/core/errors.h"
+#include "support/command_line.h"
+#include "support/one_shot_mono_calibration.h"
+#include "support/opencv_corner_baselines.h"
+#include "support/region_error_grid.h"
+#include "support/synthetic_frames.h"
+
+using namespace oneshot_calib;
+
+namespace {
+
+const char* const kUsage =
+    "benchmark_detector [--seeds N] [--quick] [--conditions nominal,blurred,overexposed,rolled] "
+    "[--csv OUT.csv] [--kitti PATH]";
+
+constexpr int kDefaultSeeds = 5;
+constexpr int kQuickSeeds = 2;
+/// Regions handed to the OpenCV baselines: corners' bounding box plus this many squares.
+constexpr double kRegionPadSquares = 2.0;
+/// findChessboardCornersSB flags: the most accurate tried (adding CALIB_CB_EXHAUSTIVE gave
+/// the same corners in more time, CALIB_CB_NORMALIZE_IMAGE or no flags worse ones).
+constexpr int kSbFlags = cv::CALIB_CB_ACCURACY;
+/// cornerSubPix: 9x9 window, started within this distance of the true corner.
+constexpr int kSubPixHalfWindow = 4;
+constexpr double kSubPixStartOffsetPx = 1.0;
+/// A false board "lies on a true board" if its corners are this close to that board's [px].
+constexpr double kOnBoardPx = 1.0;
+constexpr int kSpeedRuns = 21;
+constexpr double kTargetSpeedRatio = 10.0;
+constexpr double kTargetKittiRmsPx = 0.10;
+constexpr double kKittiSquareM = 0.1;
+
+/// An imaging condition and its corner RMS target for our detector (0: none).
+struct Condition {
+  tools::ImagingCondition imaging;
+  double target_rms_px;
+};
+
+const std::vector<Condition>& allConditions() {
+  static const std::vector<Condition> conditions = {
+      {{"nominal", 0.7, 1.5, 1.0, 10.0}, 0.03},
+      {{"blurred", 1.3, 3.0, 1.0, 10.0}, 0.06},
+      {{"overexposed", 0.7, 1.5, 1.6, 10.0}, 0.04},
+      {{"rolled", 0.7, 1.5, 1.0, 30.0}, 0.0},
+  };
+  return conditions;
+}
+
+/// KITTI's garage frame (../shared/data/README.md): board sizes as (short, long) side.
+const std::vector<std::pair<int, int>> kKittiBoardSizes = {{7, 11}, {7, 11}, {5, 15}, {5, 7}, {5, 7}, {5, 7},
+                                                           {5, 7},  {5, 7},  {5, 7},  {5, 7}, {5, 7}, {5, 7}};
+
+template <typename F>
+double elapsedMs(F&& f) {
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+/// True if every corner of `detected` lies within kOnBoardPx of a corner of one true
+/// board: a partial or wrongly sized grid of that board rather than clutter.
+bool onTrueBoard(const core::Board& detected, const std::vector<core::Board>& truth) {
+  return std::any_of(truth.begin(), truth.end(), [&](const core::Board& t) {
+    return std::all_of(detected.corners_px.begin(), detected.corners_px.end(), [&](const cv::Point2d& d) {
+      return std::any_of(t.corners_px.begin(), t.corners_px.end(),
+                         [&](const cv::Point2d& c) { return cv::norm(d - c) <= kOnBoardPx; });
+    });
+  });
+}
+
+/// What one method achieved over the frames of one condition.
+struct MethodTally {
+  explicit MethodTally(std::string name) : method(std::move(name)) {}
+
+  std::string method;
+  int present = 0;
+  int found = 0;
+  int false_boards = 0;
+  int other_order = 0;              ///< matched only in another of the grid's orders than the truth's
+  int false_on_board = 0;           ///< false boards whose corners all lie on one true board's corners
+  std::vector<std::string> missed;  ///< "seed/camera: rows x cols, square px" of each missed board
+  std::vector<double> errors_px;
+  std::vector<double> frame_ms;
+
+  void add(const tools::SyntheticFrame& frame, const std::vector<core::Board>& detected,
+           const core::DetectionEvaluation& evaluation, double ms) {
+    present += static_cast<int>(frame.truth.size());
+    found += static_cast<int>(evaluation.matches.size());
+    false_boards += static_cast<int>(evaluation.false_boards.size());
+    for (const core::BoardMatch& m : evaluation.matches) {
+      other_order += m.same_order ? 0 : 1;
+      errors_px.insert(errors_px.end(), m.corner_errors_px.begin(), m.corner_errors_px.end());
+    }
+    for (int d : evaluation.false_boards)
+      false_on_board += onTrueBoard(detected[static_cast<size_t>(d)], frame.truth) ? 1 : 0;
+    for (int t : evaluation.missed) {
+      const core::Board& b = frame.truth[static_cast<size_t>(t)];
+      char text[80];
+      std::snprintf(text, sizeof text, "%llu/%s: %dx%d, %.1f px", static_cast<unsigned long long>(frame.seed),
+                    frame.camera == core::kLeftCamera ? "L" : "R", b.rows, b.cols, tools::meanCornerSpacingPx(b));
+      missed.emplace_back(text);
+    }
+    frame_ms.push_back(ms);
+  }
+};
+
+struct ConditionResult {
+  Condition condition;
+  std::vector<MethodTally> methods;  ///< ours, SB, cornerSubPix
+  tools::RegionErrorGrid regions;    ///< ours
+};
+
+ConditionResult runCondition(const Condition& condition, int seeds, const core::BoardDetector& detector,
+                             cv::Mat* first_image) {
+  const core::CameraModel& left = core::StereoRig::kitti_2011_09_26().left;
+  ConditionResult result{condition,
+                         {MethodTally("ours"), MethodTally("OpenCV SB"), MethodTally("OpenCV cornerSubPix")},
+                         tools::RegionErrorGrid(cv::Size(left.width_px, left.height_px), {left.cx, left.cy})};
+  for (int seed = 1; seed <= seeds; ++seed) {
+    for (const tools::SyntheticFrame& frame : tools::renderStereoFrames(condition.imaging, seed)) {
+      if (first_image->empty()) *first_image = frame.image;
+      std::vector<core::Board> ours;
+      const double ours_ms = elapsedMs([&] { ours = detector.detect(frame.image); });
+      const core::DetectionEvaluation ours_eval = core::evaluateDetections(frame.truth, ours);
+      result.methods[0].add(frame, ours, ours_eval, ours_ms);
+      result.regions.add(tools::matchedCornerErrors(frame.truth, ours, ours_eval));
+
+      std::vector<core::Board> sb;
+      const double sb_ms = elapsedMs([&] {
+        for (const core::Board& truth : frame.truth) {
+          core::Board found;
+          const cv::Rect region = tools::paddedBoardRegion(truth, kRegionPadSquares, frame.image.size());
+          if (tools::findChessboardSBInRegion(frame.image, truth.rows, truth.cols, region, kSbFlags, &found)) {
+            sb.push_back(std::move(found));
+          }
+        }
+      });
+      result.methods[1].add(frame, sb, core::evaluateDetections(frame.truth, sb), sb_ms);
+
+      core::DeterministicRng rng(core::DeterministicRng::deriveSeed(static_cast<std::uint64_t>(seed),
+                                                                    100 + static_cast<std::uint64_t>(frame.camera)));
+      std::vector<core::Board> starts, refined;
+      for (const core::Board& truth : frame.truth)
+        starts.push_back(tools::perturbCorners(truth, kSubPixStartOffsetPx, &rng));
+      const double subpix_ms = elapsedMs([&] {
+        for (const core::Board& start : starts) {
+          refined.push_back(tools::refineWithCornerSubPix(frame.image, start, kSubPixHalfWindow));
+        }
+      });
+      result.methods[2].add(frame, refined, core::evaluateDetections(frame.truth, refined), subpix_ms);
+    }
+  }
+  return result;
+}
+
+std::string conditionLabel(const Condition& c) {
+  char text[160];
+  std::snprintf(text, sizeof text, "%s (blur %.1f, noise %.1f, gain %.1f, roll <= %.0f deg)", c.imaging.name.c_str(),
+                c.imaging.blur_sigma_px, c.imaging.noise_sigma, c.imaging.gain, c.imaging.max_roll_deg);
+  return text;
+}
+
+void printSummary(const std::vector<ConditionResult>& results, int seeds) {
+  std::printf("## Synthetic scenes: seeds 1 to %d, left and right camera, per condition\n\n", seeds);
+  std::printf(
+      "| condition | method | boards found / present | false boards (on a true board) | other order | "
+      "corner RMS [px] | p95 [px] | max [px] | ms/frame (median) |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  for (const ConditionResult& r : results) {
+    for (const MethodTally& m : r.methods) {
+      const core::ErrorStats s = core::errorStats(m.errors_px);
+      std::printf("| %s | %s | %d / %d | %d (%d) | %d | %.4f | %.4f | %.4f | %.1f |\n",
+                  conditionLabel(r.condition).c_str(), m.method.c_str(), m.found, m.present, m.false_boards,
+                  m.false_on_board, m.other_order, s.rms_px, s.p95_px, s.max_px, median(m.frame_ms));
+    }
+  }
+  std::printf(
+      "\nSB: findChessboardCornersSB(CALIB_CB_ACCURACY) on the corners' bounding box "
+      "padded by %.0f squares, true size, one call per board. cornerSubPix: winSize (%d, %d), started from "
+      "the true corners moved by a seeded random offset of up to %.1f px. \"other order\": matched only in a "
+      "flipped or transposed order of the truth's board-frame grid. \"on a true board\": every corner within %.0f px "
+      "of one true board's corners (a partial or wrongly sized grid, not clutter).\n\n",
+      kRegionPadSquares, kSubPixHalfWindow, kSubPixHalfWindow, kSubPixStartOffsetPx, kOnBoardPx);
+  for (const ConditionResult& r : results) {
+    const std::vector<std::string>& missed = r.methods[0].missed;
+    if (missed.empty()) continue;
+    std::printf("Missed by ours, %s (seed/camera: size, mean square):", r.condition.imaging.name.c_str());
+    for (size_t i = 0; i < missed.size(); ++i) std::printf("%s %s", i == 0 ? "" : ";", missed[i].c_str());
+    std::printf("\n\n");
+  }
+}
+
+void printRegions(const ConditionResult& r) {
+  std::printf("### Ours by image region: %s\n\n", conditionLabel(r.condition).c_str());
+  std::printf("Each cell: corner RMS [px]; mean error (du, dv) [px]; mean radial error (+ outward) [px]; corners.\n\n");
+  std::printf("| | left | centre | right |\n| --- | --- | --- | --- |\n");
+  const char* const rows[] = {"top", "middle", "bottom"};
+  for (int row = 0; row < tools::RegionErrorGrid::kSize; ++row) {
+    std::printf("| %s |", rows[row]);
+    for (int col = 0; col < tools::RegionErrorGrid::kSize; ++col) {
+      const tools::RegionErrorGrid::Cell c = r.regions.cell(row, col);
+      std::printf(" %.4f; (%+.4f, %+.4f); %+.4f; %zu |", c.rms_px, c.mean_px.x, c.mean_px.y, c.mean_radial_px, c.count);
+    }
+    std::printf("\n");
+  }
+  std::printf("\n");
+}
+
+/// Median times of the gradient pass and of our detection on one image, interleaved
+/// so that load on the machine hits both alike. Returns the ratio.
+double printSpeed(const cv::Mat& image, const core::BoardDetector& detector) {
+  std::vector<double> pass_ms, detect_ms;
+  for (int i = 0; i < kSpeedRuns; ++i) {
+    pass_ms.push_back(elapsedMs([&] { tools::gradientPass(image); }));
+    detect_ms.push_back(elapsedMs([&] { detector.detect(image); }));
+  }
+  const double ratio = median(detect_ms) / median(pass_ms);
+  std::printf(
+      "## Speed (%dx%d, first frame of the first condition, median of %d interleaved runs, "
+      "%d OpenCV thread(s))\n\n",
+      image.cols, image.rows, kSpeedRuns, cv::getNumThreads());
+  std::printf(
+      "| float conversion + GaussianBlur 5x5 + Sobel x, y + magnitude + phase | BoardDetector::detect | "
+      "ratio (target <= %.0f) |\n| --- | --- | --- |\n",
+      kTargetSpeedRatio);
+  std::printf("| %.2f ms | %.2f ms | %.2f |\n\n", median(pass_ms), median(detect_ms), ratio);
+  return ratio;
+}
+
+void writeCsv(const std::string& path, const std::vector<ConditionResult>& results) {
+  std::ofstream out(path);
+  if (!out) throw core::IoError("cannot write " + path);
+  out << "condition,blur_sigma_px,noise_sigma,gain,max_roll_deg,method,found,present,false_boards,other_order,"
+         "rms_px,p95_px,max_px,median_ms_per_frame\n";
+  for (const ConditionResult& r : results) {
+    const tools::ImagingCondition& c = r.condition.imaging;
+    for (const MethodTally& m : r.methods) {
+      const core::ErrorStats s = core::errorStats(m.errors_px);
+      out << c.name << ',' << c.blur_sigma_px << ',' << c.noise_sigma << ',' << c.gain << ',' << c.max_roll_deg << ','
+          << m.method << ',' << m.found << ',' << m.present << ',' << m.false_boards << ',' << m.other_order << ','
+          << s.rms_px << ',' << s.p95_px << ',' << s.max_px << ',' << median(m.frame_ms) << '\n';
+    }
+  }
+  if (!out) throw core::IoError("cannot write " + path);
+}
+
+/// The shared data folder beside the checkout this file was compiled from.
+std::string defaultKittiPath() {
+  std::error_code error;
+  const std::filesystem::path source = std::filesystem::canonical(__FILE__, error);
+  const std::filesystem::path root =
+      error ? std::filesystem::current_path() : source.parent_path().parent_path().parent_path();
+  return (root / ".." / "shared" / "data" / "kitti_garage_left.png").lexically_normal().string();
+}
+
+bool kittiSizesAsExpected(const std::vector<core::Board>& boards) {
+  std::vector<std::pair<int, int>> sizes;
+  for (const core::Board& b : boards) sizes.emplace_back(std::min(b.rows, b.cols), std::max(b.rows, b.cols));
+  std::vector<std::pair<int, int>> expected = kKittiBoardSizes;
+  std::sort(sizes.begin(), sizes.end());
+  std::sort(expected.begin(), expected.end());
+  return sizes == expected;
+}
+
+std::string cameraText(const core::CameraModel& c) {
+  char text[200];
+  std::snprintf(text, sizeof text, "%.2f %.2f %.2f %.2f | %.4f %.4f %.5f %.5f %.4f", c.fx, c.fy, c.cx, c.cy, c.k1, c.k2,
+                c.p1, c.p2, c.k3);
+  return text;
+}
+
+/// Runs the real-frame part: whether every KITTI target is met, nothing if the frame is absent.
+std::optional<bool> runKitti(const std::string& path, const core::BoardDetector& detector) {
+  std::printf("## Real frame: %s\n\n", path.c_str());
+  if (!std::filesystem::exists(path)) {
+    std::printf("skipped: %s not found\n\n", path.c_str());
+    return std::nullopt;
+  }
+  const cv::Mat grey = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  if (grey.empty()) throw core::IoError("cannot read " + path);
+  std::vector<core::Board> ours;
+  const double ms = elapsedMs([&] { ours = detector.detect(grey); });
+  const bool sizes_ok = kittiSizesAsExpected(ours);
+  std::printf(
+      "Detected %zu boards in %.1f ms; sizes %s the README's (two 11x7, one 15x5, nine 7x5, any "
+      "orientation).\n\n",
+      ours.size(), ms, sizes_ok ? "match" : "do NOT match");
+
+  std::vector<core::Board> sb;
+  std::vector<int> sb_of_ours(ours.size(), -1);
+  for (size_t i = 0; i < ours.size(); ++i) {
+    core::Board found;
+    const cv::Rect region = tools::paddedBoardRegion(ours[i], kRegionPadSquares, grey.size());
+    if (tools::findChessboardSBInRegion(grey, ours[i].rows, ours[i].cols, region, kSbFlags, &found)) {
+      sb_of_ours[i] = static_cast<int>(sb.size());
+      sb.push_back(std::move(found));
+    }
+  }
+
+  using Start = tools::MonoCalibrationStart;
+  const core::CameraModel published = core::StereoRig::kitti_2011_09_26().left;
+  core::CameraModel no_distortion = published;
+  no_distortion.setD(cv::Matx<double, 1, 5>::zeros());
+  const std::vector<std::pair<const char*, tools::MonoCalibrationOptions>> starts = {
+      {"staged: KITTI's K_00 and k1 = 0, k1 alone, then all five", {kKittiSquareM, Start::kStagedGuess, no_distortion}},
+      {"KITTI's K_00 and D_00, all five", {kKittiSquareM, Start::kGuess, published}},
+      {"OpenCV's own (homographies, D = 0)", {kKittiSquareM, Start::kOpenCv, published}},
+  };
+  std::printf(
+      "One-shot mono calibration: cv::calibrateCamera, 5-parameter radial-tangential model, every board its "
+      "own pose, square %.1f m, three starts:\n\n",
+      kKittiSquareM);
+  std::printf(
+      "| corners | start | boards | RMS [px] | fx fy cx cy | k1 k2 p1 p2 k3 |\n| --- | --- | --- | --- | --- | --- "
+      "|\n");
+  std::vector<std::vector<double>> board_rms(2);
+  double primary_rms = 0.0;
+  for (size_t s = 0; s < starts.size(); ++s) {
+    for (int source = 0; source < 2; ++source) {
+      const std::vector<core::Board>& boards = source == 0 ? ours : sb;
+      if (boards.empty()) continue;
+      const tools::MonoCalibrationResult r = tools::calibrateOneShotMono(boards, grey.size(), starts[s].second);
+      std::printf("| %s | %s | %zu | %.4f | %s |\n", source == 0 ? "ours" : "OpenCV SB", starts[s].first, boards.size(),
+                  r.rms_px, cameraText(r.camera).c_str());
+      if (s == 0) board_rms[static_cast<size_t>(source)] = r.board_rms_px;
+      if (s == 0 && source == 0) primary_rms = r.rms_px;
+    }
+  }
+  std::printf(
+      "\nSB was given our detections' sizes and their corners' bounding boxes padded by %.0f squares; it "
+      "found %zu of %zu.\n\n",
+      kRegionPadSquares, sb.size(), ours.size());
+  std::printf(
+      "Per-board RMS, staged start:\n\n| board | size (rows x cols) | centroid (u, v) | ours [px] | SB [px] |\n"
+      "| --- | --- | --- | --- | --- |\n");
+  for (size_t i = 0; i < ours.size(); ++i) {
+    const cv::Point2d c = ours[i].centroid();
+    char sb_text[32] = "not found";
+    if (sb_of_ours[i] >= 0 && !board_rms[1].empty()) {
+      std::snprintf(sb_text, sizeof sb_text, "%.4f", board_rms[1][static_cast<size_t>(sb_of_ours[i])]);
+    }
+    std::printf("| %d | %d x %d | (%.0f, %.0f) | %.4f | %s |\n", ours[i].id, ours[i].rows, ours[i].cols, c.x, c.y,
+                board_rms[0][i], sb_text);
+  }
+  std::printf("\n");
+  return sizes_ok && !ours.empty() && primary_rms <= kTargetKittiRmsPx;
+}
+
+/// One "met / NOT met" line; returns `met`.
+bool target(bool met, const std::string& what) {
+  std::printf("- %s: %s\n", what.c_str(), met ? "met" : "NOT met");
+  return met;
+}
+
+std::vector<Condition> selectConditions(const tools::CommandLine& args) {
+  if (!args.has("conditions")) return allConditions();
+  std::vector<Condition> selected;
+  std::stringstream list(args.value("conditions"));
+  std::string name;
+  while (std::getline(list, name, ',')) {
+    const auto it = std::find_if(allConditions().begin(), allConditions().end(),
+                                 [&](const Condition& c) { return c.imaging.name == name; });
+    if (it == allConditions().end()) throw tools::UsageError("unknown condition '" + name + "'");
+    selected.push_back(*it);
+  }
+  if (selected.empty()) throw tools::UsageError("--conditions needs at least one name");
+  return selected;
+}
+
+int run(int argc, char** argv) {
+  const tools::CommandLine args(argc, argv, {"seeds", "conditions", "csv", "kitti"}, {"quick"});
+  const int seeds = static_cast<int>(args.number("seeds", args.has("quick") ? kQuickSeeds : kDefaultSeeds));
+  if (seeds < 1) throw tools::UsageError("--seeds must be at least 1");
+  const std::vector<Condition> conditions = selectConditions(args);
+  cv::setNumThreads(1);
+  std::printf("# benchmark_detector: OpenCV %s, cv::setNumThreads(1): %d thread(s), everything single-threaded\n\n",
+              CV_VERSION, cv::getNumThreads());
+
+  const core::BoardDetector detector;
+  std::vector<ConditionResult> results;
+  cv::Mat speed_image;
+  for (const Condition& c : conditions) results.push_back(runCondition(c, seeds, detector, &speed_image));
+  printSummary(results, seeds);
+  for (const ConditionResult& r : results) printRegions(r);
+  const double ratio = printSpeed(speed_image, detector);
+  const std::optional<bool> kitti_ok = runKitti(args.valueOr("kitti", defaultKittiPath()), detector);
+  if (args.has("csv")) writeCsv(args.value("csv"), results);
+
+  std::printf("## Targets (ours)\n\n");
+  bool all = true;
+  for (const ConditionResult& r : results) {
+    const MethodTally& ours = r.methods[0];
+    const double rms = core::errorStats(ours.errors_px).rms_px;
+    char text[200];
+    std::snprintf(text, sizeof text, "%s: every board found, no false board (%d / %d, %d false)",
+                  r.condition.imaging.name.c_str(), ours.found, ours.present, ours.false_boards);
+    all = target(ours.found == ours.present && ours.false_boards == 0, text) && all;
+    if (r.condition.target_rms_px > 0.0) {
+      std::snprintf(text, sizeof text, "%s: corner RMS %.4f <= %.2f px", r.condition.imaging.name.c_str(), rms,
+                    r.condition.target_rms_px);
+      all = target(rms <= r.condition.target_rms_px, text) && all;
+    }
+  }
+  char text[120];
+  std::snprintf(text, sizeof text, "speed ratio %.2f <= %.0f", ratio, kTargetSpeedRatio);
+  all = target(ratio <= kTargetSpeedRatio, text) && all;
+  const char* const kitti_target = "KITTI frame: 12 boards of the README's sizes, mono RMS <= 0.10 px (staged start)";
+  if (kitti_ok) {
+    all = target(*kitti_ok, kitti_target) && all;
+  } else {
+    std::printf("- %s: skipped (frame not found)\n", kitti_target);
+  }
+  return all ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tools::runTool(kUsage, [&] { return run(argc, argv); });
+}

@@ -1,0 +1,39 @@
+#pragma once
+/// Synthetic benchmark frames: KITTI-like scenes (core/scene_layout.h) rendered in
+/// memory under one imaging condition, both cameras, with their true boards.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "oneshot_calib/core/board.h"
+#include "oneshot_calib/core/ground_truth.h"
+
+namespace oneshot_calib::tools {
+
+/// How a scene is imaged (core::RenderOptions) and laid out.
+struct ImagingCondition {
+  std::string name;
+  double blur_sigma_px = 0.7;  ///< optical blur [px]
+  double noise_sigma = 1.5;    ///< sensor noise [grey levels]
+  double gain = 1.0;           ///< exposure gain, > 1 over-exposes
+  double max_roll_deg = 10.0;  ///< |in-plane rotation| of the boards [deg]
+};
+
+/// One rendered camera view and the boards it shows.
+struct SyntheticFrame {
+  std::uint64_t seed = 0;
+  int camera = core::kLeftCamera;
+  cv::Mat image;                   ///< CV_8UC1
+  std::vector<core::Board> truth;  ///< rows, cols and exact corners_px, board-frame order
+};
+
+/// The true boards of one camera: those whose every corner is in the image.
+std::vector<core::Board> trueBoards(const core::GroundTruth& truth, int camera);
+
+/// Scene `seed` (layout and render seed alike, as synth_scene --seed) under the
+/// condition, both cameras: {left, right}.
+std::vector<SyntheticFrame> renderStereoFrames(const ImagingCondition& condition, std::uint64_t seed);
+
+}  // namespace oneshot_calib::tools
