@@ -196,7 +196,7 @@ std::string conditionLabel(const Condition& c) {
 }
 
 void printSummary(const std::vector<ConditionResult>& results, int seeds) {
-  std::printf("## Synthetic scenes: seeds 1 to %d, left and right camera, per condition\n\n", seeds);
+  std::printf("### Synthetic scenes: seeds 1 to %d, left and right camera, per condition\n\n", seeds);
   std::printf(
       "| condition | method | boards found / present | false boards (on a true board) | other order | "
       "corner RMS [px] | p95 [px] | max [px] | ms/frame (median) |\n");
@@ -226,7 +226,7 @@ void printSummary(const std::vector<ConditionResult>& results, int seeds) {
 }
 
 void printRegions(const ConditionResult& r) {
-  std::printf("### Ours by image region: %s\n\n", conditionLabel(r.condition).c_str());
+  std::printf("#### Ours by image region: %s\n\n", conditionLabel(r.condition).c_str());
   std::printf("Each cell: corner RMS [px]; mean error (du, dv) [px]; mean radial error (+ outward) [px]; corners.\n\n");
   std::printf("| | left | centre | right |\n| --- | --- | --- | --- |\n");
   const char* const rows[] = {"top", "middle", "bottom"};
@@ -251,7 +251,7 @@ double printSpeed(const cv::Mat& image, const core::BoardDetector& detector) {
   }
   const double ratio = median(detect_ms) / median(pass_ms);
   std::printf(
-      "## Speed (%dx%d, first frame of the first condition, median of %d interleaved runs, "
+      "### Speed (%dx%d, first frame of the first condition, median of %d interleaved runs, "
       "%d OpenCV thread(s))\n\n",
       image.cols, image.rows, kSpeedRuns, cv::getNumThreads());
   std::printf(
@@ -306,7 +306,7 @@ std::string cameraText(const core::CameraModel& c) {
 
 /// Runs the real-frame part: whether every KITTI target is met, nothing if the frame is absent.
 std::optional<bool> runKitti(const std::string& path, const core::BoardDetector& detector) {
-  std::printf("## Real frame: %s\n\n", path.c_str());
+  std::printf("### Real frame: %s\n\n", path.c_str());
   if (!std::filesystem::exists(path)) {
     std::printf("skipped: %s not found\n\n", path.c_str());
     return std::nullopt;
@@ -408,7 +408,7 @@ int run(int argc, char** argv) {
   if (seeds < 1) throw tools::UsageError("--seeds must be at least 1");
   const std::vector<Condition> conditions = selectConditions(args);
   cv::setNumThreads(1);
-  std::printf("# benchmark_detector: OpenCV %s, cv::setNumThreads(1): %d thread(s), everything single-threaded\n\n",
+  std::printf("benchmark_detector: OpenCV %s, cv::setNumThreads(1): %d thread(s), everything single-threaded\n\n",
               CV_VERSION, cv::getNumThreads());
 
   const core::BoardDetector detector;
@@ -421,7 +421,7 @@ int run(int argc, char** argv) {
   const std::optional<bool> kitti_ok = runKitti(args.valueOr("kitti", defaultKittiPath()), detector);
   if (args.has("csv")) writeCsv(args.value("csv"), results);
 
-  std::printf("## Targets (ours)\n\n");
+  std::printf("### Targets (ours)\n\n");
   bool all = true;
   for (const ConditionResult& r : results) {
     const MethodTally& ours = r.methods[0];
