@@ -11,6 +11,7 @@
 // 1 a target missed (or another failure), 2 bad arguments.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -345,18 +346,25 @@ std::optional<bool> runKitti(const std::string& path, const core::BoardDetector&
       "One-shot mono calibration: cv::calibrateCamera, 5-parameter radial-tangential model, every board its "
       "own pose, square %.1f m, three starts:\n\n",
       kKittiSquareM);
-  std::printf(
-      "| corners | start | boards | RMS [px] | fx fy cx cy | k1 k2 p1 p2 k3 |\n| --- | --- | --- | --- | --- | --- "
-      "|\n");
+  std::printf("| corners | start | boards | RMS [px] | fx fy cx cy | k1 k2 p1 p2 k3 |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- |\n");
   std::vector<std::vector<double>> board_rms(2);
   double primary_rms = 0.0;
   for (size_t s = 0; s < starts.size(); ++s) {
     for (int source = 0; source < 2; ++source) {
       const std::vector<core::Board>& boards = source == 0 ? ours : sb;
       if (boards.empty()) continue;
-      const tools::MonoCalibrationResult r = tools::calibrateOneShotMono(boards, grey.size(), starts[s].second);
-      std::printf("| %s | %s | %zu | %.4f | %s |\n", source == 0 ? "ours" : "OpenCV SB", starts[s].first, boards.size(),
-                  r.rms_px, cameraText(r.camera).c_str());
+      const char* const corners = source == 0 ? "ours" : "OpenCV SB";
+      tools::MonoCalibrationResult r;
+      try {
+        r = tools::calibrateOneShotMono(boards, grey.size(), starts[s].second);
+      } catch (const core::CalibrationError& e) {
+        std::printf("| %s | %s | %zu | failed: %s | | |\n", corners, starts[s].first, boards.size(), e.what());
+        if (s == 0 && source == 0) primary_rms = HUGE_VAL;
+        continue;
+      }
+      std::printf("| %s | %s | %zu | %.4f | %s |\n", corners, starts[s].first, boards.size(), r.rms_px,
+                  cameraText(r.camera).c_str());
       if (s == 0) board_rms[static_cast<size_t>(source)] = r.board_rms_px;
       if (s == 0 && source == 0) primary_rms = r.rms_px;
     }
@@ -371,6 +379,7 @@ std::optional<bool> runKitti(const std::string& path, const core::BoardDetector&
   for (size_t i = 0; i < ours.size(); ++i) {
     const cv::Point2d c = ours[i].centroid();
     char sb_text[32] = "not found";
+    if (board_rms[0].empty()) break;
     if (sb_of_ours[i] >= 0 && !board_rms[1].empty()) {
       std::snprintf(sb_text, sizeof sb_text, "%.4f", board_rms[1][static_cast<size_t>(sb_of_ours[i])]);
     }
