@@ -141,7 +141,8 @@ inline SyntheticScene renderScene(const core::StereoRig& rig, const std::vector<
     scene.right_of_board.push_back(right ? static_cast<int>(scene.frame.right.size()) : -1);
     if (right) scene.frame.right.push_back(b);
   }
-  std::mt19937 rng(options.seed);
+  std::seed_seq noise_seed{options.seed, 1u};  // a stream apart from the layout's
+  std::mt19937 rng(noise_seed);
   finishBoards(&scene.frame.left, &scene.left_of_board, options.noise_px, &rng);
   finishBoards(&scene.frame.right, &scene.right_of_board, options.noise_px, &rng);
   return scene;
@@ -151,7 +152,8 @@ inline SyntheticScene renderScene(const core::StereoRig& rig, const std::vector<
 /// +-5 deg); a jittered board that leaves an image falls back to its layout place.
 inline std::vector<SyntheticBoard> placeBoards(const core::StereoRig& rig, const std::vector<BoardPlacement>& layout,
                                                const SyntheticSceneOptions& options) {
-  std::mt19937 rng(options.seed * 7919u + 17u);
+  std::seed_seq jitter_seed{options.seed, 2u};
+  std::mt19937 rng(jitter_seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::vector<SyntheticBoard> boards;
   for (const BoardPlacement& base : layout) {
@@ -183,6 +185,14 @@ inline std::vector<SyntheticBoard> placeBoards(const core::StereoRig& rig, const
 inline SyntheticScene makeKittiLikeScene(const SyntheticSceneOptions& options = SyntheticSceneOptions()) {
   const core::StereoRig rig = core::StereoRig::kitti_2011_09_26();
   return renderScene(rig, placeBoards(rig, kittiLikeLayout(), options), options);
+}
+
+/// The KITTI-like scene with a seed and a noise level, other options at default.
+inline SyntheticScene makeKittiLikeScene(unsigned seed, double noise_px) {
+  SyntheticSceneOptions options;
+  options.seed = seed;
+  options.noise_px = noise_px;
+  return makeKittiLikeScene(options);
 }
 
 /// A one-frame calibration problem of a scene.

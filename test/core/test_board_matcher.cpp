@@ -50,9 +50,7 @@ void dropRightBoard(synthetic::SyntheticScene* scene, int b) {
 }  // namespace
 
 TEST(BoardMatcher, PairsEveryBoardOfTheKittiLikeScene) {
-  synthetic::SyntheticSceneOptions options;
-  options.noise_px = 0.05;
-  const synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(options);
+  const synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(1, 0.05);
   ASSERT_EQ(scene.frame.left.size(), 12u);
   ASSERT_EQ(scene.frame.right.size(), 12u);
   expectTruePairs(scene, BoardMatcher().match(scene.frame.left, scene.frame.right));

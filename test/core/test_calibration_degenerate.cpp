@@ -11,11 +11,7 @@ using namespace oneshot_calib::core;
 
 namespace {
 
-synthetic::SyntheticScene kittiScene() {
-  synthetic::SyntheticSceneOptions options;
-  options.noise_px = 0.03;
-  return synthetic::makeKittiLikeScene(options);
-}
+synthetic::SyntheticScene kittiScene() { return synthetic::makeKittiLikeScene(1, 0.03); }
 
 /// The scene of a layout through the KITTI rig; every board must be seen twice.
 synthetic::SyntheticScene sceneOf(const std::vector<synthetic::SyntheticBoard>& boards) {
@@ -69,9 +65,15 @@ TEST(CalibrationDegenerate, ACameraWithoutBoards) {
 }
 
 TEST(CalibrationDegenerate, NoBoardSeenByBothCameras) {
+  // The left image keeps boards 0-5, the right one boards 6-11.
   synthetic::SyntheticScene scene = kittiScene();
-  scene.frame.left.resize(6);
-  scene.frame.right.erase(scene.frame.right.begin(), scene.frame.right.begin() + 6);
+  std::vector<Board> left, right;
+  for (int b = 0; b < 6; ++b) {
+    left.push_back(scene.frame.left[scene.left_of_board[b]]);
+    right.push_back(scene.frame.right[scene.right_of_board[b + 6]]);
+  }
+  scene.frame.left = left;
+  scene.frame.right = right;
   CalibrationProblem problem = synthetic::makeProblem(scene);
   expectError<CalibrationError>(problem, "no board is seen by both cameras");
   // With the right pose given, each camera calibrates from its own boards.

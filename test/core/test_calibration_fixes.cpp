@@ -11,10 +11,7 @@ using namespace oneshot_calib::core;
 namespace {
 
 CalibrationProblem noisyProblem(unsigned seed = 11) {
-  synthetic::SyntheticSceneOptions options;
-  options.seed = seed;
-  options.noise_px = 0.03;
-  return synthetic::makeProblem(synthetic::makeKittiLikeScene(options));
+  return synthetic::makeProblem(synthetic::makeKittiLikeScene(seed, 0.03));
 }
 
 }  // namespace

@@ -16,9 +16,7 @@ using namespace oneshot_calib::core;
 namespace {
 
 CalibrationResult calibrated(bool stereo, bool leave_one_out) {
-  synthetic::SyntheticSceneOptions options;
-  options.noise_px = 0.03;
-  synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(options);
+  synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(1, 0.03);
   for (cv::Point2d& c : scene.frame.left[2].corners_px) c.x += 0.02 * c.y - 0.01 * c.x;  // an outlier board
   CalibrationProblem problem = synthetic::makeProblem(scene, stereo);
   problem.options.leave_one_board_out = leave_one_out;

@@ -12,12 +12,7 @@ using namespace oneshot_calib::core;
 
 namespace {
 
-synthetic::SyntheticScene scene(unsigned seed, double noise_px) {
-  synthetic::SyntheticSceneOptions options;
-  options.seed = seed;
-  options.noise_px = noise_px;
-  return synthetic::makeKittiLikeScene(options);
-}
+synthetic::SyntheticScene scene(unsigned seed, double noise_px) { return synthetic::makeKittiLikeScene(seed, noise_px); }
 
 Eigen::VectorXd reportedValues(const CalibrationResult& result) {
   Eigen::VectorXd values(result.parameters.size());
@@ -147,20 +142,16 @@ TEST(StereoCalibrator, UsesBoardsSeenByOneCameraOnly) {
 }
 
 TEST(StereoCalibrator, CombinesStaticFramesAndKeepsMovingFramesApart) {
-  CalibrationProblem problem;
-  problem.options.square_m = 0.06;
-  for (unsigned frame = 0; frame < 4; ++frame) problem.frames.push_back(scene(7, 0.04).frame);
-  // Same boards, independent noise: rebuild frames 1-3 with other noise seeds.
+  // Four frames of the same boards with independent noise.
+  const synthetic::SyntheticScene base = scene(7, 0.04);
+  CalibrationProblem problem = synthetic::makeProblem(base);
   for (unsigned frame = 1; frame < 4; ++frame) {
-    synthetic::SyntheticSceneOptions options;
-    options.seed = 7;
-    options.noise_px = 0.04;
-    const synthetic::SyntheticScene base = synthetic::makeKittiLikeScene(options);
-    synthetic::SyntheticSceneOptions noisy = options;
+    synthetic::SyntheticSceneOptions noisy;
     noisy.seed = 1000 + frame;
-    problem.frames[frame] = synthetic::renderScene(base.rig, base.boards, noisy).frame;
+    noisy.noise_px = 0.04;
+    problem.frames.push_back(synthetic::renderScene(base.rig, base.boards, noisy).frame);
   }
-  const CalibrationResult single = StereoCalibrator().calibrate(synthetic::makeProblem(scene(7, 0.04)));
+  const CalibrationResult single = StereoCalibrator().calibrate(synthetic::makeProblem(base));
   const CalibrationResult combined = StereoCalibrator().calibrate(problem);
   EXPECT_EQ(combined.board_poses.size(), 12u);
   EXPECT_NEAR(combined.parameter("left.fx").sigma / single.parameter("left.fx").sigma, 0.5, 0.1);
@@ -215,16 +206,27 @@ TEST(StereoCalibrator, NamesABentBoardAndMeasuresItsInfluence) {
   EXPECT_GT(std::abs(result.leave_one_out[target].shift[0]), 0.1 * result.parameters[0].sigma);
 }
 
-TEST(StereoCalibrator, RobustLossResistsAMisdetectedRow) {
+TEST(StereoCalibrator, RobustLossResistsMisdetectedCorners) {
+  // One corner of every left board 9 px off (a corner fitted to the wrong edge).
   synthetic::SyntheticScene s = scene(8, 0.03);
-  Board& bad = s.frame.right[s.right_of_board[5]];
-  for (int c = 0; c < bad.cols; ++c) bad.corners_px[(bad.rows - 1) * bad.cols + c].y += 2.0;
+  const CalibrationResult clean = StereoCalibrator().calibrate(synthetic::makeProblem(s));
+  for (Board& b : s.frame.left) b.corners_px[b.cols + 1] += cv::Point2d(8.0, -4.0);
   CalibrationProblem problem = synthetic::makeProblem(s);
   const Eigen::VectorXd truth = synthetic::reportedTruth(s.rig);
-  EXPECT_GT(worstNormalisedError(StereoCalibrator().calibrate(problem), truth), 5.0);
+  // Errors in units of the clean solve's sigmas (the outliers inflate the plain ones).
+  const auto worst = [&](const CalibrationResult& result) {
+    double w = 0.0;
+    for (size_t i = 0; i < result.parameters.size(); ++i)
+      w = std::max(w, std::abs(result.parameters[i].value - truth[i]) / clean.parameters[i].sigma);
+    return w;
+  };
+  const CalibrationResult plain = StereoCalibrator().calibrate(problem);
+  EXPECT_GT(worst(plain), 10.0);
+  EXPECT_GT(plain.residual_variance, 100.0);
   problem.options.robust_loss = RobustLoss::cauchy;
   problem.options.robust_loss_scale = 3.0;
-  EXPECT_LT(worstNormalisedError(StereoCalibrator().calibrate(problem), truth), 4.0);
+  const CalibrationResult robust = StereoCalibrator().calibrate(problem);
+  EXPECT_LT(worst(robust), 4.0);
 }
 
 int main(int argc, char** argv) {

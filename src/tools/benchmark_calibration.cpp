@@ -1,0 +1,195 @@
+/// Benchmark of the stereo calibration on synthetic KITTI-like corners, side by side
+/// with OpenCV's calibrateCamera + stereoCalibrate fed the same corners and pairs.
+///
+/// Usage: benchmark_calibration [--seeds N] [--noise PX] [--square M]
+/// Prints per seed the errors of fx, cx, cy of both cameras and of the baseline,
+/// the largest |error / sigma|, the RMS and the time of both solvers, then per
+/// parameter the RMS error over the seeds and the RMS of error / sigma.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+
+#include "../../test/core/synthetic_stereo_scene.h"
+#include "oneshot_calib/core/board_matcher.h"
+#include "oneshot_calib/core/errors.h"
+#include "oneshot_calib/core/homography_initializer.h"
+#include "oneshot_calib/core/stereo_calibrator.h"
+
+using namespace oneshot_calib;
+using namespace oneshot_calib::core;
+
+namespace {
+
+struct Arguments {
+  int seeds = 10;
+  double noise_px = 0.03;
+  double square_m = 0.06;
+};
+
+Arguments parseArguments(int argc, char** argv) {
+  Arguments args;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (i + 1 >= argc) throw InvalidInputError("missing value after " + flag);
+    const char* value = argv[++i];
+    if (flag == "--seeds")
+      args.seeds = std::atoi(value);
+    else if (flag == "--noise")
+      args.noise_px = std::atof(value);
+    else if (flag == "--square")
+      args.square_m = std::atof(value);
+    else
+      throw InvalidInputError("unknown argument " + flag + " (use --seeds N --noise PX --square M)");
+  }
+  if (args.seeds < 1 || args.noise_px < 0.0 || args.square_m <= 0.0) throw InvalidInputError("bad argument value");
+  return args;
+}
+
+struct SolverRun {
+  Eigen::VectorXd values;  ///< reported parameters (calibration_parameters.h's order)
+  Eigen::VectorXd sigmas;  ///< empty for OpenCV
+  double rms_px = 0.0;
+  double time_s = 0.0;
+};
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+SolverRun runOurs(const CalibrationProblem& problem) {
+  const CalibrationResult result = StereoCalibrator().calibrate(problem);
+  SolverRun run;
+  run.values.resize(result.parameters.size());
+  run.sigmas.resize(result.parameters.size());
+  for (size_t i = 0; i < result.parameters.size(); ++i) {
+    run.values[i] = result.parameters[i].value;
+    run.sigmas[i] = result.parameters[i].sigma;
+  }
+  run.rms_px = result.rms_total_px;
+  run.time_s = result.solve_time_s;
+  return run;
+}
+
+std::vector<cv::Point2f> toFloat(const Board& board) {
+  std::vector<cv::Point2f> points;
+  for (const cv::Point2d& c : board.corners_px) points.emplace_back(static_cast<float>(c.x), static_cast<float>(c.y));
+  return points;
+}
+
+std::vector<cv::Point3f> objectPoints(const Board& board, double square_m) {
+  std::vector<cv::Point3f> points;
+  for (const cv::Point3d& p : boardPoints(board.rows, board.cols, square_m))
+    points.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
+  return points;
+}
+
+/// calibrateCamera on each camera's boards, then stereoCalibrate on the pairs,
+/// refining everything from there (CALIB_USE_INTRINSIC_GUESS).
+SolverRun runOpenCv(const CalibrationFrame& frame, double square_m) {
+  const auto start = std::chrono::steady_clock::now();
+  const cv::Size size = frame.left_size_px;
+  const cv::TermCriteria criteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 200, 1e-12);
+  cv::Mat K[2], D[2];
+  for (int camera = 0; camera < 2; ++camera) {
+    std::vector<std::vector<cv::Point3f>> objects;
+    std::vector<std::vector<cv::Point2f>> images;
+    for (const Board& b : camera == 0 ? frame.left : frame.right) {
+      objects.push_back(objectPoints(b, square_m));
+      images.push_back(toFloat(b));
+    }
+    std::vector<cv::Mat> rvecs, tvecs;
+    cv::calibrateCamera(objects, images, size, K[camera], D[camera], rvecs, tvecs, 0, criteria);
+  }
+  const BoardMatching matching = BoardMatcher().match(frame.left, frame.right);
+  std::vector<std::vector<cv::Point3f>> objects;
+  std::vector<std::vector<cv::Point2f>> left, right;
+  for (const BoardPair& pair : matching.pairs) {
+    objects.push_back(objectPoints(frame.left[pair.left], square_m));
+    left.push_back(toFloat(frame.left[pair.left]));
+    right.push_back(toFloat(rotateGrid(frame.right[pair.right], pair.quarter_turns)));
+  }
+  cv::Mat R, T, E, F;
+  SolverRun run;
+  run.rms_px = cv::stereoCalibrate(objects, left, right, K[0], D[0], K[1], D[1], size, R, T, E, F,
+                                   cv::CALIB_USE_INTRINSIC_GUESS, criteria);
+  run.time_s = secondsSince(start);
+  StereoRig rig;
+  for (int camera = 0; camera < 2; ++camera) {
+    CameraModel& model = camera == 0 ? rig.left : rig.right;
+    model.setK(cv::Matx33d(K[camera]));
+    model.setD(cv::Matx<double, 1, 5>(D[camera].ptr<double>()));
+  }
+  for (int r = 0; r < 3; ++r) {
+    rig.T_01_m[r] = T.at<double>(r);
+    for (int c = 0; c < 3; ++c) rig.R_01(r, c) = R.at<double>(r, c);
+  }
+  run.values = synthetic::reportedTruth(rig);
+  return run;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Arguments args = parseArguments(argc, argv);
+    const std::vector<std::string> names = reportedParameterNames(true);
+    const std::vector<std::string> groups = reportedParameterGroups(true);
+    const int n = static_cast<int>(names.size());
+    const int fx0 = 0, cx0 = 2, cy0 = 3, fx1 = 9, cx1 = 11, cy1 = 12, tx = 18;
+    Eigen::VectorXd sum_error2 = Eigen::VectorXd::Zero(n), sum_cv_error2 = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd sum_z2 = Eigen::VectorXd::Zero(n);
+    int within = 0;
+    double max_time = 0.0, sum_time = 0.0;
+    std::printf("synthetic KITTI-like scene, 12 boards, noise %.3f px, square %.3f m\n", args.noise_px, args.square_m);
+    std::printf("%-4s %-7s %8s %8s %8s %8s %8s %8s %9s %9s %8s %8s\n", "seed", "solver", "fx0[px]", "cx0[px]",
+                "cy0[px]", "fx1[px]", "cx1[px]", "cy1[px]", "base[mm]", "max|e/s|", "rms[px]", "time[s]");
+    for (int seed = 1; seed <= args.seeds; ++seed) {
+      synthetic::SyntheticSceneOptions options;
+      options.seed = static_cast<unsigned>(seed);
+      options.noise_px = args.noise_px;
+      options.square_m = args.square_m;
+      const synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(options);
+      const Eigen::VectorXd truth = synthetic::reportedTruth(scene.rig);
+      const double true_baseline = scene.rig.T_01_m.norm();
+      const SolverRun ours = runOurs(synthetic::makeProblem(scene));
+      const SolverRun opencv = runOpenCv(scene.frame, args.square_m);
+      for (const SolverRun* run : {&ours, &opencv}) {
+        const Eigen::VectorXd error = run->values - truth;
+        const double baseline_mm = 1e3 * (run->values.segment<3>(tx).norm() - true_baseline);
+        double max_z = 0.0;
+        if (run->sigmas.size() > 0) {
+          const Eigen::VectorXd z = error.cwiseQuotient(run->sigmas);
+          max_z = z.cwiseAbs().maxCoeff();
+          sum_z2 += z.cwiseProduct(z);
+          for (int i = 0; i < n; ++i) within += std::abs(z[i]) <= 3.0;
+          sum_error2 += error.cwiseProduct(error);
+        } else {
+          sum_cv_error2 += error.cwiseProduct(error);
+        }
+        const std::string z_text = run->sigmas.size() > 0 ? std::to_string(max_z).substr(0, 5) : "-";
+        std::printf("%-4d %-7s %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %9.3f %9s %8.4f %8.3f\n", seed,
+                    run == &ours ? "ours" : "opencv", error[fx0], error[cx0], error[cy0], error[fx1], error[cx1],
+                    error[cy1], baseline_mm, z_text.c_str(), run->rms_px, run->time_s);
+      }
+      max_time = std::max(max_time, ours.time_s);
+      sum_time += ours.time_s;
+    }
+    std::printf("\nper parameter over %d seeds: RMS error (ours, opencv) and RMS of error/sigma (ours)\n", args.seeds);
+    std::printf("%-14s %12s %12s %8s\n", "parameter", "ours", "opencv", "e/s");
+    for (int i = 0; i < n; ++i)
+      std::printf("%-14s %12.4g %12.4g %8.2f\n", (groups[i] + "." + names[i]).c_str(),
+                  std::sqrt(sum_error2[i] / args.seeds), std::sqrt(sum_cv_error2[i] / args.seeds),
+                  std::sqrt(sum_z2[i] / args.seeds));
+    std::printf("\n|error/sigma| <= 3: %.1f %% of %d; solve time mean %.3f s, max %.3f s\n",
+                100.0 * within / (n * args.seeds), n * args.seeds, sum_time / args.seeds, max_time);
+    return 0;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "benchmark_calibration: %s\n", e.what());
+    return 2;
+  }
+}
