@@ -50,6 +50,9 @@ void validateBoard(const Board& board, const cv::Size& image_size, const std::st
   if (!board.covariances_px2.empty() && board.covariances_px2.size() != n)
     throw InvalidInputError(where + " has " + std::to_string(board.covariances_px2.size()) + " covariances for " +
                             std::to_string(n) + " corners");
+  for (const cv::Vec3d& s : board.covariances_px2)
+    if (!(s[0] > 0.0 && s[2] > 0.0 && s[0] * s[2] - s[1] * s[1] > 0.0))
+      throw InvalidInputError(where + " has a corner covariance that is not positive definite");
   for (const cv::Point2d& c : board.corners_px) {
     if (!std::isfinite(c.x) || !std::isfinite(c.y)) throw InvalidInputError(where + " has a non-finite corner");
     if (c.x < -0.5 || c.y < -0.5 || c.x > image_size.width - 0.5 || c.y > image_size.height - 0.5)

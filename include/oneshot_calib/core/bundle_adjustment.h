@@ -54,7 +54,8 @@ class BundleAdjustment {
   double sumSquaredResiduals() const;
 
  private:
-  void addParameterBlocks();
+  /// Manifolds and constant blocks for the fixed parameters.
+  void configureParameterBlocks();
 
   const CalibrationOptions& options_;
   bool stereo_;
