@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -54,16 +55,21 @@ struct SolverRun {
   Eigen::VectorXd values;  ///< reported parameters (calibration_parameters.h's order)
   Eigen::VectorXd sigmas;  ///< empty for OpenCV
   double rms_px = 0.0;
-  double time_s = 0.0;
+  double time_s = 0.0;  ///< wall time
+  double cpu_s = 0.0;   ///< process CPU time (less sensitive to a loaded machine)
 };
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+double cpuSecondsSince(std::clock_t start) { return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC; }
+
 SolverRun runOurs(const CalibrationProblem& problem) {
+  const std::clock_t cpu_start = std::clock();
   const CalibrationResult result = StereoCalibrator().calibrate(problem);
   SolverRun run;
+  run.cpu_s = cpuSecondsSince(cpu_start);
   run.values.resize(result.parameters.size());
   run.sigmas.resize(result.parameters.size());
   for (size_t i = 0; i < result.parameters.size(); ++i) {
@@ -92,6 +98,7 @@ std::vector<cv::Point3f> objectPoints(const Board& board, double square_m) {
 /// refining everything from there (CALIB_USE_INTRINSIC_GUESS).
 SolverRun runOpenCv(const CalibrationFrame& frame, double square_m) {
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   const cv::Size size = frame.left_size_px;
   const cv::TermCriteria criteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 200, 1e-12);
   cv::Mat K[2], D[2];
@@ -118,6 +125,7 @@ SolverRun runOpenCv(const CalibrationFrame& frame, double square_m) {
   run.rms_px = cv::stereoCalibrate(objects, left, right, K[0], D[0], K[1], D[1], size, R, T, E, F,
                                    cv::CALIB_USE_INTRINSIC_GUESS, criteria);
   run.time_s = secondsSince(start);
+  run.cpu_s = cpuSecondsSince(cpu_start);
   StereoRig rig;
   for (int camera = 0; camera < 2; ++camera) {
     CameraModel& model = camera == 0 ? rig.left : rig.right;
@@ -144,10 +152,10 @@ int main(int argc, char** argv) {
     Eigen::VectorXd sum_error2 = Eigen::VectorXd::Zero(n), sum_cv_error2 = Eigen::VectorXd::Zero(n);
     Eigen::VectorXd sum_z2 = Eigen::VectorXd::Zero(n);
     int within = 0;
-    double max_time = 0.0, sum_time = 0.0;
+    double max_time = 0.0, sum_time = 0.0, sum_cpu = 0.0;
     std::printf("synthetic KITTI-like scene, 12 boards, noise %.3f px, square %.3f m\n", args.noise_px, args.square_m);
-    std::printf("%-4s %-7s %8s %8s %8s %8s %8s %8s %9s %9s %8s %8s\n", "seed", "solver", "fx0[px]", "cx0[px]",
-                "cy0[px]", "fx1[px]", "cx1[px]", "cy1[px]", "base[mm]", "max|e/s|", "rms[px]", "time[s]");
+    std::printf("%-4s %-7s %8s %8s %8s %8s %8s %8s %9s %9s %8s %8s %8s\n", "seed", "solver", "fx0[px]", "cx0[px]",
+                "cy0[px]", "fx1[px]", "cx1[px]", "cy1[px]", "base[mm]", "max|e/s|", "rms[px]", "time[s]", "cpu[s]");
     for (int seed = 1; seed <= args.seeds; ++seed) {
       synthetic::SyntheticSceneOptions options;
       options.seed = static_cast<unsigned>(seed);
@@ -172,12 +180,13 @@ int main(int argc, char** argv) {
           sum_cv_error2 += error.cwiseProduct(error);
         }
         const std::string z_text = run->sigmas.size() > 0 ? std::to_string(max_z).substr(0, 5) : "-";
-        std::printf("%-4d %-7s %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %9.3f %9s %8.4f %8.3f\n", seed,
+        std::printf("%-4d %-7s %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %9.3f %9s %8.4f %8.3f %8.3f\n", seed,
                     run == &ours ? "ours" : "opencv", error[fx0], error[cx0], error[cy0], error[fx1], error[cx1],
-                    error[cy1], baseline_mm, z_text.c_str(), run->rms_px, run->time_s);
+                    error[cy1], baseline_mm, z_text.c_str(), run->rms_px, run->time_s, run->cpu_s);
       }
       max_time = std::max(max_time, ours.time_s);
       sum_time += ours.time_s;
+      sum_cpu += ours.cpu_s;
     }
     std::printf("\nper parameter over %d seeds: RMS error (ours, opencv) and RMS of error/sigma (ours)\n", args.seeds);
     std::printf("%-14s %12s %12s %8s\n", "parameter", "ours", "opencv", "e/s");
@@ -185,8 +194,9 @@ int main(int argc, char** argv) {
       std::printf("%-14s %12.4g %12.4g %8.2f\n", (groups[i] + "." + names[i]).c_str(),
                   std::sqrt(sum_error2[i] / args.seeds), std::sqrt(sum_cv_error2[i] / args.seeds),
                   std::sqrt(sum_z2[i] / args.seeds));
-    std::printf("\n|error/sigma| <= 3: %.1f %% of %d; solve time mean %.3f s, max %.3f s\n",
-                100.0 * within / (n * args.seeds), n * args.seeds, sum_time / args.seeds, max_time);
+    std::printf("\n|error/sigma| <= 3: %.1f %% of %d; solve time mean %.3f s, max %.3f s, CPU mean %.3f s\n",
+                100.0 * within / (n * args.seeds), n * args.seeds, sum_time / args.seeds, max_time,
+                sum_cpu / args.seeds);
     return 0;
   } catch (const Error& e) {
     std::fprintf(stderr, "benchmark_calibration: %s\n", e.what());
