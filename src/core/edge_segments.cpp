@@ -14,19 +14,43 @@ int findRoot(std::vector<int>& parent, int i) {
   return i;
 }
 
-void fitSegment(const EdgePixels& edges, EdgeSegment* s) {
-  cv::Point2d mean(0, 0);
-  for (int i : s->pixels) mean += cv::Point2d(edges.pixels[i].point_px);
-  mean *= 1.0 / static_cast<double>(s->pixels.size());
+/// Principal axis of the given points: centroid and unit direction.
+void principalAxis(const EdgePixels& edges, const std::vector<int>& pixels, cv::Point2d* mean, cv::Point2d* dir) {
+  cv::Point2d m(0, 0);
+  for (int i : pixels) m += cv::Point2d(edges.pixels[i].point_px);
+  m *= 1.0 / static_cast<double>(pixels.size());
   double sxx = 0, sxy = 0, syy = 0;
-  for (int i : s->pixels) {
-    const cv::Point2d d = cv::Point2d(edges.pixels[i].point_px) - mean;
+  for (int i : pixels) {
+    const cv::Point2d d = cv::Point2d(edges.pixels[i].point_px) - m;
     sxx += d.x * d.x;
     sxy += d.x * d.y;
     syy += d.y * d.y;
   }
   const double angle = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
-  cv::Point2d dir(std::cos(angle), std::sin(angle));
+  *mean = m;
+  *dir = {std::cos(angle), std::sin(angle)};
+}
+
+/// Fits the segment's line. Pixels near a corner, where the perpendicular edge bends
+/// the gradient, would tilt the axis: a second fit leaves out the pixels whose
+/// gradient is not perpendicular to the first axis or which lie off it.
+void fitSegment(const EdgePixels& edges, EdgeSegment* s) {
+  constexpr double kMaxGradientTiltDeg = 20.0;
+  constexpr double kMaxOffAxisPx = 0.75;
+  cv::Point2d mean, dir;
+  principalAxis(edges, s->pixels, &mean, &dir);
+  if (s->pixels.size() >= 4) {
+    const double cos_max = std::cos(kMaxGradientTiltDeg * CV_PI / 180.0);
+    std::vector<int> core;
+    for (int i : s->pixels) {
+      const EdgePixel& p = edges.pixels[i];
+      const cv::Point2d g(p.gradient);
+      const cv::Point2d d = cv::Point2d(p.point_px) - mean;
+      const double along_normal = std::fabs(g.x * -dir.y + g.y * dir.x) / std::hypot(g.x, g.y);
+      if (along_normal >= cos_max && std::fabs(d.x * -dir.y + d.y * dir.x) <= kMaxOffAxisPx) core.push_back(i);
+    }
+    if (core.size() >= 2 && core.size() < s->pixels.size()) principalAxis(edges, core, &mean, &dir);
+  }
   if (isHorizontal(s->edge_class) ? dir.x < 0 : dir.y < 0) dir = -dir;
   double lo = 0, hi = 0;
   for (int i : s->pixels) {

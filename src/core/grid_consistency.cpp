@@ -1,5 +1,6 @@
 #include "oneshot_calib/core/grid_consistency.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -82,7 +83,8 @@ void fuseWeakCorners(Board* board, const GridConsistencyOptions& options) {
 }  // namespace
 
 int repairGridOutliers(Board* board, const GridConsistencyOptions& options) {
-  const int max_replaced = static_cast<int>(options.max_replaced_fraction * board->corners_px.size());
+  const int max_replaced =
+      std::max(1, static_cast<int>(std::lround(options.max_replaced_fraction * board->corners_px.size())));
   int replaced = 0;
   while (replaced < max_replaced) {
     int worst = -1;
@@ -96,9 +98,14 @@ int repairGridOutliers(Board* board, const GridConsistencyOptions& options) {
         const cv::Point2d d = board->corners_px[i] - p.position_px;
         const double distance = std::hypot(d.x, d.y);
         if (distance < options.min_outlier_px) continue;
+        const double sigma_prediction = std::sqrt(p.variance_px2);
         const double sigma = std::sqrt(p.variance_px2 + isotropicVariance(board->covariances_px2[i]));
-        if (distance / sigma > worst_score) {
-          worst_score = distance / sigma;
+        // An outlier by the joint test, or a gross error that the corner's own
+        // (underestimated) variance would hide.
+        const bool gross = distance > options.gross_error_px && distance > options.outlier_sigma * sigma_prediction;
+        const double score = gross ? distance / sigma_prediction : distance / sigma;
+        if (score > worst_score) {
+          worst_score = score;
           worst = i;
           worst_prediction = p;
         }

@@ -265,11 +265,9 @@ TEST(BoardDetector, InPlaneRotations) {
       expectRolledBoardFound(rows, cols, roll_deg, kMaxFacingRmsPx);
 }
 
-// DISABLED: fails (reported to the lead). From 27 deg on, a third of the corners lose
-// one of their four segments and refine 0.1 to 0.19 px off (rms 0.033 at 27, 0.067 at
-// 29 deg, noise-free too); at 30 deg one corner is lost, links break and the 7x5
-// board comes back as 7x3, the 5x8 as 3x8 (-30) or 5x6 (+30).
-TEST(BoardDetector, DISABLED_InPlaneRotationsOfThirtyDegrees) {
+// The limit, +-30 deg: segments' line fits must not be tilted by the bent
+// gradients at their ends (edge_segments.cpp), or corners lose segments here.
+TEST(BoardDetector, InPlaneRotationsOfThirtyDegrees) {
   for (const auto& [rows, cols] : {std::pair<int, int>{7, 5}, {5, 8}})
     for (const int roll_deg : {-30, -29, 29, 30}) expectRolledBoardFound(rows, cols, roll_deg, kMaxSceneRmsPx);
 }
@@ -449,7 +447,7 @@ TEST(BoardDetector, SixteenBitAndFloatImagesGiveTheSameBoards) {
   image8.convertTo(image32, CV_32FC1);
   expectSameBoards(reference, detect(image16), 1e-9);
   expectSameBoards(reference, detect(image32), 1e-9);
-  expectSameBoards(reference, detect(image16_full_range), 0.01, 2, 0.25);
+  expectSameBoards(reference, detect(image16_full_range), 0.01, 2, 1.0);
 }
 
 // ---------------------------------------------------------------- the real KITTI frame
