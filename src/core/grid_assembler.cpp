@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <climits>
+#include <cmath>
 #include <map>
 #include <queue>
 #include <utility>
@@ -55,6 +56,65 @@ std::array<int, 4> largestFullRectangle(const std::vector<std::vector<int>>& cel
     }
   }
   return best;
+}
+
+/// Sub-grid of rows [r0, r1) and columns [c0, c1).
+CornerGrid subGrid(const CornerGrid& g, int r0, int r1, int c0, int c1) {
+  CornerGrid sub;
+  sub.rows = r1 - r0;
+  sub.cols = c1 - c0;
+  for (int r = r0; r < r1; ++r)
+    for (int c = c0; c < c1; ++c) sub.corners.push_back(g.corners[r * g.cols + c]);
+  return sub;
+}
+
+/// Median over the grid's rows (columns) of the distance between columns (rows)
+/// k and k + 1 [px].
+double medianGap(const CornerGrid& g, const std::vector<CornerCandidate>& corners, bool along_rows, int k) {
+  std::vector<double> d;
+  const int lines = along_rows ? g.rows : g.cols;
+  for (int l = 0; l < lines; ++l) {
+    const int a = along_rows ? g.corners[l * g.cols + k] : g.corners[k * g.cols + l];
+    const int b = along_rows ? g.corners[l * g.cols + k + 1] : g.corners[(k + 1) * g.cols + l];
+    const cv::Point2d diff = corners[a].position_px - corners[b].position_px;
+    d.push_back(std::hypot(diff.x, diff.y));
+  }
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
+}
+
+/// Neighbouring squares of one board differ little in size, even in perspective: a
+/// gap between two columns (rows) far wider than the gaps beside it is a seam between
+/// two boards whose edges happened to link (boards edge to edge). The grid is split
+/// there, recursively; parts of at least min_rows x min_cols are kept.
+void splitAtUnevenSpacing(const CornerGrid& g, const std::vector<CornerCandidate>& corners, int min_rows,
+                          int min_cols, std::vector<CornerGrid>* out) {
+  constexpr double kMaxGapRatio = 1.6;
+  for (const bool along_rows : {true, false}) {
+    const int n = (along_rows ? g.cols : g.rows) - 1;  // number of gaps
+    if (n < 2) continue;
+    std::vector<double> gaps(n);
+    for (int k = 0; k < n; ++k) gaps[k] = medianGap(g, corners, along_rows, k);
+    int worst = -1;
+    double worst_ratio = kMaxGapRatio;
+    for (int k = 0; k < n; ++k) {
+      double neighbours = 0.0;
+      if (k > 0) neighbours = std::max(neighbours, gaps[k - 1]);
+      if (k + 1 < n) neighbours = std::max(neighbours, gaps[k + 1]);
+      if (gaps[k] > worst_ratio * neighbours) {
+        worst_ratio = gaps[k] / neighbours;
+        worst = k;
+      }
+    }
+    if (worst < 0) continue;
+    const CornerGrid first = along_rows ? subGrid(g, 0, g.rows, 0, worst + 1) : subGrid(g, 0, worst + 1, 0, g.cols);
+    const CornerGrid second =
+        along_rows ? subGrid(g, 0, g.rows, worst + 1, g.cols) : subGrid(g, worst + 1, g.rows, 0, g.cols);
+    for (const CornerGrid* part : {&first, &second})
+      if (part->rows >= min_rows && part->cols >= min_cols) splitAtUnevenSpacing(*part, corners, min_rows, min_cols, out);
+    return;
+  }
+  out->push_back(g);
 }
 
 }  // namespace
@@ -118,7 +178,7 @@ std::vector<CornerGrid> assembleGrids(const std::vector<CornerCandidate>& corner
     grid.cols = cols;
     for (int r = top; r < top + rows; ++r)
       for (int c = left; c < left + cols; ++c) grid.corners.push_back(cells[r][c]);
-    grids.push_back(std::move(grid));
+    splitAtUnevenSpacing(grid, corners, min_rows, min_cols, &grids);
   }
   return grids;
 }

@@ -307,14 +307,11 @@ TEST(BoardDetector, TouchingBoards) {
   }
 }
 
-// DISABLED: fails (reported to the lead). Two boards without margins edge to edge,
-// where the squares on either side of the seam have the same colour (a 7x4 board's
-// last column and a 7x5 board's first both start black): the seam's horizontal
-// edges run two squares long and link the boards' neighbouring corners, and the
-// detector returns one 7x9 grid with a double-width column, a wrong topology. It
-// should return the two boards (or reject the grid), e.g. by checking that
-// neighbouring corners are evenly spaced along each row and column.
-TEST(BoardDetector, DISABLED_BoardsEdgeToEdgeWithoutMargins) {
+// Two boards without margins edge to edge, where the squares on either side of the
+// seam have the same colour (a 7x4 board's last column and a 7x5 board's first both
+// start black): the seam's horizontal edges run two squares long and link the boards'
+// neighbouring corners; the grid assembler must split the double-width column.
+TEST(BoardDetector, BoardsEdgeToEdgeWithoutMargins) {
   const double square_m = 0.06;
   // The 7x4 board's squares span -1..4 squares, the 7x5 board's -1..5 from their first corners.
   const Eigen::Vector3d first(-0.17, 0.004, 4.0);

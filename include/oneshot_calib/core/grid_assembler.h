@@ -17,7 +17,9 @@ struct CornerGrid {
 /// integer (row, col) from its right/down links. A component whose links
 /// contradict each other (two corners on one cell, a corner on two cells, a parity
 /// that does not alternate) is rejected; an incomplete one is reduced to its largest
-/// full rectangle. Grids smaller than min_rows x min_cols are dropped.
+/// full rectangle. A grid with one column (row) gap far wider than the gaps beside
+/// it is split there (two boards edge to edge whose edges linked). Grids smaller
+/// than min_rows x min_cols are dropped.
 std::vector<CornerGrid> assembleGrids(const std::vector<CornerCandidate>& corners, int min_rows, int min_cols);
 
 }  // namespace oneshot_calib::core
