@@ -2,7 +2,6 @@
 // were rectified with another calibration (one resampling). Writes the images and
 // the calibration they now have (calib_cam_to_cam.txt, odometry calib.txt,
 // rectified camera_info YAMLs). See docs/rectification.md.
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -16,6 +15,7 @@
 #include "oneshot_calib/core/stereo_rectifier.h"
 #include "oneshot_calib/core/stereo_calibration_file.h"
 #include "support/command_line.h"
+#include "support/image_sources.h"
 
 namespace fs = std::filesystem;
 using namespace oneshot_calib;
@@ -26,13 +26,6 @@ const char* const kUsage =
     "rectify --calib CALIB [--input-calib CALIB] (--left L.png --right R.png | --kitti-raw DRIVE_DIR) --out DIR\n"
     "        [--interpolation nearest|linear|cubic|lanczos] [--size WxH] [--alpha A]\n"
     "  CALIB: calib_cam_to_cam.txt or LEFT.yaml,RIGHT.yaml";
-
-cv::Mat readImage(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw core::IoError(path + ": no such file");
-  cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (image.empty()) throw core::IoError(path + ": cannot read image");
-  return image;
-}
 
 void writeImage(const std::string& path, const cv::Mat& image) {
   bool written = false;
@@ -50,32 +43,11 @@ void makeDirectory(const fs::path& dir) {
   if (error || !fs::is_directory(dir)) throw core::IoError(dir.string() + ": cannot create directory");
 }
 
-cv::Size parseSize(const std::string& text) {
-  int width = 0, height = 0;
-  char trailing = 0;
-  if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &trailing) != 2 || width <= 0 || height <= 0) {
-    throw tools::UsageError("--size must be WIDTHxHEIGHT, not '" + text + "'");
-  }
-  return {width, height};
-}
-
 int interpolationFlag(const std::string& name) {
   if (name == "nearest") return cv::INTER_NEAREST;
   if (name == "cubic") return cv::INTER_CUBIC;
   if (name == "lanczos") return cv::INTER_LANCZOS4;
   return cv::INTER_LINEAR;
-}
-
-/// The *.png names of a KITTI raw camera folder, sorted.
-std::vector<std::string> pngNames(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw core::IoError(dir.string() + ": no such directory");
-  std::vector<std::string> names;
-  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() == ".png") names.push_back(entry.path().filename().string());
-  }
-  std::sort(names.begin(), names.end());
-  if (names.empty()) throw core::IoError(dir.string() + ": no .png images");
-  return names;
 }
 
 void writeCalibrations(const fs::path& out, const core::KittiCalibration& calibration) {
@@ -99,7 +71,7 @@ int run(int argc, char** argv) {
   core::KittiCalibration target = core::readStereoCalibration(args.value("calib"));
   if (args.has("size") || args.has("alpha")) {
     core::RectificationOptions options;
-    options.size_rect_px = args.has("size") ? parseSize(args.value("size")) : target.rectification.size_rect_px;
+    options.size_rect_px = args.imageSize("size", target.rectification.size_rect_px);
     options.alpha = args.number("alpha", options.alpha);
     target.rectification = core::computeRectification(target.rig, options);
   }
@@ -114,22 +86,22 @@ int run(int argc, char** argv) {
   const fs::path out = args.value("out");
   cv::Mat left_rect, right_rect;
   if (!raw_drive) {
-    const cv::Mat left = readImage(args.value("left")), right = readImage(args.value("right"));
+    const cv::Mat left = tools::readImageFile(args.value("left")), right = tools::readImageFile(args.value("right"));
     makeDirectory(out);
     rectifier.rectify(left, right, &left_rect, &right_rect);
     writeImage((out / "left.png").string(), left_rect);
     writeImage((out / "right.png").string(), right_rect);
   } else {
     const fs::path drive = args.value("kitti-raw");
-    const std::vector<std::string> names = pngNames(drive / "image_00" / "data");
-    if (pngNames(drive / "image_01" / "data") != names) {
+    const std::vector<std::string> names = tools::pngNames((drive / "image_00" / "data").string());
+    if (tools::pngNames((drive / "image_01" / "data").string()) != names) {
       throw core::IoError(drive.string() + ": image_00/data and image_01/data hold different frames");
     }
     makeDirectory(out / "image_00" / "data");
     makeDirectory(out / "image_01" / "data");
     for (const std::string& name : names) {
-      rectifier.rectify(readImage((drive / "image_00" / "data" / name).string()),
-                        readImage((drive / "image_01" / "data" / name).string()), &left_rect, &right_rect);
+      rectifier.rectify(tools::readImageFile((drive / "image_00" / "data" / name).string()),
+                        tools::readImageFile((drive / "image_01" / "data" / name).string()), &left_rect, &right_rect);
       writeImage((out / "image_00" / "data" / name).string(), left_rect);
       writeImage((out / "image_01" / "data" / name).string(), right_rect);
     }

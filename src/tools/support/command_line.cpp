@@ -60,6 +60,17 @@ std::string CommandLine::choice(const std::string& name, const std::set<std::str
   return result;
 }
 
+cv::Size CommandLine::imageSize(const std::string& name, const cv::Size& fallback) const {
+  if (!has(name)) return fallback;
+  const std::string& text = value(name);
+  int width = 0, height = 0;
+  char trailing = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &trailing) != 2 || width <= 0 || height <= 0) {
+    throw UsageError("option --" + name + " must be WIDTHxHEIGHT, not '" + text + "'");
+  }
+  return {width, height};
+}
+
 int runTool(const std::string& usage, const std::function<int()>& body) {
   try {
     return body();

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <opencv2/core.hpp>
+
 namespace oneshot_calib::tools {
 
 /// Wrong or missing arguments; the tool prints the message and its usage.
@@ -31,6 +33,8 @@ class CommandLine {
   /// The option's value as one of `choices` (required if `fallback` is empty);
   /// throws UsageError otherwise.
   std::string choice(const std::string& name, const std::set<std::string>& choices, const std::string& fallback) const;
+  /// The option's value "WIDTHxHEIGHT" as a size; throws UsageError if it is not one.
+  cv::Size imageSize(const std::string& name, const cv::Size& fallback) const;
 
  private:
   std::map<std::string, std::string> values_;

@@ -1,0 +1,73 @@
+// compare_calibration: the parameters of a calibration report (report.yaml, written by
+// calibrate or stereo_calibrator_node) against the true rig of a synthetic scene
+// (ground_truth.yaml, written by synth_scene): estimate, sigma, truth, error, error/sigma.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "oneshot_calib/core/calibration_parameters.h"
+#include "oneshot_calib/core/errors.h"
+#include "oneshot_calib/core/ground_truth.h"
+#include "support/command_line.h"
+
+using namespace oneshot_calib;
+
+namespace {
+
+const char* const kUsage = "compare_calibration --truth GROUND_TRUTH.yaml --report REPORT.yaml";
+
+Eigen::VectorXd truthValues(const core::StereoRig& rig, bool stereo) {
+  core::CalibrationParameters parameters;
+  parameters.left = core::intrinsicBlock(rig.left);
+  parameters.right = core::intrinsicBlock(rig.right);
+  parameters.setRightPose(rig.R_01, rig.T_01_m);
+  return core::reportedValues(parameters, stereo);
+}
+
+int run(int argc, char** argv) {
+  const tools::CommandLine args(argc, argv, {"truth", "report"});
+  const core::StereoRig rig = core::readGroundTruth(args.value("truth")).scene.rig;
+  const std::string report_path = args.value("report");
+  cv::FileStorage report;
+  try {
+    report.open(report_path, cv::FileStorage::READ);
+  } catch (const cv::Exception&) {
+    throw core::IoError(report_path + ": cannot parse");
+  }
+  if (!report.isOpened() || report["parameters"].empty()) throw core::IoError(report_path + ": not a calibration report");
+  const bool stereo = !report["parameters"]["right"].empty();
+  const std::vector<std::string> groups = core::reportedParameterGroups(stereo);
+  const std::vector<std::string> names = core::reportedParameterNames(stereo);
+  const Eigen::VectorXd truth = truthValues(rig, stereo);
+
+  std::printf("%-14s %14s %11s %14s %12s %8s\n", "parameter", "estimate", "sigma", "truth", "error", "err/sig");
+  Eigen::Vector3d T_estimated = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < names.size(); ++i) {
+    const cv::FileNode node = report["parameters"][groups[i]][names[i]];
+    if (node.empty()) throw core::IoError(report_path + ": no parameter " + groups[i] + "." + names[i]);
+    const double value = node["value"], sigma = node["sigma"];
+    const double error = value - truth[i];
+    const std::string name = groups[i] + "." + names[i];
+    std::printf("%-14s %14.7g %11.3g %14.7g %12.4g", name.c_str(), value, sigma, truth[i], error);
+    if (sigma > 0.0) std::printf(" %8.2f", error / sigma);
+    std::printf("\n");
+    if (groups[i] == "extrinsics" && names[i][0] == 't') T_estimated[names[i][1] - 'x'] = value;
+  }
+  if (stereo) {
+    std::printf("%-14s %14.7g %11s %14.7g %12.4g\n", "baseline_m", T_estimated.norm(), "", rig.T_01_m.norm(),
+                T_estimated.norm() - rig.T_01_m.norm());
+  }
+  std::printf("rms_px: left %.4f", static_cast<double>(report["rms_px"]["left"]));
+  if (stereo) std::printf(", right %.4f", static_cast<double>(report["rms_px"]["right"]));
+  std::printf(", total %.4f\n", static_cast<double>(report["rms_px"]["total"]));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tools::runTool(kUsage, [&] { return run(argc, argv); });
+}
