@@ -16,6 +16,7 @@
 #include "oneshot_calib/core/camera_rectifier.h"
 #include "oneshot_calib/core/stereo_rectification.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
+#include "spin_until.h"
 
 namespace oneshot_calib {
 namespace {
@@ -52,13 +53,7 @@ class StereoRectifierNodeTest : public testing::Test {
   /// Waits until `done` holds, spinning; false on timeout.
   template <typename F>
   bool waitFor(F done, double timeout_s = 10.0) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
-    while (ros::ok() && ros::WallTime::now() < end) {
-      ros::spinOnce();
-      if (done()) return true;
-      ros::WallDuration(0.05).sleep();
-    }
-    return false;
+    return testing_support::spinUntil(done, timeout_s);
   }
 
   void publishImage(const std::string& side, const cv::Mat& image, const std::string& encoding, double stamp_s) {

@@ -1,0 +1,122 @@
+// rostest of kitti_calibration.launch (two board detectors + stereo_calibrator_node):
+// a rendered synthetic stereo scene published once on the kitti topics gives latched
+// camera_info close to the true rig, the static tf between the camera frames, the
+// board markers, the output files and a working ~calibrate service.
+#include <gtest/gtest.h>
+
+#include <cv_bridge/cv_bridge.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <filesystem>
+#include <string>
+
+#include "oneshot_calib/core/scene_layout.h"
+#include "oneshot_calib/core/scene_renderer.h"
+#include "spin_until.h"
+
+namespace fs = std::filesystem;
+
+namespace oneshot_calib {
+namespace {
+
+using testing_support::spinUntil;
+
+sensor_msgs::ImagePtr imageMessage(const cv::Mat& image, const char* frame_id, const ros::Time& stamp) {
+  std_msgs::Header header;
+  header.stamp = stamp;
+  header.frame_id = frame_id;
+  return cv_bridge::CvImage(header, "mono8", image).toImageMsg();
+}
+
+TEST(StereoCalibratorNode, CalibratesARenderedSceneFromTheDetectorsBoards) {
+  ros::NodeHandle nh;
+  const std::string output_dir = ros::NodeHandle("~").param<std::string>("output_dir", "");
+  ASSERT_FALSE(output_dir.empty());
+  fs::remove_all(output_dir);
+
+  const core::Scene scene = core::makeKittiLikeScene();  // square 0.06 m, seed 1
+  core::RenderOptions render;
+  render.supersampling = 4;
+  const cv::Mat left = core::renderView(scene, core::kLeftCamera, render);
+  const cv::Mat right = core::renderView(scene, core::kRightCamera, render);
+
+  sensor_msgs::CameraInfoConstPtr left_info, right_info;
+  visualization_msgs::MarkerArrayConstPtr markers;
+  const ros::Subscriber left_info_sub = nh.subscribe<sensor_msgs::CameraInfo>(
+      "left/camera_info", 1, [&](const sensor_msgs::CameraInfoConstPtr& msg) { left_info = msg; });
+  const ros::Subscriber right_info_sub = nh.subscribe<sensor_msgs::CameraInfo>(
+      "right/camera_info", 1, [&](const sensor_msgs::CameraInfoConstPtr& msg) { right_info = msg; });
+  const ros::Subscriber markers_sub = nh.subscribe<visualization_msgs::MarkerArray>(
+      "board_markers", 1, [&](const visualization_msgs::MarkerArrayConstPtr& msg) { markers = msg; });
+  ros::Publisher left_pub = nh.advertise<sensor_msgs::Image>("/kitti/camera_gray_left/image_raw", 1);
+  ros::Publisher right_pub = nh.advertise<sensor_msgs::Image>("/kitti/camera_gray_right/image_raw", 1);
+  ASSERT_TRUE(spinUntil([&] { return left_pub.getNumSubscribers() > 0 && right_pub.getNumSubscribers() > 0; }, 30.0))
+      << "the detectors did not subscribe";
+  const ros::Time stamp(1316995200, 0);
+  left_pub.publish(imageMessage(left, "camera_gray_left", stamp));
+  right_pub.publish(imageMessage(right, "camera_gray_right", stamp));
+
+  ASSERT_TRUE(spinUntil([&] { return left_info && right_info && markers; }, 120.0)) << "no calibration published";
+  EXPECT_EQ(left_info->header.frame_id, "camera_gray_left");
+  EXPECT_EQ(right_info->header.frame_id, "camera_gray_right");
+  EXPECT_EQ(left_info->header.stamp, stamp);
+  // One shot leaves fx, cx, cy weak (sigma 1-1.3 px here): a few px, not a fraction.
+  EXPECT_NEAR(left_info->K[0], scene.rig.left.fx, 4.0);
+  EXPECT_NEAR(right_info->K[0], scene.rig.right.fx, 4.0);
+  EXPECT_NEAR(left_info->K[2], scene.rig.left.cx, 8.0);
+  EXPECT_NEAR(left_info->K[5], scene.rig.left.cy, 8.0);
+  const double baseline_m = -right_info->P[3] / right_info->P[0];
+  EXPECT_NEAR(baseline_m, scene.rig.T_01_m.norm(), 0.01);
+  EXPECT_EQ(right_info->P[7], 0.0);
+
+  tf2_ros::Buffer buffer;
+  const tf2_ros::TransformListener listener(buffer);
+  std::string error;
+  ASSERT_TRUE(buffer.canTransform("camera_gray_left", "camera_gray_right", ros::Time(0), ros::Duration(10.0), &error))
+      << error;
+  const geometry_msgs::TransformStamped right_in_left =
+      buffer.lookupTransform("camera_gray_left", "camera_gray_right", ros::Time(0));
+  // The right camera sits at +baseline on the left camera's x axis.
+  EXPECT_NEAR(right_in_left.transform.translation.x, scene.rig.T_01_m.norm(), 0.01);
+  EXPECT_NEAR(right_in_left.transform.translation.y, 0.0, 0.02);
+
+  // One marker per board placement: a board the matcher leaves unpaired has a pose
+  // for each camera's view.
+  int board_markers = 0;
+  for (const visualization_msgs::Marker& m : markers->markers) {
+    if (m.ns != "boards") continue;
+    ++board_markers;
+    EXPECT_EQ(m.header.frame_id, "camera_gray_left");
+    EXPECT_GT(m.pose.position.z, 2.0);  // boards at 3 to 8 m
+    EXPECT_LT(m.pose.position.z, 9.0);
+  }
+  EXPECT_GE(board_markers, static_cast<int>(scene.boards.size()));
+  EXPECT_LE(board_markers, 2 * static_cast<int>(scene.boards.size()));
+
+  for (const char* name : {"calib_cam_to_cam.txt", "left.yaml", "right.yaml", "report.yaml"}) {
+    EXPECT_TRUE(fs::is_regular_file(fs::path(output_dir) / name)) << name;
+  }
+
+  ros::ServiceClient calibrate = nh.serviceClient<std_srvs::Trigger>("/stereo_calibrator/calibrate");
+  ASSERT_TRUE(calibrate.waitForExistence(ros::Duration(10.0)));
+  std_srvs::Trigger trigger;
+  ASSERT_TRUE(calibrate.call(trigger));
+  EXPECT_TRUE(trigger.response.success) << trigger.response.message;
+  EXPECT_NE(trigger.response.message.find("rms"), std::string::npos) << trigger.response.message;
+  fs::remove_all(output_dir);
+}
+
+}  // namespace
+}  // namespace oneshot_calib
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "stereo_calibrator_test");
+  return RUN_ALL_TESTS();
+}
