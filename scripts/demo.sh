@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The demo on the project's embedded default: installs the dependencies, builds,
 # renders a synthetic KITTI-like stereo scene with exact ground truth (synth_scene),
-# detects the boards in both images (detect_boards) and prints the detection accuracy
-# against the truth (evaluate_detections).
+# detects the boards in both images (detect_boards), prints the detection accuracy
+# against the truth (evaluate_detections), calibrates the rig from the image pair
+# (calibrate) and prints the estimated against the true parameters (compare_calibration).
 # Usage: scripts/demo.sh [OUT_DIR]   (default out/demo; extra synth_scene options in
 #        SYNTH_SCENE_ARGS, e.g. SYNTH_SCENE_ARGS="--seed 3 --gain 1.6")
 set -euo pipefail
@@ -24,4 +25,8 @@ for camera in left right; do
 done
 echo "== evaluate_detections"
 rosrun oneshot_calib evaluate_detections "$OUT/ground_truth.yaml" "$OUT/left_boards.json" "$OUT/right_boards.json"
-echo "Images, detections (JSON) and annotated images are in $OUT"
+echo "== calibrate: left.png + right.png (square 0.06 m)"
+rosrun oneshot_calib calibrate --left "$OUT/left.png" --right "$OUT/right.png" --square 0.06 --out "$OUT/calibration"
+echo "== compare_calibration: estimated vs true parameters"
+rosrun oneshot_calib compare_calibration --truth "$OUT/ground_truth.yaml" --report "$OUT/calibration/report.yaml"
+echo "Images, detections (JSON), annotated images and the calibration ($OUT/calibration) are in $OUT"
