@@ -23,6 +23,7 @@ namespace {
 const char* const kUsage =
     "calibrate (--left L.png [--right R.png] | --kitti-raw DRIVE_DIR | --bag FILE --left-topic T [--right-topic T])\n"
     "          --out DIR [--square M] [--focal F] [--rect-size WxH] [--robust none|huber|cauchy] [--leave-one-out]\n"
+    "          [--unweighted]\n"
     "          [--fix NAME,... --NAME VALUE ...]\n"
     "  NAME: fx0 fy0 cx0 cy0 k10 k20 p10 p20 k30 (left camera), the same ending in 1 (right), baseline [m]";
 
@@ -112,13 +113,14 @@ std::vector<core::CalibrationFrame> readFrames(const tools::CommandLine& args, b
 }
 
 int run(int argc, char** argv) {
-  const tools::CommandLine args(argc, argv, optionsWithValue(), {"leave-one-out"});
+  const tools::CommandLine args(argc, argv, optionsWithValue(), {"leave-one-out", "unweighted"});
   const std::string out = args.value("out");
   core::CalibrationProblem problem;
   problem.options.square_m = args.number("square", problem.options.square_m);
   problem.options.initial_focal_px = args.number("focal", problem.options.initial_focal_px);
   problem.options.fixed = parseFixes(args);
   problem.options.leave_one_board_out = args.has("leave-one-out");
+  problem.options.use_corner_covariances = !args.has("unweighted");
   const std::string robust = args.choice("robust", {"none", "huber", "cauchy"}, "none");
   problem.options.robust_loss = robust == "huber"    ? core::RobustLoss::huber
                                 : robust == "cauchy" ? core::RobustLoss::cauchy
