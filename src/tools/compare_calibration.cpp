@@ -3,10 +3,9 @@
 // (ground_truth.yaml, written by synth_scene): estimate, sigma, truth, error, error/sigma.
 #include <cmath>
 #include <cstdio>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "oneshot_calib/core/calibration_parameters.h"
 #include "oneshot_calib/core/errors.h"
@@ -37,7 +36,8 @@ int run(int argc, char** argv) {
   } catch (const cv::Exception&) {
     throw core::IoError(report_path + ": cannot parse");
   }
-  if (!report.isOpened() || report["parameters"].empty()) throw core::IoError(report_path + ": not a calibration report");
+  if (!report.isOpened() || report["parameters"].empty())
+    throw core::IoError(report_path + ": not a calibration report");
   const bool stereo = !report["parameters"]["right"].empty();
   const std::vector<std::string> groups = core::reportedParameterGroups(stereo);
   const std::vector<std::string> names = core::reportedParameterNames(stereo);

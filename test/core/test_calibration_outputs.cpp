@@ -1,13 +1,11 @@
-#include "oneshot_calib/core/calibration_outputs.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <regex>
 #include <string>
 
-#include <opencv2/core.hpp>
-
+#include "oneshot_calib/core/calibration_outputs.h"
 #include "oneshot_calib/core/camera_info_yaml.h"
 #include "oneshot_calib/core/errors.h"
 #include "oneshot_calib/core/kitti_calibration.h"
@@ -128,10 +126,10 @@ TEST(CalibrationOutputs, MonoWritesTheLeftCameraOnly) {
   const CameraModel& raw = result.rig.left;
   EXPECT_LT(left.P(0, 0), raw.fx);
   double closest_px = 1e9;
-  for (const Eigen::Vector2d& border : {Eigen::Vector2d(0, 0), Eigen::Vector2d(raw.width_px - 1, 0),
-                                        Eigen::Vector2d(0, raw.height_px - 1),
-                                        Eigen::Vector2d(raw.width_px - 1, raw.height_px - 1),
-                                        Eigen::Vector2d(0.5 * raw.width_px, 0), Eigen::Vector2d(0, 0.5 * raw.height_px)}) {
+  for (const Eigen::Vector2d& border :
+       {Eigen::Vector2d(0, 0), Eigen::Vector2d(raw.width_px - 1, 0), Eigen::Vector2d(0, raw.height_px - 1),
+        Eigen::Vector2d(raw.width_px - 1, raw.height_px - 1), Eigen::Vector2d(0.5 * raw.width_px, 0),
+        Eigen::Vector2d(0, 0.5 * raw.height_px)}) {
     const Eigen::Vector2d xy((border.x() - left.P(0, 2)) / left.P(0, 0), (border.y() - left.P(1, 2)) / left.P(1, 1));
     const Eigen::Vector2d xd = raw.distortNormalized(xy);
     const Eigen::Vector2d uv(raw.fx * xd.x() + raw.cx, raw.fy * xd.y() + raw.cy);
@@ -146,7 +144,11 @@ TEST(CalibrationOutputs, MonoWritesTheLeftCameraOnly) {
 TEST(CalibrationOutputs, UnwritableDirectoryIsAnIoErrorNamingIt) {
   const fs::path file = freshDir("outputs_blocker");
   fs::create_directories(file.parent_path());
-  { std::FILE* f = std::fopen(file.c_str(), "w"); ASSERT_NE(f, nullptr); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen(file.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fclose(f);
+  }
   try {
     writeCalibrationOutputs((file / "sub").string(), calibrated(false));
     FAIL() << "no IoError";

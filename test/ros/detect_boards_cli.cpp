@@ -1,58 +1,25 @@
 /// gtest for detect_boards_cli.test: runs `rosrun oneshot_calib detect_boards` on
 /// drawn images and checks its JSON, annotated image, messages and exit codes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "../support/drawn_checkerboard.h"
 #include "oneshot_calib/core/detection_json.h"
+#include "tool_run.h"
 
 namespace core = oneshot_calib::core;
 
 namespace {
 
-struct ToolRun {
-  int exit_code = -1;
-  std::string out, err;
-};
+using oneshot_calib::testing_support::ToolRun;
 
-std::string slurp(const std::string& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-class DetectBoardsCli : public ::testing::Test {
+class DetectBoardsCli : public oneshot_calib::testing_support::ToolTest {
  protected:
-  void SetUp() override {
-    char pattern[] = "/tmp/detect_boards_cli_XXXXXX";
-    ASSERT_NE(mkdtemp(pattern), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return dir_ + "/" + name; }
-
-  ToolRun run(const std::string& args) const {
-    const std::string command =
-        "rosrun oneshot_calib detect_boards " + args + " >'" + path("out.txt") + "' 2>'" + path("err.txt") + "'";
-    ToolRun r;
-    const int status = std::system(command.c_str());
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(path("out.txt"));
-    r.err = slurp(path("err.txt"));
-    return r;
-  }
-
-  std::string dir_;
+  ToolRun run(const std::string& args) const { return ToolTest::run("detect_boards", args); }
 };
 
 TEST_F(DetectBoardsCli, WritesJsonAndAnnotatedImage) {

@@ -9,11 +9,10 @@
 /// have); left.yaml holds R = I and P = [K' | 0], K' the new camera matrix of
 /// cv::getOptimalNewCameraMatrix with alpha (as ROS's camera_calibration writes for a
 /// monocular camera), the image size being the raw one.
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "oneshot_calib/core/calibration_result.h"
 #include "oneshot_calib/core/camera_info_yaml.h"
@@ -36,9 +35,9 @@ struct CalibrationOutputOptions {
 
 /// The content of the files, before writing.
 struct CalibrationOutputs {
-  std::optional<KittiCalibration> kitti;          ///< stereo only
+  std::optional<KittiCalibration> kitti;  ///< stereo only
   CameraInfoCalibration left;
-  std::optional<CameraInfoCalibration> right;     ///< stereo only
+  std::optional<CameraInfoCalibration> right;  ///< stereo only
 };
 
 /// The current UTC time in KITTI's calib_time format ("09-Jan-2012 13:57:47").
@@ -46,7 +45,8 @@ std::string kittiCalibTimeNow();
 
 /// The outputs of a result; corner_dist is the result's square size.
 /// Throws InvalidInputError for an empty rectified size.
-CalibrationOutputs makeCalibrationOutputs(const CalibrationResult& result, const CalibrationOutputOptions& options = {});
+CalibrationOutputs makeCalibrationOutputs(const CalibrationResult& result,
+                                          const CalibrationOutputOptions& options = {});
 
 /// Writes DIR/calib_cam_to_cam.txt (stereo only), DIR/left.yaml, DIR/right.yaml
 /// (stereo only) and DIR/report.yaml, creating DIR if needed. Returns the paths

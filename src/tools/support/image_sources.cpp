@@ -1,13 +1,13 @@
 #include "image_sources.h"
 
-#include <algorithm>
-#include <filesystem>
-#include <map>
-
-#include <opencv2/imgcodecs.hpp>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
 
 #include "oneshot_calib/core/errors.h"
 #include "oneshot_calib/ros/grey_image.h"
@@ -57,11 +57,12 @@ std::vector<ImagePairPaths> kittiRawPairs(const std::string& drive_dir) {
   const std::vector<std::string> left = pngNames(left_dir.string());
   const std::vector<std::string> right = pngNames(right_dir.string());
   if (left.size() != right.size()) {
-    throw core::IoError(drive_dir + ": image_00/data holds " + std::to_string(left.size()) +
-                        " images, image_01/data " + std::to_string(right.size()));
+    throw core::IoError(drive_dir + ": image_00/data holds " + std::to_string(left.size()) + " images, image_01/data " +
+                        std::to_string(right.size()));
   }
   std::vector<ImagePairPaths> pairs;
-  for (size_t i = 0; i < left.size(); ++i) pairs.push_back({(left_dir / left[i]).string(), (right_dir / right[i]).string()});
+  for (size_t i = 0; i < left.size(); ++i)
+    pairs.push_back({(left_dir / left[i]).string(), (right_dir / right[i]).string()});
   return pairs;
 }
 

@@ -1,0 +1,54 @@
+#pragma once
+/// Test helper: runs a command-line tool with `rosrun` in a temporary folder and
+/// collects its exit code, stdout and stderr.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace oneshot_calib::testing_support {
+
+struct ToolRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream file(path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+/// A fixture with a fresh temporary folder (removed afterwards) and run().
+class ToolTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (std::filesystem::temp_directory_path() / "oneshot_calib_tool_XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+
+  /// `rosrun oneshot_calib TOOL ARGS`, stdout and stderr captured in the folder.
+  ToolRun run(const std::string& tool, const std::string& args) const {
+    const std::string command = "rosrun oneshot_calib " + tool + " " + args + " >'" + path("out.txt") + "' 2>'" +
+                                path("err.txt") + "'";
+    ToolRun r;
+    const int status = std::system(command.c_str());
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(path("out.txt"));
+    r.err = slurp(path("err.txt"));
+    return r;
+  }
+
+  std::string dir_;
+};
+
+}  // namespace oneshot_calib::testing_support
