@@ -6,6 +6,7 @@
 
 #include <cv_bridge/cv_bridge.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <std_srvs/Trigger.h>
@@ -14,8 +15,10 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <filesystem>
+#include <vector>
 #include <string>
 
+#include "oneshot_calib/BoardDetections.h"
 #include "oneshot_calib/core/scene_layout.h"
 #include "oneshot_calib/core/scene_renderer.h"
 #include "spin_until.h"
@@ -110,6 +113,58 @@ TEST(StereoCalibratorNode, CalibratesARenderedSceneFromTheDetectorsBoards) {
   EXPECT_TRUE(trigger.response.success) << trigger.response.message;
   EXPECT_NE(trigger.response.message.find("rms"), std::string::npos) << trigger.response.message;
   fs::remove_all(output_dir);
+}
+
+
+/// Boards messages without a partner and with malformed boards: throttled warnings on
+/// /rosout, the node keeps serving.
+TEST(StereoCalibratorNode, WarnsAboutUnpairedAndMalformedBoards) {
+  ros::NodeHandle nh;
+  std::vector<std::string> warnings;
+  const ros::Subscriber log_sub =
+      nh.subscribe<rosgraph_msgs::Log>("/rosout", 100, [&](const rosgraph_msgs::LogConstPtr& msg) {
+        if (msg->level == rosgraph_msgs::Log::WARN) warnings.push_back(msg->msg);
+      });
+  ros::Publisher left_pub = nh.advertise<BoardDetections>("left/boards", 30);
+  ros::Publisher right_pub = nh.advertise<BoardDetections>("right/boards", 20);
+  ASSERT_TRUE(spinUntil([&] { return left_pub.getNumSubscribers() > 0 && right_pub.getNumSubscribers() > 0; }, 30.0));
+    const auto contains = [&](const std::string& text) {
+    for (const std::string& w : warnings)
+      if (w.find(text) != std::string::npos) return true;
+    return false;
+  };
+
+  // Published until the warning shows: /rosout may connect to the node after its
+  // first warning, and the warnings are throttled (5 s).
+  BoardDetections detections;
+  detections.image_width = 1392;
+  detections.image_height = 512;
+  int stamp_s = 100;
+  EXPECT_TRUE(spinUntil(
+      [&] {
+        detections.header.stamp = ros::Time(++stamp_s, 0);  // never a right partner
+        left_pub.publish(detections);
+        return contains("has no right/boards of the same stamp");
+      },
+      20.0));
+
+  oneshot_calib::Board malformed;
+  malformed.rows = 3;
+  malformed.cols = 3;
+  malformed.corners.resize(4);  // 9 expected
+  detections.boards.push_back(malformed);
+  EXPECT_TRUE(spinUntil(
+      [&] {
+        detections.header.stamp = ros::Time(++stamp_s, 0);
+        left_pub.publish(detections);
+        right_pub.publish(detections);
+        return contains("needs 9 corners");
+      },
+      20.0));
+
+  ros::ServiceClient calibrate = nh.serviceClient<std_srvs::Trigger>("/stereo_calibrator/calibrate");
+  std_srvs::Trigger trigger;
+  ASSERT_TRUE(calibrate.call(trigger));
 }
 
 }  // namespace
