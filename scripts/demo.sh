@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # The demo on the project's embedded default: installs the dependencies, builds,
 # renders a synthetic KITTI-like stereo scene with exact ground truth (synth_scene),
-# detects the boards in both images (detect_boards) and prints the detection accuracy
-# against the truth (evaluate_detections).
+# detects the boards in both images (detect_boards), prints the detection accuracy
+# against the truth (evaluate_detections), calibrates the pair (calibrate, if built;
+# else the scene's true rig, true_calib_cam_to_cam.txt), rectifies it (rectify) and
+# prints the vertical disparity of the true corners after rectification
+# (rectification_error).
 # Usage: scripts/demo.sh [OUT_DIR]   (default out/demo; extra synth_scene options in
 #        SYNTH_SCENE_ARGS, e.g. SYNTH_SCENE_ARGS="--seed 3 --gain 1.6")
 set -euo pipefail
@@ -24,4 +27,16 @@ for camera in left right; do
 done
 echo "== evaluate_detections"
 rosrun oneshot_calib evaluate_detections "$OUT/ground_truth.yaml" "$OUT/left_boards.json" "$OUT/right_boards.json"
-echo "Images, detections (JSON) and annotated images are in $OUT"
+CALIB="$OUT/true_calib_cam_to_cam.txt"
+if [ -x "$ROOT/build_ws/devel/lib/oneshot_calib/calibrate" ]; then
+  echo "== calibrate: left.png + right.png"
+  rosrun oneshot_calib calibrate --left "$OUT/left.png" --right "$OUT/right.png" --out "$OUT/calibration"
+  CALIB="$OUT/calibration/calib_cam_to_cam.txt"
+else
+  echo "== no calibrate tool in this build: rectifying with the scene's true rig ($CALIB)"
+fi
+echo "== rectify: with $CALIB into $OUT/rectified"
+rosrun oneshot_calib rectify --calib "$CALIB" --left "$OUT/left.png" --right "$OUT/right.png" --out "$OUT/rectified"
+echo "== rectification_error: the true corners in the rectified images"
+rosrun oneshot_calib rectification_error --truth "$OUT/ground_truth.yaml" --calib "$CALIB"
+echo "Images, detections (JSON), annotated images and the rectified pair (rectified/) are in $OUT"

@@ -1,5 +1,6 @@
 #include "oneshot_calib/ros/stereo_rectifier_node.h"
 
+#include <boost/make_shared.hpp>
 #include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
 
@@ -31,6 +32,7 @@ bool sameCalibration(const sensor_msgs::CameraInfo& a, const sensor_msgs::Camera
 StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh), private_nh_(private_nh), transport_(nh), hints_("raw", ros::TransportHints(), private_nh) {
   options_.interpolation = interpolationFlag(private_nh_.param<std::string>("interpolation", "linear"));
+  row_lines_px_ = private_nh_.param<int>("row_lines_px", 0);
   const std::string input_file = private_nh_.param<std::string>("input_calibration", "");
   if (!input_file.empty()) input_calibration_ = core::readStereoCalibration(input_file);
   setUpCamera(left_, core::StereoSide::kLeft);
@@ -61,10 +63,14 @@ void StereoRectifierNode::setUpCamera(Camera& camera, core::StereoSide side) {
   camera.image_pub = transport_.advertise(camera.name + "/image_rect", 1, image_status, image_status);
   camera.info_pub = nh_.advertise<sensor_msgs::CameraInfo>(camera.name + "/camera_info_rect", 1, info_status,
                                                            info_status);
+  if (row_lines_px_ > 0) {
+    camera.lines_pub = transport_.advertise(camera.name + "/image_rect_lines", 1, image_status, image_status);
+  }
 }
 
 void StereoRectifierNode::updateSubscription(Camera& camera) {
-  const bool wanted = camera.image_pub.getNumSubscribers() > 0 || camera.info_pub.getNumSubscribers() > 0;
+  const bool wanted = camera.image_pub.getNumSubscribers() > 0 || camera.info_pub.getNumSubscribers() > 0 ||
+                      (camera.lines_pub && camera.lines_pub.getNumSubscribers() > 0);
   if (wanted && !camera.image_sub) {
     camera.image_sub = transport_.subscribe(
         camera.name + "/image_raw", 2, [this, &camera](const sensor_msgs::ImageConstPtr& msg) { onImage(camera, msg); },
@@ -119,10 +125,27 @@ void StereoRectifierNode::onImage(Camera& camera, const sensor_msgs::ImageConstP
     ROS_ERROR_THROTTLE(5.0, "stereo_rectifier: %s %s", camera.name.c_str(), e.what());
     return;
   }
-  camera.image_pub.publish(cv_bridge::CvImage(msg->header, msg->encoding, rectified).toImageMsg());
+  const cv_bridge::CvImageConstPtr rectified_image =
+      boost::make_shared<const cv_bridge::CvImage>(msg->header, msg->encoding, rectified);
+  camera.image_pub.publish(rectified_image->toImageMsg());
   sensor_msgs::CameraInfo info = camera.rect_info;
   info.header = msg->header;
   camera.info_pub.publish(info);
+  if (camera.lines_pub && camera.lines_pub.getNumSubscribers() > 0) publishRowLines(camera, rectified_image);
+}
+
+void StereoRectifierNode::publishRowLines(Camera& camera, const cv_bridge::CvImageConstPtr& rectified) {
+  cv_bridge::CvImagePtr lines;
+  try {
+    lines = cv_bridge::cvtColor(rectified, sensor_msgs::image_encodings::BGR8);
+  } catch (const cv_bridge::Exception& e) {
+    ROS_ERROR_THROTTLE(5.0, "stereo_rectifier: %s image_rect_lines: %s", camera.name.c_str(), e.what());
+    return;
+  }
+  for (int row = 0; row < lines->image.rows; row += row_lines_px_) {
+    cv::line(lines->image, cv::Point(0, row), cv::Point(lines->image.cols - 1, row), cv::Scalar(0, 255, 0), 1);
+  }
+  camera.lines_pub.publish(lines->toImageMsg());
 }
 
 }  // namespace oneshot_calib

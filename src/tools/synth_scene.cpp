@@ -2,10 +2,12 @@
 //
 //   rosrun oneshot_calib synth_scene --out DIR [--seed N] [--blur S] [--noise S]
 //       [--gain G] [--boards N] [--no-margin] [--no-clutter] [--roll-max-deg D]
-//       [--supersampling N] [--bag]
+//       [--supersampling N] [--bag] [--bag-frames N]
 //
-// Writes DIR/left.png, DIR/right.png, DIR/ground_truth.yaml and, with --bag,
-// DIR/scene.bag (docs/synthetic_scenes.md). Exit codes: 0 done, 1 failure, 2 bad arguments.
+// Writes DIR/left.png, DIR/right.png, DIR/ground_truth.yaml, the true rig as
+// DIR/true_calib_cam_to_cam.txt and, with --bag, DIR/scene.bag: the pair as a static
+// sequence of --bag-frames frames at 10 Hz (docs/synthetic_scenes.md).
+// Exit codes: 0 done, 1 failure, 2 bad arguments.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +20,7 @@
 
 #include "oneshot_calib/core/errors.h"
 #include "oneshot_calib/core/ground_truth.h"
+#include "oneshot_calib/core/kitti_calibration.h"
 #include "oneshot_calib/core/scene_layout.h"
 #include "oneshot_calib/core/scene_renderer.h"
 #include "support/stereo_bag.h"
@@ -28,16 +31,21 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: synth_scene --out DIR [--seed N] [--blur S] [--noise S] [--gain G] [--boards N] "
-    "[--no-margin] [--no-clutter] [--roll-max-deg D] [--supersampling N] [--bag]";
-/// Header stamp and bag time of both images: 2011-09-26 00:00:00 UTC (KITTI's
+    "[--no-margin] [--no-clutter] [--roll-max-deg D] [--supersampling N] [--bag] [--bag-frames N]";
+/// Header stamp and bag time of the first frame: 2011-09-26 00:00:00 UTC (KITTI's
 /// recording day), fixed so that the same seed gives the same bag.
 constexpr std::uint32_t kStampSec = 1316995200;
+/// Time between the bag's frames [s] (KITTI's 10 Hz).
+constexpr double kBagPeriodS = 0.1;
 
 struct Arguments {
   std::string out_dir;
   core::LayoutOptions layout;
   core::RenderOptions render;
   bool bag = false;
+  /// Frames in the bag: a one-frame bag played with rosbag play --loop would be
+  /// replayed as fast as it can be sent.
+  int bag_frames = 10;
 };
 
 class UsageError : public std::runtime_error {
@@ -91,12 +99,23 @@ Arguments parseArguments(int argc, char** argv) {
       a.render.supersampling = static_cast<int>(parseInteger(flag, value(), 1));
     } else if (flag == "--bag") {
       a.bag = true;
+    } else if (flag == "--bag-frames") {
+      a.bag_frames = static_cast<int>(parseInteger(flag, value(), 1));
     } else {
       throw UsageError("unknown argument '" + flag + "'");
     }
   }
   if (a.out_dir.empty()) throw UsageError("--out DIR is required");
   return a;
+}
+
+/// The scene's true rig with its rectification at KITTI's rectified size.
+void writeTrueCalibration(const std::filesystem::path& path, const core::StereoRig& rig) {
+  core::KittiCalibration calibration;
+  calibration.calib_time = "synthetic scene (true rig)";
+  calibration.rig = rig;
+  calibration.rectification = core::computeRectification(rig);
+  core::writeKittiCalibration(path.string(), calibration);
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -132,7 +151,11 @@ int main(int argc, char** argv) {
     writePng(dir / "left.png", left);
     writePng(dir / "right.png", right);
     core::writeGroundTruth((dir / "ground_truth.yaml").string(), truth);
-    if (args.bag) oneshot_calib::tools::writeStereoBag((dir / "scene.bag").string(), left, right, ros::Time(kStampSec, 0));
+    writeTrueCalibration(dir / "true_calib_cam_to_cam.txt", scene.rig);
+    if (args.bag) {
+      oneshot_calib::tools::writeStereoBag((dir / "scene.bag").string(), left, right, ros::Time(kStampSec, 0),
+                                           args.bag_frames, kBagPeriodS);
+    }
 
     int corners = 0;
     for (const core::BoardTarget& b : scene.boards) corners += b.cornerCount();

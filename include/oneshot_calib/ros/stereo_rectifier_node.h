@@ -15,8 +15,13 @@
 ///                       one composed map
 ///   ~interpolation      nearest | linear (default) | cubic | lanczos
 ///   ~image_transport    transport of the input images (default raw)
+///   ~row_lines_px       if > 0, also publish left/image_rect_lines and
+///                       right/image_rect_lines: the rectified image as bgr8 with a
+///                       horizontal line every row_lines_px rows, to judge row
+///                       alignment by eye (default 0: not advertised)
 /// Missing calibration, images of the wrong size or a Bayer encoding: a throttled
 /// error naming the cause (both sizes); the node keeps running.
+#include <cv_bridge/cv_bridge.h>
 #include <image_transport/image_transport.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -44,6 +49,7 @@ class StereoRectifierNode {
     image_transport::Subscriber image_sub;
     ros::Subscriber info_sub;
     image_transport::Publisher image_pub;
+    image_transport::Publisher lines_pub;  ///< only with ~row_lines_px > 0
     ros::Publisher info_pub;
     std::optional<sensor_msgs::CameraInfo> last_info;  ///< the calibration in use (topic mode)
     std::unique_ptr<core::CameraRectifier> rectifier;
@@ -54,6 +60,7 @@ class StereoRectifierNode {
   void updateSubscription(Camera& camera);
   void onCameraInfo(Camera& camera, const sensor_msgs::CameraInfoConstPtr& msg);
   void onImage(Camera& camera, const sensor_msgs::ImageConstPtr& msg);
+  void publishRowLines(Camera& camera, const cv_bridge::CvImageConstPtr& rectified);
   /// Builds the camera's rectifier for `target` (and ~input_calibration if set).
   void setCalibration(Camera& camera, const core::RectifiedCamera& target);
 
@@ -62,6 +69,7 @@ class StereoRectifierNode {
   image_transport::ImageTransport transport_;
   image_transport::TransportHints hints_;
   core::RectifierOptions options_;
+  int row_lines_px_ = 0;
   std::optional<core::KittiCalibration> input_calibration_;
   Camera left_;
   Camera right_;

@@ -20,11 +20,14 @@ sensor_msgs::ImagePtr monoMessage(const cv::Mat& image, const char* frame_id, co
 }  // namespace
 
 void writeStereoBag(const std::string& path, const cv::Mat& left, const cv::Mat& right,
-                    const ros::Time& stamp) {
+                    const ros::Time& first_stamp, int frames, double period_s) {
   try {
     rosbag::Bag bag(path, rosbag::bagmode::Write);
-    bag.write(kLeftImageTopic, stamp, monoMessage(left, kLeftFrameId, stamp));
-    bag.write(kRightImageTopic, stamp, monoMessage(right, kRightFrameId, stamp));
+    for (int k = 0; k < frames; ++k) {
+      const ros::Time stamp = first_stamp + ros::Duration(k * period_s);
+      bag.write(kLeftImageTopic, stamp, monoMessage(left, kLeftFrameId, stamp));
+      bag.write(kRightImageTopic, stamp, monoMessage(right, kRightFrameId, stamp));
+    }
     bag.close();
   } catch (const rosbag::BagException& e) {
     throw std::runtime_error("cannot write bag " + path + ": " + e.what());

@@ -1,0 +1,48 @@
+<!-- The whole workflow on a bag: play it, detect the boards in both cameras, calibrate,
+     rectify with the new calibration, show it all in rviz (rviz/oneshot_calib.rviz).
+     First a bag: synth_scene with the options out /tmp/demo, seed 1, bag (README), then
+     roslaunch oneshot_calib demo.launch                      (plays /tmp/demo/scene.bag in a loop)
+     roslaunch oneshot_calib demo.launch bag:=kitti_2011_09_26_drive_0119_sync.bag
+     With calibration_file set, the calibrator is left out: the detectors only annotate
+     the images and the rectifier uses the file (e.g. synth_scene's true_calib_cam_to_cam.txt). -->
+<launch>
+  <!-- Bag with both cameras; played in a loop. -->
+  <arg name="bag" default="/tmp/demo/scene.bag"/>
+  <!-- Raw image topics in the bag (kitti2bag's grey cameras). -->
+  <arg name="left_image" default="/kitti/camera_gray_left/image_raw"/>
+  <arg name="right_image" default="/kitti/camera_gray_right/image_raw"/>
+  <!-- Empty: calibrate (kitti_calibration.launch); else rectify with this calibration. -->
+  <arg name="calibration_file" default=""/>
+  <!-- Start rviz with rviz/oneshot_calib.rviz. -->
+  <arg name="rviz" default="true"/>
+
+  <node pkg="rosbag" type="play" name="bag_player" args="--loop $(arg bag)"/>
+
+  <group if="$(eval calibration_file == '')">
+    <include file="$(find oneshot_calib)/launch/kitti_calibration.launch">
+      <arg name="left_image" value="$(arg left_image)"/>
+      <arg name="right_image" value="$(arg right_image)"/>
+    </include>
+  </group>
+  <group unless="$(eval calibration_file == '')">
+    <group ns="left">
+      <include file="$(find oneshot_calib)/launch/board_detector.launch">
+        <arg name="image" value="$(arg left_image)"/>
+      </include>
+    </group>
+    <group ns="right">
+      <include file="$(find oneshot_calib)/launch/board_detector.launch">
+        <arg name="image" value="$(arg right_image)"/>
+      </include>
+    </group>
+  </group>
+
+  <include file="$(find oneshot_calib)/launch/rectify.launch">
+    <arg name="left_image" value="$(arg left_image)"/>
+    <arg name="right_image" value="$(arg right_image)"/>
+    <arg name="calibration_file" value="$(arg calibration_file)"/>
+    <arg name="row_lines_px" value="16"/>
+  </include>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find oneshot_calib)/rviz/oneshot_calib.rviz"/>
+</launch>

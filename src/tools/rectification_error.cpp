@@ -1,0 +1,37 @@
+// rectification_error: how well a calibration aligns the rows of a synthetic scene.
+// Maps the exact corners of the scene (ground_truth.yaml, both raw images) into the
+// calibration's rectified images and prints the vertical disparity v_left - v_right
+// (RMS, mean, max |.|) [px]. See docs/rectification.md.
+#include <cstdio>
+
+#include "oneshot_calib/core/ground_truth.h"
+#include "oneshot_calib/core/stereo_calibration_file.h"
+#include "oneshot_calib/core/vertical_disparity.h"
+#include "support/command_line.h"
+
+using namespace oneshot_calib;
+
+namespace {
+
+const char* const kUsage =
+    "rectification_error --truth GROUND_TRUTH.yaml --calib CALIB\n"
+    "  CALIB: calib_cam_to_cam.txt or LEFT.yaml,RIGHT.yaml";
+
+int run(int argc, char** argv) {
+  const tools::CommandLine args(argc, argv, {"truth", "calib"});
+  const core::GroundTruth truth = core::readGroundTruth(args.value("truth"));
+  const core::KittiCalibration calibration = core::readStereoCalibration(args.value("calib"));
+  const core::VerticalDisparity disparity = core::measureVerticalDisparity(
+      truth, core::RectifiedCamera::fromCalibration(calibration, core::StereoSide::kLeft),
+      core::RectifiedCamera::fromCalibration(calibration, core::StereoSide::kRight));
+  std::printf("rectification_error: %d true corners in both images; vertical disparity v_left - v_right after "
+              "rectification: RMS %.4g px, mean %+.4g px, max |.| %.4g px\n",
+              disparity.corners, disparity.rms_px, disparity.mean_px, disparity.max_abs_px);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tools::runTool(kUsage, [&] { return run(argc, argv); });
+}
