@@ -2,10 +2,11 @@
 # The demo on the project's embedded default: installs the dependencies, builds,
 # renders a synthetic KITTI-like stereo scene with exact ground truth (synth_scene),
 # detects the boards in both images (detect_boards), prints the detection accuracy
-# against the truth (evaluate_detections), calibrates the pair (calibrate, if built;
-# else the scene's true rig, true_calib_cam_to_cam.txt), rectifies it (rectify) and
-# prints the vertical disparity of the true corners after rectification
-# (rectification_error).
+# against the truth (evaluate_detections), calibrates the rig from the image pair
+# (calibrate), prints the estimated against the true parameters (compare_calibration),
+# rectifies the pair with the new calibration (rectify) and prints the vertical
+# disparity of the true corners after rectification (rectification_error), also for
+# the scene's true rig (true_calib_cam_to_cam.txt) as the reference.
 # Usage: scripts/demo.sh [OUT_DIR]   (default out/demo; extra synth_scene options in
 #        SYNTH_SCENE_ARGS, e.g. SYNTH_SCENE_ARGS="--seed 3 --gain 1.6")
 set -euo pipefail
@@ -27,16 +28,16 @@ for camera in left right; do
 done
 echo "== evaluate_detections"
 rosrun oneshot_calib evaluate_detections "$OUT/ground_truth.yaml" "$OUT/left_boards.json" "$OUT/right_boards.json"
-CALIB="$OUT/true_calib_cam_to_cam.txt"
-if [ -x "$ROOT/build_ws/devel/lib/oneshot_calib/calibrate" ]; then
-  echo "== calibrate: left.png + right.png"
-  rosrun oneshot_calib calibrate --left "$OUT/left.png" --right "$OUT/right.png" --out "$OUT/calibration"
-  CALIB="$OUT/calibration/calib_cam_to_cam.txt"
-else
-  echo "== no calibrate tool in this build: rectifying with the scene's true rig ($CALIB)"
-fi
-echo "== rectify: with $CALIB into $OUT/rectified"
-rosrun oneshot_calib rectify --calib "$CALIB" --left "$OUT/left.png" --right "$OUT/right.png" --out "$OUT/rectified"
-echo "== rectification_error: the true corners in the rectified images"
-rosrun oneshot_calib rectification_error --truth "$OUT/ground_truth.yaml" --calib "$CALIB"
-echo "Images, detections (JSON), annotated images and the rectified pair (rectified/) are in $OUT"
+echo "== calibrate: left.png + right.png (square 0.06 m)"
+rosrun oneshot_calib calibrate --left "$OUT/left.png" --right "$OUT/right.png" --square 0.06 --out "$OUT/calibration"
+echo "== compare_calibration: estimated vs true parameters"
+rosrun oneshot_calib compare_calibration --truth "$OUT/ground_truth.yaml" --report "$OUT/calibration/report.yaml"
+echo "== rectify: the pair with the new calibration into $OUT/rectified"
+rosrun oneshot_calib rectify --calib "$OUT/calibration/calib_cam_to_cam.txt" --left "$OUT/left.png" \
+  --right "$OUT/right.png" --out "$OUT/rectified"
+echo "== rectification_error: the true corners in the rectified images, new calibration"
+rosrun oneshot_calib rectification_error --truth "$OUT/ground_truth.yaml" --calib "$OUT/calibration/calib_cam_to_cam.txt"
+echo "== rectification_error: the same with the true rig, for reference"
+rosrun oneshot_calib rectification_error --truth "$OUT/ground_truth.yaml" --calib "$OUT/true_calib_cam_to_cam.txt"
+echo "Images, detections (JSON), annotated images, the calibration (calibration/) and the rectified pair"
+echo "(rectified/) are in $OUT"
