@@ -2,7 +2,7 @@
      rectify with the new calibration, show it all in rviz (rviz/oneshot_calib.rviz).
      First a bag: synth_scene with the options out /tmp/demo, seed 1, bag (README), then
      roslaunch oneshot_calib demo.launch                      (plays /tmp/demo/scene.bag in a loop)
-     roslaunch oneshot_calib demo.launch bag:=kitti_2011_09_26_drive_0119_sync.bag
+     roslaunch oneshot_calib demo.launch bag:=kitti_2011_09_26_drive_0119_sync.bag square_size:=0.0995
      With calibration_file set, the calibrator is left out: the detectors only annotate
      the images and the rectifier uses the file (e.g. synth_scene's true_calib_cam_to_cam.txt). -->
 <launch>
@@ -13,6 +13,11 @@
   <arg name="right_image" default="/kitti/camera_gray_right/image_raw"/>
   <!-- Empty: calibrate (kitti_calibration.launch); else rectify with this calibration. -->
   <arg name="calibration_file" default=""/>
+  <!-- Checkerboard square [m]: synth_scene's boards; KITTI's are 0.0995. -->
+  <arg name="square_size" default="0.06"/>
+  <!-- Folder for the calibrator's files (calib_cam_to_cam.txt, left.yaml, right.yaml,
+       report.yaml); empty writes none. -->
+  <arg name="output_dir" default=""/>
   <!-- Start rviz with rviz/oneshot_calib.rviz. -->
   <arg name="rviz" default="true"/>
 
@@ -22,6 +27,8 @@
     <include file="$(find oneshot_calib)/launch/kitti_calibration.launch">
       <arg name="left_image" value="$(arg left_image)"/>
       <arg name="right_image" value="$(arg right_image)"/>
+      <arg name="square_size" value="$(arg square_size)"/>
+      <arg name="output_dir" value="$(arg output_dir)"/>
     </include>
   </group>
   <group unless="$(eval calibration_file == '')">

@@ -6,10 +6,6 @@
 // right/image_rect are the raw images rectified with that calibration;
 // camera_info_rect is its rectified camera_info; image_rect_lines carries the row
 // lines; the files in ~output_dir (if set) hold the published calibration.
-//
-// ~stand_in_calibration (bool): the test itself publishes the true rig's calibration
-// (written and read back through the KITTI file writer) on left/camera_info and
-// right/camera_info, in place of stereo_calibrator_node.
 #include <gtest/gtest.h>
 
 #include <cv_bridge/cv_bridge.h>
@@ -74,28 +70,6 @@ class FullChainTest : public testing::Test {
       subs_.push_back(nh_.subscribe<sensor_msgs::Image>(
           side + "/image_rect_lines", 1, [&out](const sensor_msgs::ImageConstPtr& m) { out.lines = m; }));
     }
-    if (ros::NodeHandle("~").param("stand_in_calibration", false)) publishTrueCalibration(scene.rig);
-  }
-
-  /// The true rig through the KITTI writer and reader, rectified at the raw size as
-  /// a ROS calibration is, latched on left/camera_info and right/camera_info.
-  void publishTrueCalibration(const core::StereoRig& rig) {
-    core::KittiCalibration calibration;
-    calibration.calib_time = "true rig";
-    calibration.rig = rig;
-    calibration.rectification = core::computeRectification(rig, {cv::Size(rig.left.width_px, rig.left.height_px), 0.0});
-    const std::string path = testing::TempDir() + "/full_chain_true_calib_cam_to_cam.txt";
-    core::writeKittiCalibration(path, calibration);
-    const core::KittiCalibration read = core::readKittiCalibration(path);
-    std::remove(path.c_str());
-    for (const core::StereoSide side : {core::StereoSide::kLeft, core::StereoSide::kRight}) {
-      const std::string name = core::toString(side);
-      sensor_msgs::CameraInfo info = toMsg(core::cameraInfoFromKitti(read, side, frame_ids_[name]));
-      info.header.frame_id = frame_ids_[name];
-      info.header.stamp = ros::Time(kStampS);
-      info_pubs_[name] = nh_.advertise<sensor_msgs::CameraInfo>(name + "/camera_info", 1, true);
-      info_pubs_[name].publish(info);
-    }
   }
 
   void publishRawPair() {
@@ -154,7 +128,7 @@ class FullChainTest : public testing::Test {
   core::GroundTruth truth_;
   std::map<std::string, cv::Mat> raw_;
   std::map<std::string, std::string> frame_ids_;
-  std::map<std::string, ros::Publisher> raw_pubs_, info_pubs_;
+  std::map<std::string, ros::Publisher> raw_pubs_;
   std::vector<ros::Subscriber> subs_;
   std::map<std::string, Outputs> outputs_;
 };
@@ -239,6 +213,7 @@ TEST_F(FullChainTest, RectifiedImagesAlignTheTrueCornersRows) {
   EXPECT_LT((kitti.rig.T_01_m - published.rig.T_01_m).cwiseAbs().maxCoeff(), 1e-6) << kitti_path;
   EXPECT_NEAR(kitti.rig.left.fx, published.rig.left.fx, 1e-6 * published.rig.left.fx) << kitti_path;
   EXPECT_NEAR(kitti.rig.right.k1, published.rig.right.k1, 1e-6) << kitti_path;
+  std::filesystem::remove_all(output_dir);
 }
 
 }  // namespace
