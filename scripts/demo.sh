@@ -3,7 +3,10 @@
 # renders a synthetic KITTI-like stereo scene with exact ground truth (synth_scene),
 # detects the boards in both images (detect_boards), prints the detection accuracy
 # against the truth (evaluate_detections), calibrates the rig from the image pair
-# (calibrate) and prints the estimated against the true parameters (compare_calibration).
+# (calibrate), prints the estimated against the true parameters (compare_calibration),
+# rectifies the pair with the new calibration (rectify) and prints the vertical
+# disparity of the true corners after rectification (rectification_error), also for
+# the scene's true rig (true_calib_cam_to_cam.txt) as the reference.
 # Usage: scripts/demo.sh [OUT_DIR]   (default out/demo; extra synth_scene options in
 #        SYNTH_SCENE_ARGS, e.g. SYNTH_SCENE_ARGS="--seed 3 --gain 1.6")
 set -euo pipefail
@@ -29,4 +32,12 @@ echo "== calibrate: left.png + right.png (square 0.06 m)"
 rosrun oneshot_calib calibrate --left "$OUT/left.png" --right "$OUT/right.png" --square 0.06 --out "$OUT/calibration"
 echo "== compare_calibration: estimated vs true parameters"
 rosrun oneshot_calib compare_calibration --truth "$OUT/ground_truth.yaml" --report "$OUT/calibration/report.yaml"
-echo "Images, detections (JSON), annotated images and the calibration ($OUT/calibration) are in $OUT"
+echo "== rectify: the pair with the new calibration into $OUT/rectified"
+rosrun oneshot_calib rectify --calib "$OUT/calibration/calib_cam_to_cam.txt" --left "$OUT/left.png" \
+  --right "$OUT/right.png" --out "$OUT/rectified"
+echo "== rectification_error: the true corners in the rectified images, new calibration"
+rosrun oneshot_calib rectification_error --truth "$OUT/ground_truth.yaml" --calib "$OUT/calibration/calib_cam_to_cam.txt"
+echo "== rectification_error: the same with the true rig, for reference"
+rosrun oneshot_calib rectification_error --truth "$OUT/ground_truth.yaml" --calib "$OUT/true_calib_cam_to_cam.txt"
+echo "Images, detections (JSON), annotated images, the calibration (calibration/) and the rectified pair"
+echo "(rectified/) are in $OUT"
