@@ -3,6 +3,7 @@
 #include <chrono>
 #include <limits>
 
+#include "oneshot_calib/core/board_pose_reseeder.h"
 #include "oneshot_calib/core/bundle_adjustment.h"
 #include "oneshot_calib/core/calibration_checks.h"
 #include "oneshot_calib/core/calibration_diagnostics.h"
@@ -50,6 +51,20 @@ std::vector<BoardInfluence> leaveOneBoardOut(const std::vector<CalibrationTarget
   return influences;
 }
 
+/// From the homography start (zero distortion), strong lens distortion such as
+/// KITTI's (k1 about -0.37) can lead Levenberg-Marquardt into a local minimum when
+/// every term is free at once. A first solve with k1 the only free distortion term
+/// (k2, p1, p2, k3 held at zero unless the caller fixed them) gets the dominant
+/// term right; the full solve starts from there.
+void solveRadialFirst(const std::vector<CalibrationTarget>& targets, const CalibrationProblem& problem, bool weighted,
+                      CalibrationParameters* parameters) {
+  CalibrationOptions staged = problem.options;
+  for (CameraFixes* fixes : {&staged.fixed.left, &staged.fixed.right})
+    for (const Intrinsic term : {Intrinsic::k2, Intrinsic::p1, Intrinsic::p2, Intrinsic::k3})
+      if (!fixes->isFixed(term)) fixes->fix(term, 0.0);
+  BundleAdjustment(targets, staged, problem.stereo, weighted, parameters).solve();
+}
+
 }  // namespace
 
 CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem) const {
@@ -71,6 +86,8 @@ CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem)
   if (options.use_corner_covariances && !weighted)
     result.warnings.push_back("some boards carry no corner covariances: every corner is weighted alike");
 
+  solveRadialFirst(targets, problem, weighted, &parameters);
+  reseedBoardPoses(targets, options.square_m, &parameters);
   BundleAdjustment adjustment(targets, options, problem.stereo, weighted, &parameters);
   const BundleAdjustment::SolveSummary summary = adjustment.solve();
   result.iterations = summary.iterations;
