@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <optional>
 #include <string>
 
@@ -80,10 +79,17 @@ bool boxesApart(const cv::Rect2d& a, const cv::Rect2d& b, double gap_px) {
          a.y + a.height + gap_px <= b.y || b.y + b.height + gap_px <= a.y;
 }
 
+double leftCentroidU(const StereoRig& rig, const BoardTarget& board) {
+  double sum = 0.0;
+  for (const ProjectedCorner& c : projectCorners(rig, board, kLeftCamera)) sum += c.uv_px.x();
+  return sum / board.cornerCount();
+}
+
 /// A placed board with its outline boxes in both images.
 struct Placement {
   BoardTarget board;
   cv::Rect2d box[2];
+  double centroid_u = 0.0;  ///< of its corners in the left image [px]
   bool inside_right = true;
 };
 
@@ -110,31 +116,26 @@ std::optional<Placement> tryPlace(const LayoutOptions& o, BoardTarget board,
   board.T_cam0_board.linear() = R;
   board.T_cam0_board.translation() = ray * depth_m - R * centre_board;
 
-  Placement p{board, {}, true};
+  Placement p{board, {}, 0.0, true};
   if (!projectedOutlineBox(o.rig, board, kLeftCamera, &p.box[kLeftCamera]) ||
       !boxInside(p.box[kLeftCamera], left, o.image_margin_px))
     return std::nullopt;
   const double square_px = meanSquareSizePx(o.rig, board, kLeftCamera);
   if (square_px < o.min_square_px || square_px > o.max_square_px) return std::nullopt;
+  p.centroid_u = leftCentroidU(o.rig, board);
   if (!projectedOutlineBox(o.rig, board, kRightCamera, &p.box[kRightCamera])) return std::nullopt;
   p.inside_right = boxInside(p.box[kRightCamera], o.rig.right, o.image_margin_px);
 
   for (const Placement& q : placed) {
     for (int cam = 0; cam < 2; ++cam)
       if (!boxesApart(p.box[cam], q.box[cam], o.min_gap_px)) return std::nullopt;
-    const bool p_left_of_q = p.box[kLeftCamera].x < q.box[kLeftCamera].x;
+    const bool p_left_of_q = p.centroid_u < q.centroid_u;
     // Only the left-most board may leave the right image.
     if (!q.inside_right && p_left_of_q) return std::nullopt;
     if (!p.inside_right && !p_left_of_q) return std::nullopt;
   }
   if (!p.inside_right && !o.allow_left_board_outside_right) return std::nullopt;
   return p;
-}
-
-Eigen::Vector2d leftCentroid(const StereoRig& rig, const BoardTarget& board) {
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  for (const ProjectedCorner& c : projectCorners(rig, board, kLeftCamera)) sum += c.uv_px;
-  return sum / board.cornerCount();
 }
 
 }  // namespace
@@ -162,18 +163,11 @@ Scene makeKittiLikeScene(const LayoutOptions& options) {
     placed.push_back(*p);
   }
 
+  std::stable_sort(placed.begin(), placed.end(),
+                   [](const Placement& a, const Placement& b) { return a.centroid_u < b.centroid_u; });
   Scene scene;
   scene.rig = options.rig;
   for (const Placement& p : placed) scene.boards.push_back(p.board);
-  std::vector<double> centroid_u;
-  for (const BoardTarget& b : scene.boards) centroid_u.push_back(leftCentroid(scene.rig, b).x());
-  std::vector<size_t> order(scene.boards.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return centroid_u[a] < centroid_u[b]; });
-  std::vector<BoardTarget> sorted;
-  for (size_t i : order) sorted.push_back(scene.boards[i]);
-  scene.boards = std::move(sorted);
   return scene;
 }
 

@@ -25,11 +25,16 @@ void validate(const RenderOptions& o) {
         "finite gain > 0 and finite levels");
 }
 
-/// A board in the rendered camera's frame, ready for ray intersection.
+/// A board in the rendered camera's frame, ready for ray intersection. The board
+/// maps to the camera by X = A (x, y, 0) + origin, where A need not be exactly a
+/// rotation (KITTI's 7-digit R_01 is orthonormal to about 1e-7 only): the plane's
+/// normal is a0 x a1 and board coordinates come from the dual basis of (a0, a1), so
+/// the render agrees exactly with X_1 = R_01 X_0 + T_01.
 struct BoardRaster {
-  Eigen::Vector3d origin, x_axis, y_axis;  ///< board origin and axes in the camera frame
+  Eigen::Vector3d origin;          ///< board origin in the camera frame [m]
+  Eigen::Vector3d normal;          ///< a0 x a1
   double normal_dot_origin = 0.0;
-  Eigen::Vector3d normal;
+  Eigen::Vector3d x_dual, y_dual;  ///< x = x_dual . (X - origin), y = y_dual . (X - origin)
   double square_m = 0.0;
   int rows = 0, cols = 0;
   double x_lo = 0.0, x_hi = 0.0, y_lo = 0.0, y_hi = 0.0;  ///< extent with margin [m]
@@ -43,11 +48,12 @@ std::vector<BoardRaster> rasterBoards(const Scene& scene, int camera) {
   for (const BoardTarget& board : scene.boards) {
     BoardRaster r;
     const Eigen::Isometry3d T = T_cam_board(scene.rig, board, camera);
+    const Eigen::Vector3d a0 = T.linear().col(0), a1 = T.linear().col(1);
     r.origin = T.translation();
-    r.x_axis = T.linear().col(0);
-    r.y_axis = T.linear().col(1);
-    r.normal = T.linear().col(2);
+    r.normal = a0.cross(a1);
     r.normal_dot_origin = r.normal.dot(r.origin);
+    r.x_dual = a1.cross(r.normal) / r.normal.squaredNorm();
+    r.y_dual = r.normal.cross(a0) / r.normal.squaredNorm();
     r.square_m = board.square_m;
     r.rows = board.rows;
     r.cols = board.cols;
@@ -194,7 +200,7 @@ bool intersectPlane(const BoardRaster& b, const Eigen::Vector3d& ray, double* de
   *depth = b.normal_dot_origin / denominator;
   if (!(*depth > 0.0)) return false;
   const Eigen::Vector3d q = *depth * ray - b.origin;
-  *xy_m = {b.x_axis.dot(q), b.y_axis.dot(q)};
+  *xy_m = {b.x_dual.dot(q), b.y_dual.dot(q)};
   return true;
 }
 
@@ -217,8 +223,9 @@ bool shadeRay(const Eigen::Vector3d& ray, const std::vector<const BoardRaster*>&
 /// Decides a pixel that only one board can reach from its four corners: if all
 /// four lie in one cell of the board (or beyond one side of its outline), at least
 /// 1/100 px clear of the cell's edges, the whole pixel does (the pixel's footprint
-/// on the board is convex up to the bending of lines by the distortion, well below
-/// 1e-3 px over one pixel). Sets *grey, or *background if the pixel misses the board.
+/// on the board is convex up to the bending of lines by the distortion: at most
+/// 5e-4 px across a pixel for KITTI's lens). Sets *grey, or *background if the
+/// pixel misses the board.
 bool uniformPixel(const BoardRaster& b, const PixelUndistorter& undistorter, double u, double v,
                   const RenderOptions& o, double* grey, bool* background) {
   constexpr double kCorner[4][2] = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};

@@ -8,6 +8,7 @@
 // DIR/scene.bag (docs/synthetic_scenes.md). Exit codes: 0 done, 1 failure, 2 bad arguments.
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>

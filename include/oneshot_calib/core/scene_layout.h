@@ -30,7 +30,7 @@ struct LayoutOptions {
   double max_square_px = 20.0;
   double image_margin_px = 6.0;   ///< outlines (margin included) stay this far inside
   double min_gap_px = 8.0;        ///< gap between the outlines' bounding boxes [px]
-  /// If true, the board that is left-most in the left image may leave the right
+  /// If true, the board that is left-most in the left image (by centroid) may leave the right
   /// image (as at KITTI's left border); all others stay fully inside both.
   bool allow_left_board_outside_right = false;
   int attempts_per_board = 4000;  ///< random placements tried per board

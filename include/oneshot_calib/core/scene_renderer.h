@@ -18,7 +18,7 @@ struct RenderOptions {
   int supersampling = 8;
   double blur_sigma_px = 0.7;  ///< Gaussian optical blur [px], 0 = none
   double noise_sigma = 1.5;    ///< Gaussian sensor noise [grey levels], added after the gain
-  double gain = 1.0;           ///< exposure gain; > 1 over-exposes (clipping at 255)
+  double gain = 1.0;           ///< exposure gain; above 255 / white_level white squares clip
   double black_level = 30.0;   ///< black squares [grey levels, before gain]
   double white_level = 200.0;  ///< white squares and margins [grey levels, before gain]
   BackgroundOptions background;
