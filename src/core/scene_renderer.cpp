@@ -46,6 +46,8 @@ std::vector<BoardRaster> rasterBoards(const Scene& scene, int camera) {
   const cv::Rect image(0, 0, model.width_px, model.height_px);
   std::vector<BoardRaster> rasters;
   for (const BoardTarget& board : scene.boards) {
+    if (board.rows < 1 || board.cols < 1 || !(board.square_m > 0.0) || !(board.margin_squares >= 0.0))
+      throw InvalidInputError("renderView: a board needs rows, cols >= 1, square_m > 0, margin_squares >= 0");
     BoardRaster r;
     const Eigen::Isometry3d T = T_cam_board(scene.rig, board, camera);
     const Eigen::Vector3d a0 = T.linear().col(0), a1 = T.linear().col(1);

@@ -186,6 +186,9 @@ TEST(SceneRenderer, RejectsBadOptions) {
   o.blur_sigma_px = -1.0;
   EXPECT_THROW(renderView(scene, kLeftCamera, o), InvalidInputError);
   EXPECT_THROW(renderView(scene, 2, RenderOptions()), InvalidInputError);
+  Scene bad_board = scene;
+  bad_board.boards[0].square_m = 0.0;
+  EXPECT_THROW(renderView(bad_board, kLeftCamera, RenderOptions()), InvalidInputError);
 }
 
 int main(int argc, char** argv) {
