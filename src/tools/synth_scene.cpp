@@ -10,6 +10,7 @@
 // Exit codes: 0 done, 1 failure, 2 bad arguments.
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
