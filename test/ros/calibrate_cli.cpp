@@ -30,7 +30,7 @@ class CalibrateCli : public oneshot_calib::testing_support::ToolTest {
 };
 
 TEST_F(CalibrateCli, PairAndBagGiveTheSameCalibrationCloseToTheTruth) {
-  render();
+  render("--bag-frames 1");  // one frame: exactly the pair's data
   const ToolRun from_pair = run("calibrate", pair() + " --square 0.06 --out " + path("pair"));
   ASSERT_EQ(from_pair.exit_code, 0) << from_pair.err;
   EXPECT_NE(from_pair.out.find("rms [px]"), std::string::npos) << from_pair.out;
