@@ -220,4 +220,22 @@ GroundTruth readGroundTruth(const std::string& path) {
   return truth;
 }
 
+std::vector<Board> trueBoardsInImage(const GroundTruth& truth, int camera) {
+  std::vector<Board> boards;
+  for (size_t b = 0; b < truth.scene.boards.size(); ++b) {
+    const BoardTarget& target = truth.scene.boards[b];
+    Board board;
+    board.id = static_cast<int>(b);
+    board.rows = target.rows;
+    board.cols = target.cols;
+    bool inside = true;
+    for (const ProjectedCorner& corner : truth.corners[b][static_cast<size_t>(camera)]) {
+      inside = inside && corner.in_image;
+      board.corners_px.emplace_back(corner.uv_px.x(), corner.uv_px.y());
+    }
+    if (inside) boards.push_back(std::move(board));
+  }
+  return boards;
+}
+
 }  // namespace oneshot_calib::core

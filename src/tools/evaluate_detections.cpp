@@ -26,38 +26,11 @@ constexpr const char* kUsage =
     "  LEFT.json, RIGHT.json  detect_boards --json output for the scene's left and right image\n"
     "exit codes: 0 done, 1 bad arguments, 2 an input file that cannot be read\n";
 
-/// The true boards fully inside a camera's image, as boards in the truth's corner
-/// order (the board frame's: row-major from its top-left inner corner); their indices
-/// in the scene in *scene_index. Boards partly outside the image are counted in *partial.
-std::vector<core::Board> visibleTrueBoards(const core::GroundTruth& truth, int camera,
-                                           std::vector<int>* scene_index, int* partial) {
-  std::vector<core::Board> boards;
-  *partial = 0;
-  for (size_t b = 0; b < truth.scene.boards.size(); ++b) {
-    const core::BoardTarget& target = truth.scene.boards[b];
-    core::Board board;
-    board.id = static_cast<int>(b);
-    board.rows = target.rows;
-    board.cols = target.cols;
-    bool all_in = true;
-    for (const core::ProjectedCorner& c : truth.corners[b][camera]) {
-      all_in = all_in && c.in_image;
-      board.corners_px.emplace_back(c.uv_px.x(), c.uv_px.y());
-    }
-    if (!all_in) {
-      ++*partial;
-      continue;
-    }
-    boards.push_back(std::move(board));
-    scene_index->push_back(static_cast<int>(b));
-  }
-  return boards;
-}
-
 void printCamera(const char* name, const core::GroundTruth& truth, int camera, const core::ImageDetections& d) {
-  std::vector<int> scene_index;
-  int partial = 0;
-  const std::vector<core::Board> present = visibleTrueBoards(truth, camera, &scene_index, &partial);
+  const std::vector<core::Board> present = core::trueBoardsInImage(truth, camera);
+  std::vector<int> scene_index;  // of each present board
+  for (const core::Board& b : present) scene_index.push_back(b.id);
+  const int partial = static_cast<int>(truth.scene.boards.size() - present.size());
   const core::DetectionEvaluation e = core::evaluateDetections(present, d.boards);
   int reordered = 0;
   for (const core::BoardMatch& m : e.matches) reordered += m.same_order ? 0 : 1;

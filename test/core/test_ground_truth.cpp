@@ -35,6 +35,24 @@ TEST(GroundTruth, CornersAreTheSceneProjections) {
   EXPECT_EQ(truth.cornersInImage(kRightCamera), corners);
 }
 
+TEST(GroundTruth, TrueBoardsInImageKeepOnlyWholeBoardsWithTheirSceneIndex) {
+  LayoutOptions layout;
+  layout.allow_left_board_outside_right = true;
+  Scene scene = makeKittiLikeScene(layout);
+  // Push board 0 (left-most) out of the left image, partly or wholly.
+  scene.boards[0].T_cam0_board.translation().x() -= 3.0;
+  const GroundTruth truth = makeGroundTruth(scene, RenderOptions());
+  const std::vector<Board> left = trueBoardsInImage(truth, kLeftCamera);
+  ASSERT_EQ(left.size(), scene.boards.size() - 1);
+  for (const Board& b : left) {
+    ASSERT_GT(b.id, 0);
+    EXPECT_EQ(b.rows, scene.boards[b.id].rows);
+    EXPECT_EQ(b.cols, scene.boards[b.id].cols);
+    ASSERT_EQ(b.corners_px.size(), static_cast<size_t>(b.rows * b.cols));
+    EXPECT_EQ(b.corners_px[0].x, truth.corners[b.id][kLeftCamera][0].uv_px.x());
+  }
+}
+
 TEST(GroundTruth, WriteReadRoundTripIsExact) {
   LayoutOptions layout;
   layout.seed = 7;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "oneshot_calib/core/board.h"
 #include "oneshot_calib/core/scene.h"
 #include "oneshot_calib/core/scene_renderer.h"
 
@@ -23,6 +24,11 @@ struct GroundTruth {
 
 /// The scene's exact corner projections into both cameras.
 GroundTruth makeGroundTruth(const Scene& scene, const RenderOptions& render);
+
+/// The true boards whose every corner is inside the camera's image, in the truth's
+/// corner order (the board frame's, row-major from its first inner corner), each with
+/// id = its index in the scene.
+std::vector<Board> trueBoardsInImage(const GroundTruth& truth, int camera);
 
 /// Writes the file (YAML if the name ends in .yaml or .yml). Throws IoError naming it.
 void writeGroundTruth(const std::string& path, const GroundTruth& truth);

@@ -5,24 +5,6 @@
 
 namespace oneshot_calib::tools {
 
-std::vector<core::Board> trueBoards(const core::GroundTruth& truth, int camera) {
-  std::vector<core::Board> boards;
-  for (size_t b = 0; b < truth.scene.boards.size(); ++b) {
-    const core::BoardTarget& target = truth.scene.boards[b];
-    core::Board board;
-    board.id = static_cast<int>(b);
-    board.rows = target.rows;
-    board.cols = target.cols;
-    bool inside = true;
-    for (const core::ProjectedCorner& corner : truth.corners[b][static_cast<size_t>(camera)]) {
-      inside = inside && corner.in_image;
-      board.corners_px.emplace_back(corner.uv_px.x(), corner.uv_px.y());
-    }
-    if (inside) boards.push_back(std::move(board));
-  }
-  return boards;
-}
-
 std::vector<SyntheticFrame> renderStereoFrames(const ImagingCondition& condition, std::uint64_t seed) {
   core::LayoutOptions layout;
   layout.seed = seed;
@@ -40,7 +22,7 @@ std::vector<SyntheticFrame> renderStereoFrames(const ImagingCondition& condition
     frame.seed = seed;
     frame.camera = camera;
     frame.image = core::renderView(scene, camera, render);
-    frame.truth = trueBoards(truth, camera);
+    frame.truth = core::trueBoardsInImage(truth, camera);
     frames.push_back(std::move(frame));
   }
   return frames;

@@ -29,9 +29,6 @@ struct SyntheticFrame {
   std::vector<core::Board> truth;  ///< rows, cols and exact corners_px, board-frame order
 };
 
-/// The true boards of one camera: those whose every corner is in the image.
-std::vector<core::Board> trueBoards(const core::GroundTruth& truth, int camera);
-
 /// Scene `seed` (layout and render seed alike, as synth_scene --seed) under the
 /// condition, both cameras: {left, right}.
 std::vector<SyntheticFrame> renderStereoFrames(const ImagingCondition& condition, std::uint64_t seed);
