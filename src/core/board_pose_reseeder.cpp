@@ -47,8 +47,9 @@ Eigen::Matrix3d fromRvec(const cv::Vec3d& rvec) {
 /// The best of the current pose and both refined IPPE solutions; true if replaced.
 bool bestPose(const Board& board, double square_m, const IntrinsicBlock& intrinsics, CameraPose* pose) {
   const std::vector<cv::Point3d> object = boardPoints(board.rows, board.cols, square_m);
-  const cv::Matx33d K(intrinsics[0], 0.0, intrinsics[2], 0.0, intrinsics[1], intrinsics[3], 0.0, 0.0, 1.0);
-  const cv::Matx<double, 1, 5> D(intrinsics[4], intrinsics[5], intrinsics[6], intrinsics[7], intrinsics[8]);
+  const CameraModel camera = cameraFromBlock(intrinsics, cv::Size());
+  const cv::Matx33d K = camera.K();
+  const cv::Matx<double, 1, 5> D = camera.D();
   const cv::Vec3d rvec0 = toRvec(pose->R), tvec0(pose->t.x(), pose->t.y(), pose->t.z());
   const double current = reprojectionRms(object, board.corners_px, K, D, rvec0, tvec0);
   std::vector<cv::Mat> rvecs, tvecs;

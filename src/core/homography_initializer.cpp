@@ -18,15 +18,11 @@ struct RigidPose {
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
 };
 
-cv::Matx33d cameraMatrix(const IntrinsicBlock& intrinsics) {
-  return {intrinsics[0], 0.0, intrinsics[2], 0.0, intrinsics[1], intrinsics[3], 0.0, 0.0, 1.0};
-}
-
 /// Pose of a board in a camera (planar PnP with the initial intrinsics).
 RigidPose boardPose(const Board& board, const IntrinsicBlock& intrinsics, double square_m) {
-  const cv::Matx<double, 1, 5> D(intrinsics[4], intrinsics[5], intrinsics[6], intrinsics[7], intrinsics[8]);
+  const CameraModel camera = cameraFromBlock(intrinsics, cv::Size());
   cv::Vec3d rvec, tvec;
-  if (!cv::solvePnP(boardPoints(board.rows, board.cols, square_m), board.corners_px, cameraMatrix(intrinsics), D, rvec,
+  if (!cv::solvePnP(boardPoints(board.rows, board.cols, square_m), board.corners_px, camera.K(), camera.D(), rvec,
                     tvec, false, cv::SOLVEPNP_IPPE))
     throw CalibrationError("the pose of board " + std::to_string(board.id) + " cannot be initialised");
   cv::Matx33d R;
