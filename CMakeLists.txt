@@ -27,11 +27,9 @@ catkin_package(
                  image_transport cv_bridge tf2_ros message_runtime
   DEPENDS OpenCV EIGEN3)
 
-# --- ROS-free core: OpenCV, Eigen and Ceres only -------------------------------
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
-add_library(oneshot_calib_core ${CORE_SOURCES})
-target_include_directories(oneshot_calib_core PUBLIC include ${OpenCV_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(oneshot_calib_core PUBLIC ${OpenCV_LIBS} Ceres::ceres)
+# --- ROS-free libraries: oneshot_calib_core, oneshot_calib_sim (cmake/core_libraries.cmake)
+set(ONESHOT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+include(cmake/core_libraries.cmake)
 
 # --- ROS layer: node classes and message conversions ---------------------------
 file(GLOB ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
@@ -40,23 +38,50 @@ target_include_directories(oneshot_calib_ros PUBLIC include ${catkin_INCLUDE_DIR
 target_link_libraries(oneshot_calib_ros PUBLIC oneshot_calib_core ${catkin_LIBRARIES})
 add_dependencies(oneshot_calib_ros ${PROJECT_NAME}_generate_messages_cpp)
 
-# --- nodes (src/nodes/<name>.cpp) and command-line tools (src/tools/<name>.cpp) --
+# --- shared code of the tools (src/tools/support), each library only what it needs --
+# oneshot_calib_tool_support: the command line and image files (core only).
+add_library(oneshot_calib_tool_support src/tools/support/command_line.cpp src/tools/support/image_sources.cpp)
+target_link_libraries(oneshot_calib_tool_support PUBLIC oneshot_calib_core)
+# oneshot_calib_tool_bag: stereo pairs in rosbags (rosbag API, no master).
+add_library(oneshot_calib_tool_bag src/tools/support/stereo_bag.cpp)
+target_link_libraries(oneshot_calib_tool_bag PUBLIC oneshot_calib_ros)
+# oneshot_calib_benchmark_support: OpenCV baselines and synthetic frames of the benchmarks.
+add_library(oneshot_calib_benchmark_support
+  src/tools/support/one_shot_mono_calibration.cpp src/tools/support/opencv_corner_baselines.cpp
+  src/tools/support/region_error_grid.cpp src/tools/support/synthetic_frames.cpp)
+target_link_libraries(oneshot_calib_benchmark_support PUBLIC oneshot_calib_sim)
+
+# --- nodes (src/nodes/<name>.cpp): the ROS layer only ---------------------------
 file(GLOB NODE_SOURCES CONFIGURE_DEPENDS src/nodes/*.cpp)
-file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS src/tools/*.cpp)
-file(GLOB TOOL_SUPPORT_SOURCES CONFIGURE_DEPENDS src/tools/support/*.cpp)
-if(TOOL_SUPPORT_SOURCES)
-  add_library(oneshot_calib_tool_support ${TOOL_SUPPORT_SOURCES})
-  target_link_libraries(oneshot_calib_tool_support PUBLIC oneshot_calib_ros)
-  set(TOOL_SUPPORT_LIB oneshot_calib_tool_support)
-endif()
-foreach(src ${NODE_SOURCES} ${TOOL_SOURCES})
+foreach(src ${NODE_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} oneshot_calib_ros ${TOOL_SUPPORT_LIB})
+  target_link_libraries(${name} oneshot_calib_ros)
   install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 
-install(TARGETS oneshot_calib_core oneshot_calib_ros
+# --- command-line tools (src/tools/<name>.cpp): what each uses, no more ----------
+# Every tool links oneshot_calib_tool_support; TOOL_LIBS_<name> adds the rest.
+# Benchmarks (benchmark_*) are built for developers and not installed.
+set(TOOL_LIBS_calibrate oneshot_calib_tool_bag)
+set(TOOL_LIBS_synth_scene oneshot_calib_sim oneshot_calib_tool_bag)
+set(TOOL_LIBS_evaluate_detections oneshot_calib_sim)
+set(TOOL_LIBS_compare_calibration oneshot_calib_sim)
+set(TOOL_LIBS_rectification_error oneshot_calib_sim)
+file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS src/tools/*.cpp)
+foreach(src ${TOOL_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} oneshot_calib_tool_support ${TOOL_LIBS_${name}})
+  if(name MATCHES "^benchmark_")
+    target_link_libraries(${name} oneshot_calib_benchmark_support)
+  else()
+    install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  endif()
+endforeach()
+
+install(TARGETS oneshot_calib_core oneshot_calib_sim oneshot_calib_ros oneshot_calib_tool_support
+                oneshot_calib_tool_bag
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
@@ -69,15 +94,19 @@ if(CATKIN_ENABLE_TESTING)
   # real checkout, the folder of the file package.xml links to.
   get_filename_component(REAL_PACKAGE_XML ${CMAKE_CURRENT_SOURCE_DIR}/package.xml REALPATH)
   get_filename_component(REAL_SOURCE_DIR ${REAL_PACKAGE_XML} DIRECTORY)
-  # Core tests: one gtest binary per test/core/test_<name>.cpp, no ROS master.
-  file(GLOB CORE_TESTS CONFIGURE_DEPENDS test/core/test_*.cpp)
-  foreach(src ${CORE_TESTS})
-    get_filename_component(name ${src} NAME_WE)
-    catkin_add_gtest(core_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-    # gtest_main supplies main() (a test file may still define its own).
-    target_link_libraries(core_${name} oneshot_calib_core GTest::gtest_main)
-    target_compile_definitions(core_${name} PRIVATE
-      ONESHOT_SHARED_DATA_DIR="${REAL_SOURCE_DIR}/../shared/data")
+  # Core tests: one gtest binary per test/<subsystem>/test_<name>.cpp, no ROS master,
+  # linked with the simulation library (rendered scenes, ground truth).
+  foreach(subsystem ${ONESHOT_CORE_SUBSYSTEMS} ${ONESHOT_SIM_SUBSYSTEMS})
+    file(GLOB SUBSYSTEM_TESTS CONFIGURE_DEPENDS test/${subsystem}/test_*.cpp)
+    foreach(src ${SUBSYSTEM_TESTS})
+      get_filename_component(name ${src} NAME_WE)
+      catkin_add_gtest(${subsystem}_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+      # gtest_main supplies main() (a test file may still define its own).
+      target_link_libraries(${subsystem}_${name} oneshot_calib_sim GTest::gtest_main)
+      target_include_directories(${subsystem}_${name} PRIVATE test)
+      target_compile_definitions(${subsystem}_${name} PRIVATE
+        ONESHOT_SHARED_DATA_DIR="${REAL_SOURCE_DIR}/../shared/data")
+    endforeach()
   endforeach()
   # ROS-library tests without a master: one gtest per test/ros_gtest/test_<name>.cpp.
   file(GLOB ROS_GTESTS CONFIGURE_DEPENDS test/ros_gtest/test_*.cpp)
@@ -85,6 +114,7 @@ if(CATKIN_ENABLE_TESTING)
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(ros_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(ros_${name} oneshot_calib_ros GTest::gtest_main)
+    target_include_directories(ros_${name} PRIVATE test)
   endforeach()
   # Node tests: test/ros/<name>.test with a gtest node test/ros/<name>.cpp.
   file(GLOB ROS_TESTS CONFIGURE_DEPENDS test/ros/*.test)
@@ -92,7 +122,8 @@ if(CATKIN_ENABLE_TESTING)
     get_filename_component(name ${launch} NAME_WE)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/${name}.cpp)
       add_rostest_gtest(rostest_${name} ${launch} test/ros/${name}.cpp)
-      target_link_libraries(rostest_${name} oneshot_calib_ros ${GTEST_LIBRARIES})
+      target_link_libraries(rostest_${name} oneshot_calib_ros oneshot_calib_sim ${GTEST_LIBRARIES})
+      target_include_directories(rostest_${name} PRIVATE test)
       add_dependencies(rostest_${name} ${PROJECT_NAME}_generate_messages_cpp)
     else()
       add_rostest(${launch})

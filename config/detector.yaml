@@ -1,5 +1,5 @@
 # Private parameters of board_detector_node: one per field of
-# core::DetectorOptions (include/oneshot_calib/core/board_detector.h), same names,
+# core::DetectorOptions (include/oneshot_calib/detection/board_detector.h), same names,
 # the struct's defaults. Loaded by launch/board_detector.launch.
 
 # Sigma of the 5x5 Gaussian applied before the Sobel filter [px].

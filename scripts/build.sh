@@ -17,4 +17,11 @@ for entry in "$ROOT"/*; do
 done
 cd "$ROOT/build_ws"
 set +u; source /opt/ros/*/setup.bash 2>/dev/null || true; set -u
-catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -j2 "$@"
+# ccache, where installed, makes rebuilds and sibling checkouts cheap (paths relative
+# to the checkout's parent folder, so checkouts side by side share the cache).
+LAUNCHER=()
+if command -v ccache > /dev/null; then
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$ROOT")}" CCACHE_NOHASHDIR=true
+  LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 "${LAUNCHER[@]}" -j2 "$@"

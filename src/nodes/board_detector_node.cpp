@@ -2,7 +2,7 @@
 /// (include/oneshot_calib/ros/board_detector_node.h, README).
 #include <ros/ros.h>
 
-#include "oneshot_calib/core/errors.h"
+#include "oneshot_calib/errors.h"
 #include "oneshot_calib/ros/board_detector_node.h"
 
 int main(int argc, char** argv) {

@@ -1,7 +1,7 @@
 // stereo_calibrator_node: see include/oneshot_calib/ros/stereo_calibrator_node.h.
 #include <ros/ros.h>
 
-#include "oneshot_calib/core/errors.h"
+#include "oneshot_calib/errors.h"
 #include "oneshot_calib/ros/stereo_calibrator_node.h"
 
 int main(int argc, char** argv) {

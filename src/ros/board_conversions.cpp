@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "oneshot_calib/core/errors.h"
+#include "oneshot_calib/errors.h"
 
 namespace oneshot_calib {
 

@@ -9,8 +9,8 @@
 #include <sensor_msgs/image_encodings.h>
 
 #include "oneshot_calib/BoardDetections.h"
-#include "oneshot_calib/core/board_drawing.h"
-#include "oneshot_calib/core/detector_option_fields.h"
+#include "oneshot_calib/detection/board_drawing.h"
+#include "oneshot_calib/detection/detector_option_fields.h"
 #include "oneshot_calib/ros/board_conversions.h"
 #include "oneshot_calib/ros/grey_image.h"
 

@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sensor_msgs/image_encodings.h>
 
-#include "oneshot_calib/core/errors.h"
+#include "oneshot_calib/errors.h"
 
 namespace oneshot_calib {
 namespace {

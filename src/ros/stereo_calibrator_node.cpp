@@ -4,9 +4,9 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <sensor_msgs/CameraInfo.h>
 
-#include "oneshot_calib/core/calibration_summary.h"
-#include "oneshot_calib/core/errors.h"
-#include "oneshot_calib/core/stereo_calibrator.h"
+#include "oneshot_calib/calibration/calibration_summary.h"
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "oneshot_calib/ros/board_conversions.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
 

@@ -6,9 +6,9 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "oneshot_calib/core/camera_info_yaml.h"
-#include "oneshot_calib/core/errors.h"
-#include "oneshot_calib/core/stereo_calibration_file.h"
+#include "oneshot_calib/io/camera_info_yaml.h"
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/stereo_calibration_file.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
 
 namespace oneshot_calib {

@@ -15,11 +15,11 @@
 
 #include <opencv2/calib3d.hpp>
 
-#include "../../test/core/synthetic_stereo_scene.h"
-#include "oneshot_calib/core/board_matcher.h"
-#include "oneshot_calib/core/errors.h"
-#include "oneshot_calib/core/homography_initializer.h"
-#include "oneshot_calib/core/stereo_calibrator.h"
+#include "oneshot_calib/simulation/synthetic_stereo_scene.h"
+#include "oneshot_calib/calibration/board_matcher.h"
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/calibration/homography_initializer.h"
+#include "oneshot_calib/calibration/stereo_calibrator.h"
 
 using namespace oneshot_calib;
 using namespace oneshot_calib::core;

@@ -25,10 +25,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "oneshot_calib/core/board_detector.h"
-#include "oneshot_calib/core/detection_evaluation.h"
-#include "oneshot_calib/core/deterministic_rng.h"
-#include "oneshot_calib/core/errors.h"
+#include "oneshot_calib/detection/board_detector.h"
+#include "oneshot_calib/evaluation/detection_evaluation.h"
+#include "oneshot_calib/simulation/deterministic_rng.h"
+#include "oneshot_calib/errors.h"
 #include "support/command_line.h"
 #include "support/one_shot_mono_calibration.h"
 #include "support/opencv_corner_baselines.h"

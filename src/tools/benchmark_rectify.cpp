@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "oneshot_calib/core/stereo_rectifier.h"
+#include "oneshot_calib/geometry/stereo_rectifier.h"
 #include "support/command_line.h"
 
 using namespace oneshot_calib;

@@ -8,13 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "oneshot_calib/core/board_detector.h"
-#include "oneshot_calib/core/calibration_outputs.h"
-#include "oneshot_calib/core/calibration_summary.h"
-#include "oneshot_calib/core/errors.h"
-#include "oneshot_calib/core/stereo_calibrator.h"
+#include "oneshot_calib/detection/board_detector.h"
+#include "oneshot_calib/io/calibration_outputs.h"
+#include "oneshot_calib/calibration/calibration_summary.h"
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "support/command_line.h"
 #include "support/image_sources.h"
+#include "support/stereo_bag.h"
 
 using namespace oneshot_calib;
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "oneshot_calib/core/calibration_parameters.h"
-#include "oneshot_calib/core/errors.h"
-#include "oneshot_calib/core/ground_truth.h"
+#include "oneshot_calib/calibration/calibration_parameters.h"
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/evaluation/ground_truth.h"
 #include "support/command_line.h"
 
 using namespace oneshot_calib;

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <string>
 
-#include "oneshot_calib/core/errors.h"
-#include "oneshot_calib/core/point_converter.h"
-#include "oneshot_calib/core/stereo_calibration_file.h"
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/geometry/point_converter.h"
+#include "oneshot_calib/io/stereo_calibration_file.h"
 #include "support/command_line.h"
 
 using namespace oneshot_calib;

@@ -13,10 +13,10 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "oneshot_calib/core/board_detector.h"
-#include "oneshot_calib/core/board_drawing.h"
-#include "oneshot_calib/core/detection_json.h"
-#include "oneshot_calib/core/errors.h"
+#include "oneshot_calib/detection/board_detector.h"
+#include "oneshot_calib/detection/board_drawing.h"
+#include "oneshot_calib/io/detection_json.h"
+#include "oneshot_calib/errors.h"
 
 namespace core = oneshot_calib::core;
 

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "oneshot_calib/core/detection_evaluation.h"
-#include "oneshot_calib/core/detection_json.h"
-#include "oneshot_calib/core/errors.h"
-#include "oneshot_calib/core/ground_truth.h"
+#include "oneshot_calib/evaluation/detection_evaluation.h"
+#include "oneshot_calib/io/detection_json.h"
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/evaluation/ground_truth.h"
 
 namespace core = oneshot_calib::core;
 

@@ -4,9 +4,9 @@
 // (RMS, mean, max |.|) [px]. See docs/rectification.md.
 #include <cstdio>
 
-#include "oneshot_calib/core/ground_truth.h"
-#include "oneshot_calib/core/stereo_calibration_file.h"
-#include "oneshot_calib/core/vertical_disparity.h"
+#include "oneshot_calib/evaluation/ground_truth.h"
+#include "oneshot_calib/io/stereo_calibration_file.h"
+#include "oneshot_calib/evaluation/vertical_disparity.h"
 #include "support/command_line.h"
 
 using namespace oneshot_calib;

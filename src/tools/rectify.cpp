@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "oneshot_calib/core/camera_info_yaml.h"
-#include "oneshot_calib/core/errors.h"
-#include "oneshot_calib/core/kitti_calibration.h"
-#include "oneshot_calib/core/kitti_odometry_calibration.h"
-#include "oneshot_calib/core/stereo_rectifier.h"
-#include "oneshot_calib/core/stereo_calibration_file.h"
+#include "oneshot_calib/io/camera_info_yaml.h"
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/kitti_calibration.h"
+#include "oneshot_calib/io/kitti_odometry_calibration.h"
+#include "oneshot_calib/geometry/stereo_rectifier.h"
+#include "oneshot_calib/io/stereo_calibration_file.h"
 #include "support/command_line.h"
 #include "support/image_sources.h"
 

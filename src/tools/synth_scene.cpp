@@ -19,11 +19,11 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "oneshot_calib/core/errors.h"
-#include "oneshot_calib/core/ground_truth.h"
-#include "oneshot_calib/core/kitti_calibration.h"
-#include "oneshot_calib/core/scene_layout.h"
-#include "oneshot_calib/core/scene_renderer.h"
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/evaluation/ground_truth.h"
+#include "oneshot_calib/io/kitti_calibration.h"
+#include "oneshot_calib/simulation/scene_layout.h"
+#include "oneshot_calib/simulation/scene_renderer.h"
 #include "support/stereo_bag.h"
 
 namespace core = oneshot_calib::core;

@@ -12,7 +12,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
 
-#include "../support/drawn_checkerboard.h"
+#include "support/drawn_checkerboard.h"
 #include "oneshot_calib/BoardDetections.h"
 
 namespace enc = sensor_msgs::image_encodings;

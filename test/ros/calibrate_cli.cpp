@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "oneshot_calib/core/camera_info_yaml.h"
-#include "oneshot_calib/core/kitti_calibration.h"
+#include "oneshot_calib/io/camera_info_yaml.h"
+#include "oneshot_calib/io/kitti_calibration.h"
 #include "tool_run.h"
 
 namespace fs = std::filesystem;

@@ -7,8 +7,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "../support/drawn_checkerboard.h"
-#include "oneshot_calib/core/detection_json.h"
+#include "support/drawn_checkerboard.h"
+#include "oneshot_calib/io/detection_json.h"
 #include "tool_run.h"
 
 namespace core = oneshot_calib::core;

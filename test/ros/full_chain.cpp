@@ -19,13 +19,13 @@
 #include <map>
 #include <string>
 
-#include "oneshot_calib/core/camera_info_yaml.h"
-#include "oneshot_calib/core/camera_rectifier.h"
-#include "oneshot_calib/core/ground_truth.h"
-#include "oneshot_calib/core/kitti_calibration.h"
-#include "oneshot_calib/core/scene_layout.h"
-#include "oneshot_calib/core/scene_renderer.h"
-#include "oneshot_calib/core/vertical_disparity.h"
+#include "oneshot_calib/io/camera_info_yaml.h"
+#include "oneshot_calib/geometry/camera_rectifier.h"
+#include "oneshot_calib/evaluation/ground_truth.h"
+#include "oneshot_calib/io/kitti_calibration.h"
+#include "oneshot_calib/simulation/scene_layout.h"
+#include "oneshot_calib/simulation/scene_renderer.h"
+#include "oneshot_calib/evaluation/vertical_disparity.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
 
 namespace oneshot_calib {

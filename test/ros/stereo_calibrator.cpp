@@ -19,8 +19,8 @@
 #include <string>
 
 #include "oneshot_calib/BoardDetections.h"
-#include "oneshot_calib/core/scene_layout.h"
-#include "oneshot_calib/core/scene_renderer.h"
+#include "oneshot_calib/simulation/scene_layout.h"
+#include "oneshot_calib/simulation/scene_renderer.h"
 #include "spin_until.h"
 
 namespace fs = std::filesystem;

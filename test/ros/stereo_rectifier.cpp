@@ -12,9 +12,9 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 
-#include "oneshot_calib/core/camera_info_yaml.h"
-#include "oneshot_calib/core/camera_rectifier.h"
-#include "oneshot_calib/core/stereo_rectification.h"
+#include "oneshot_calib/io/camera_info_yaml.h"
+#include "oneshot_calib/geometry/camera_rectifier.h"
+#include "oneshot_calib/geometry/stereo_rectification.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
 #include "spin_until.h"
 

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <unistd.h>
 
-#include "oneshot_calib/core/camera_info_yaml.h"
-#include "oneshot_calib/core/stereo_rectification.h"
+#include "oneshot_calib/io/camera_info_yaml.h"
+#include "oneshot_calib/geometry/stereo_rectification.h"
 
 namespace oneshot_calib {
 namespace {

@@ -4,7 +4,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "oneshot_calib/core/board.h"
+#include "oneshot_calib/detection/board.h"
 
 namespace oneshot_calib::test {
 

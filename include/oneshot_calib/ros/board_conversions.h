@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "oneshot_calib/Board.h"
-#include "oneshot_calib/core/board.h"
+#include "oneshot_calib/detection/board.h"
 
 namespace oneshot_calib {
 

@@ -14,7 +14,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 
-#include "oneshot_calib/core/board_detector.h"
+#include "oneshot_calib/detection/board_detector.h"
 
 namespace oneshot_calib {
 

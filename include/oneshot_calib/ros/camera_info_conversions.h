@@ -2,7 +2,7 @@
 /// Conversions between the core's CameraInfoCalibration and sensor_msgs/CameraInfo.
 #include <sensor_msgs/CameraInfo.h>
 
-#include "oneshot_calib/core/camera_info_yaml.h"
+#include "oneshot_calib/io/camera_info_yaml.h"
 
 namespace oneshot_calib {
 

@@ -30,9 +30,9 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "oneshot_calib/BoardDetections.h"
-#include "oneshot_calib/core/calibration_outputs.h"
-#include "oneshot_calib/core/calibration_problem.h"
-#include "oneshot_calib/core/calibration_result.h"
+#include "oneshot_calib/io/calibration_outputs.h"
+#include "oneshot_calib/calibration/calibration_problem.h"
+#include "oneshot_calib/calibration/calibration_result.h"
 
 namespace oneshot_calib {
 

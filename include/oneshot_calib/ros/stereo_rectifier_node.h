@@ -31,9 +31,9 @@
 #include <optional>
 #include <string>
 
-#include "oneshot_calib/core/camera_rectifier.h"
-#include "oneshot_calib/core/kitti_calibration.h"
-#include "oneshot_calib/core/stereo_side.h"
+#include "oneshot_calib/geometry/camera_rectifier.h"
+#include "oneshot_calib/io/kitti_calibration.h"
+#include "oneshot_calib/geometry/stereo_side.h"
 
 namespace oneshot_calib {
 

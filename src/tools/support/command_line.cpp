@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "oneshot_calib/core/errors.h"
+#include "oneshot_calib/errors.h"
 
 namespace oneshot_calib::tools {
 

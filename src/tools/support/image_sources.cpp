@@ -1,38 +1,14 @@
 #include "image_sources.h"
 
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
-#include <sensor_msgs/Image.h>
-
 #include <algorithm>
 #include <filesystem>
-#include <map>
 #include <opencv2/imgcodecs.hpp>
 
-#include "oneshot_calib/core/errors.h"
-#include "oneshot_calib/ros/grey_image.h"
+#include "oneshot_calib/errors.h"
 
 namespace fs = std::filesystem;
 
 namespace oneshot_calib::tools {
-namespace {
-
-/// A bag topic's images by stamp.
-std::map<ros::Time, cv::Mat> topicImages(rosbag::Bag& bag, const std::string& path, const std::string& topic) {
-  std::map<ros::Time, cv::Mat> images;
-  rosbag::View view(bag, rosbag::TopicQuery(topic));
-  if (view.size() == 0) throw core::IoError(path + ": no messages on topic " + topic);
-  for (const rosbag::MessageInstance& message : view) {
-    const sensor_msgs::ImageConstPtr image = message.instantiate<sensor_msgs::Image>();
-    if (!image) throw core::IoError(path + ": topic " + topic + " holds " + message.getDataType() + ", not images");
-    // toGrey may share the message's data: clone to own it.
-    images[image->header.stamp] = toGrey(image).clone();
-  }
-  return images;
-}
-
-}  // namespace
-
 cv::Mat readImageFile(const std::string& path) {
   if (!fs::is_regular_file(path)) throw core::IoError(path + ": no such file");
   cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
@@ -64,34 +40,6 @@ std::vector<ImagePairPaths> kittiRawPairs(const std::string& drive_dir) {
   for (size_t i = 0; i < left.size(); ++i)
     pairs.push_back({(left_dir / left[i]).string(), (right_dir / right[i]).string()});
   return pairs;
-}
-
-BagImages readBagImages(const std::string& path, const std::string& left_topic, const std::string& right_topic) {
-  if (!fs::is_regular_file(path)) throw core::IoError(path + ": no such file");
-  rosbag::Bag bag;
-  try {
-    bag.open(path, rosbag::bagmode::Read);
-  } catch (const rosbag::BagException& e) {
-    throw core::IoError(path + ": cannot read bag: " + e.what());
-  }
-  BagImages result;
-  const std::map<ros::Time, cv::Mat> left = topicImages(bag, path, left_topic);
-  if (right_topic.empty()) {
-    for (const auto& [stamp, image] : left) result.left.push_back(image);
-    return result;
-  }
-  const std::map<ros::Time, cv::Mat> right = topicImages(bag, path, right_topic);
-  for (const auto& [stamp, image] : left) {
-    const auto partner = right.find(stamp);
-    if (partner == right.end()) continue;
-    result.left.push_back(image);
-    result.right.push_back(partner->second);
-  }
-  result.unpaired = static_cast<int>(left.size() + right.size() - 2 * result.left.size());
-  if (result.left.empty()) {
-    throw core::IoError(path + ": no image of " + left_topic + " has the stamp of an image of " + right_topic);
-  }
-  return result;
 }
 
 }  // namespace oneshot_calib::tools

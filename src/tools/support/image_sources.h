@@ -1,6 +1,6 @@
 #pragma once
 /// Where the tools read images from: single files, KITTI raw drive folders
-/// (image_00/data/*.png, image_01/data/*.png) and rosbags (rosbag C++ API, no master).
+/// (image_00/data/*.png, image_01/data/*.png); rosbags: stereo_bag.h.
 #include <string>
 #include <vector>
 
@@ -24,17 +24,5 @@ struct ImagePairPaths {
   std::string right;
 };
 std::vector<ImagePairPaths> kittiRawPairs(const std::string& drive_dir);
-
-/// Grey images of a bag's left topic and, if right_topic is not empty, right topic;
-/// pairs are messages with the same header stamp, in stamp order.
-struct BagImages {
-  std::vector<cv::Mat> left;
-  std::vector<cv::Mat> right;  ///< empty without a right topic
-  int unpaired = 0;            ///< messages without a partner of the same stamp
-};
-/// Throws core::IoError when the bag cannot be read, a topic is absent or holds no
-/// sensor_msgs/Image, or no pair has the same stamp; core::InvalidInputError for an
-/// image that cannot be converted to grey.
-BagImages readBagImages(const std::string& path, const std::string& left_topic, const std::string& right_topic);
 
 }  // namespace oneshot_calib::tools

@@ -4,7 +4,7 @@
 
 #include <opencv2/calib3d.hpp>
 
-#include "oneshot_calib/core/errors.h"
+#include "oneshot_calib/errors.h"
 
 namespace oneshot_calib::tools {
 

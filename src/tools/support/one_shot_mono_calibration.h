@@ -7,8 +7,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "oneshot_calib/core/board.h"
-#include "oneshot_calib/core/camera_model.h"
+#include "oneshot_calib/detection/board.h"
+#include "oneshot_calib/geometry/camera_model.h"
 
 namespace oneshot_calib::tools {
 

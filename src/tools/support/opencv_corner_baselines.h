@@ -5,8 +5,8 @@
 /// truth. Also the gradient pass the detector's speed target is measured against.
 #include <opencv2/core.hpp>
 
-#include "oneshot_calib/core/board.h"
-#include "oneshot_calib/core/deterministic_rng.h"
+#include "oneshot_calib/detection/board.h"
+#include "oneshot_calib/simulation/deterministic_rng.h"
 
 namespace oneshot_calib::tools {
 

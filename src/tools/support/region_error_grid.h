@@ -7,8 +7,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "oneshot_calib/core/board.h"
-#include "oneshot_calib/core/detection_evaluation.h"
+#include "oneshot_calib/detection/board.h"
+#include "oneshot_calib/evaluation/detection_evaluation.h"
 
 namespace oneshot_calib::tools {
 

@@ -1,7 +1,8 @@
 #pragma once
-/// Writes a stereo image pair to a rosbag on kitti2bag's grey-camera topics
-/// (rosbag C++ API, no ROS master needed).
+/// Stereo image pairs in rosbags: written on kitti2bag's grey-camera topics, read
+/// from any two topics (rosbag C++ API, no ROS master needed).
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <ros/time.h>
@@ -19,5 +20,17 @@ constexpr const char* kRightFrameId = "camera_gray_right";
 /// images. Throws std::runtime_error naming the file on failure.
 void writeStereoBag(const std::string& path, const cv::Mat& left, const cv::Mat& right,
                     const ros::Time& first_stamp, int frames = 1, double period_s = 0.1);
+
+/// Grey images of a bag's left topic and, if right_topic is not empty, right topic;
+/// pairs are messages with the same header stamp, in stamp order.
+struct BagImages {
+  std::vector<cv::Mat> left;
+  std::vector<cv::Mat> right;  ///< empty without a right topic
+  int unpaired = 0;            ///< messages without a partner of the same stamp
+};
+/// Throws core::IoError when the bag cannot be read, a topic is absent or holds no
+/// sensor_msgs/Image, or no pair has the same stamp; core::InvalidInputError for an
+/// image that cannot be converted to grey.
+BagImages readBagImages(const std::string& path, const std::string& left_topic, const std::string& right_topic);
 
 }  // namespace oneshot_calib::tools

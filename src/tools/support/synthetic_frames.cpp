@@ -1,7 +1,7 @@
 #include "synthetic_frames.h"
 
-#include "oneshot_calib/core/scene_layout.h"
-#include "oneshot_calib/core/scene_renderer.h"
+#include "oneshot_calib/simulation/scene_layout.h"
+#include "oneshot_calib/simulation/scene_renderer.h"
 
 namespace oneshot_calib::tools {
 

@@ -7,8 +7,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "oneshot_calib/core/board.h"
-#include "oneshot_calib/core/ground_truth.h"
+#include "oneshot_calib/detection/board.h"
+#include "oneshot_calib/evaluation/ground_truth.h"
 
 namespace oneshot_calib::tools {
 

@@ -1,0 +1,67 @@
+#pragma once
+/// The Ceres problem of the calibration: one residual per corner and camera
+/// (reprojection_error.h), parameter blocks per camera intrinsics (9), the right
+/// pose (angle-axis of R_01, unit direction of T_01 on a sphere manifold, baseline
+/// length) and one 6-DoF pose per board placement. Fixed intrinsics are held by a
+/// SubsetManifold, a fixed baseline or right pose by constant blocks.
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "oneshot_calib/calibration/calibration_parameters.h"
+#include "oneshot_calib/calibration/calibration_problem.h"
+#include "oneshot_calib/calibration/calibration_target.h"
+
+namespace ceres {
+class Problem;
+}
+
+namespace oneshot_calib::core {
+
+/// Whitening matrix W of a corner covariance (sxx, sxy, syy) [px^2]: W^T W = inverse
+/// covariance. Throws InvalidInputError if the covariance is not positive definite.
+Eigen::Matrix2d whiteningMatrix(const cv::Vec3d& covariance_px2);
+
+class BundleAdjustment {
+ public:
+  /// Builds the problem over every target but excluded_target (-1: none); the
+  /// parameters are optimised in place and must outlive this object.
+  /// weight_by_covariances whitens each corner by its covariance (else 1 px^2).
+  BundleAdjustment(const std::vector<CalibrationTarget>& targets, const CalibrationOptions& options, bool stereo,
+                   bool weight_by_covariances, CalibrationParameters* parameters, int excluded_target = -1);
+  ~BundleAdjustment();
+  BundleAdjustment(const BundleAdjustment&) = delete;
+  BundleAdjustment& operator=(const BundleAdjustment&) = delete;
+
+  struct SolveSummary {
+    int iterations = 0;
+    bool converged = false;  ///< false when stopped by the iteration limit
+  };
+  /// Levenberg-Marquardt. Throws CalibrationError when the solver fails or ends in
+  /// an unusable state.
+  SolveSummary solve();
+
+  /// Covariance (unscaled, ambient coordinates) of the blocks left intrinsics (9),
+  /// and in stereo mode right intrinsics (9), rotation_01 (3), direction_01 (3),
+  /// baseline (1). Throws CalibrationError when the Jacobian is rank-deficient.
+  Eigen::MatrixXd blockCovariance() const;
+
+  int numResiduals() const;
+  /// Dimension of the tangent space of all non-constant parameter blocks.
+  int numFreeParameters() const;
+  /// Sum of the squared whitened residuals (robustified when a loss is set).
+  double sumSquaredResiduals() const;
+
+ private:
+  /// Manifolds and constant blocks for the fixed parameters.
+  void configureParameterBlocks();
+
+  const CalibrationOptions& options_;
+  bool stereo_;
+  CalibrationParameters* parameters_;
+  std::unique_ptr<ceres::Problem> problem_;
+  std::vector<double*> board_blocks_;
+};
+
+}  // namespace oneshot_calib::core

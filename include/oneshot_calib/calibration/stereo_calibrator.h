@@ -1,0 +1,22 @@
+#pragma once
+/// Stereo (or mono) calibration from detected boards: matching, homography
+/// initialisation, Levenberg-Marquardt on the reprojection error (Ceres), the
+/// covariance of the estimate and diagnostics. docs/calibration.md describes the
+/// model and the solver.
+#include "oneshot_calib/calibration/calibration_problem.h"
+#include "oneshot_calib/calibration/calibration_result.h"
+
+namespace oneshot_calib::core {
+
+class StereoCalibrator {
+ public:
+  /// Calibrates; throws InvalidInputError for malformed input (bad options, boards
+  /// whose corner count disagrees with their size) and CalibrationError, naming the
+  /// cause, for input from which no calibration can be computed: fewer than two
+  /// boards in a camera, a camera without boards, no board seen by both cameras,
+  /// boards all fronto-parallel or all in one plane, image sizes that differ between
+  /// frames or do not hold the corners, a rank-deficient problem.
+  CalibrationResult calibrate(const CalibrationProblem& problem) const;
+};
+
+}  // namespace oneshot_calib::core

@@ -1,0 +1,75 @@
+#pragma once
+/// Multi-checkerboard detector: corners as intersections of lines fitted to the
+/// edges of the squares (Cvisic et al., ECMR 2021), every board in the image at
+/// once, without being told board sizes.
+///
+/// Pipeline, one stage per file:
+///   image_gradients  -> float image, 5x5 Gaussian, Sobel, magnitude
+///   edge_pixels      -> threshold, non-maximum suppression, sub-pixel edge points
+///                       classed H+/H-/V+/V- by gradient direction and sign
+///   edge_segments    -> connected same-class edge points, one segment per square side
+///   corner_graph     -> X-junctions of four segments = corner candidates, linked into
+///                       a grid graph through the segments they share
+///   grid_assembler   -> integer grid coordinates, consistency checks, full rectangles
+///   corner_refiner   -> RANSAC fit of each corner's two lines (local, curvature-aware),
+///                       intersection and its covariance
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "oneshot_calib/detection/board.h"
+
+namespace oneshot_calib::core {
+
+/// Options of the detector; units in the names or comments.
+struct DetectorOptions {
+  /// Sigma of the 5x5 Gaussian applied before the Sobel filter [px].
+  double gaussian_sigma_px = 0.8;
+  /// Edge pixels need a gradient magnitude of at least this [grey levels / px].
+  double min_gradient = 8.0;
+  /// Segments shorter than this are dropped [px].
+  double min_segment_length_px = 1.5;
+  /// Two collinear segments meeting at a corner may differ in length by this factor.
+  double max_segment_length_ratio = 3.0;
+  /// Ends of two segments meeting at a corner may be max_end_gap_px plus
+  /// max_end_gap_ratio times the shorter segment's length apart [px].
+  double max_end_gap_px = 3.0;
+  double max_end_gap_ratio = 0.6;
+  /// Segments meeting at a corner must be collinear within this angle [deg].
+  double max_collinear_angle_deg = 25.0;
+  /// Edge points closer than this to the corner (along the line) are not used in
+  /// its line fits: the X-junction itself blurs them [px].
+  double corner_exclusion_px = 2.0;
+  /// RANSAC line fit: iterations and inlier distance [px].
+  int ransac_iterations = 40;
+  double ransac_inlier_px = 0.35;
+  /// Inliers' gradient must be perpendicular to the line within this angle [deg].
+  double max_gradient_angle_deg = 20.0;
+  /// Fit a quadratic (lens-bent) edge instead of a straight line when each side of
+  /// the corner has at least curvature_min_points edge points.
+  bool fit_curvature = true;
+  int curvature_min_points = 6;
+  /// Replace corners that disagree with their row and column neighbours by the
+  /// grid's prediction (grid_consistency.h).
+  bool repair_grid_outliers = true;
+  /// Smallest board returned [inner corners].
+  int min_rows = 3;
+  int min_cols = 3;
+};
+
+class BoardDetector {
+ public:
+  explicit BoardDetector(const DetectorOptions& options = DetectorOptions());
+
+  /// Detects every board in a grey image (CV_8UC1, CV_16UC1 or CV_32FC1).
+  /// Boards are sorted by centroid u and numbered from 0 in that order.
+  /// Throws InvalidInputError on an empty image or an unsupported type.
+  std::vector<Board> detect(const cv::Mat& grey) const;
+
+  const DetectorOptions& options() const { return options_; }
+
+ private:
+  DetectorOptions options_;
+};
+
+}  // namespace oneshot_calib::core

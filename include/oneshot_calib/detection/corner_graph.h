@@ -1,0 +1,37 @@
+#pragma once
+/// Stage 4 of the detector: checkerboard corners as X-junctions of four segments
+/// (two collinear H segments of opposite sign meeting two collinear V segments of
+/// opposite sign), linked to their grid neighbours through the segments they share.
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "oneshot_calib/detection/board_detector.h"
+#include "oneshot_calib/detection/edge_segments.h"
+
+namespace oneshot_calib::core {
+
+struct CornerCandidate {
+  cv::Point2d position_px;  ///< estimate: intersection of the two segment pairs' lines
+  /// Segment indices; at most one of the four is -1 (a side occluded or lost).
+  int left = -1, right = -1, up = -1, down = -1;
+  /// Neighbouring corners (indices into the candidate list), -1 if none.
+  int right_neighbour = -1, down_neighbour = -1;
+  /// Sign of the left and up segments (the right and down ones have the other):
+  /// true when the top-left quadrant is dark.
+  bool positive = false;
+};
+
+/// Finds X-junctions among the segments (options: max_end_gap_ratio,
+/// max_segment_length_ratio, max_collinear_angle_deg). Each segment end takes part
+/// in at most one corner. Where a junction finds no partner junction, a single
+/// perpendicular segment ending at it makes a three-segment corner.
+std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>& segments,
+                                                  const DetectorOptions& options);
+
+/// Sets right_neighbour / down_neighbour: two corners are neighbours when one's
+/// right (down) segment is the other's left (up) segment. Candidates flagged in
+/// `dropped` take no part.
+void linkCornerCandidates(std::vector<CornerCandidate>* corners, const std::vector<bool>& dropped, size_t segment_count);
+
+}  // namespace oneshot_calib::core

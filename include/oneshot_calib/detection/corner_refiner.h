@@ -1,0 +1,67 @@
+#pragma once
+/// Stage 6 of the detector: each corner as the intersection of its two edges,
+/// each edge fitted by RANSAC to the edge points of the corner's two collinear
+/// segments.
+///
+/// The fits are local (only the two segments adjacent to the corner, the points
+/// near either end left out) and in a frame at the corner along the edge:
+///   d(s) = a + b s [+ c s^2] [+ e sign(s)]
+/// s along the edge, d across it. The quadratic term follows the lens's bending of
+/// the edge, the step term the opposite shifts of the two halves of an edge under
+/// over-exposure (white squares grow into black ones on both sides of the corner);
+/// the corner lies on the mean curve a + b s + c s^2. Inliers must be near the
+/// model and have a gradient perpendicular to the edge.
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "oneshot_calib/detection/board_detector.h"
+#include "oneshot_calib/detection/corner_graph.h"
+#include "oneshot_calib/detection/edge_pixels.h"
+#include "oneshot_calib/detection/edge_segments.h"
+#include "oneshot_calib/detection/image_gradients.h"
+
+namespace oneshot_calib::core {
+
+struct RefinedCorner {
+  cv::Point2d position_px;
+  cv::Vec3d covariance_px2;  ///< (sxx, sxy, syy), propagated from the two fits' offsets
+};
+
+class CornerRefiner {
+ public:
+  CornerRefiner(const ImageGradients& gradients, const EdgePixels& edges, const std::vector<EdgeSegment>& segments,
+                const DetectorOptions& options);
+
+  /// False if an edge has too few consistent points, the corner moves implausibly
+  /// far from its candidate position, or its four quadrants do not alternate
+  /// dark / bright as the corner's edge signs say. A corner with a missing segment
+  /// fits that edge from one side only, as a straight line.
+  bool refine(const CornerCandidate& candidate, RefinedCorner* out) const;
+
+ private:
+  /// Edge model in a local frame (origin, t along the edge, n across it).
+  struct EdgeFit {
+    cv::Point2d origin, t, n;
+    double a = 0, b = 0, c = 0;
+    double var_a = 0;
+  };
+  struct Sample {
+    double s, d;
+    cv::Point2d gradient_dir;
+  };
+  std::vector<Sample> collectSamples(int segment, bool before, const cv::Point2d& origin, const cv::Point2d& t,
+                                     const cv::Point2d& n) const;
+  bool fitEdge(int before, int after, const cv::Point2d& origin, const cv::Point2d& t, EdgeFit* fit) const;
+  static bool intersect(const EdgeFit& h, const EdgeFit& v, const cv::Point2d& start, RefinedCorner* out);
+  cv::Point2d direction(int segment) const;
+  bool quadrantsAlternate(const CornerCandidate& c, const cv::Point2d& p, const cv::Point2d& t_h,
+                          const cv::Point2d& t_v) const;
+
+  const ImageGradients& gradients_;
+  const EdgePixels& edges_;
+  const std::vector<EdgeSegment>& segments_;
+  DetectorOptions options_;
+};
+
+}  // namespace oneshot_calib::core

@@ -1,0 +1,27 @@
+#pragma once
+/// Stage 3 of the detector: adjacent same-class edge pixels grouped into segments,
+/// ideally one per square side (the edge's sign flips at every checkerboard
+/// corner, so the sides of neighbouring squares fall into different segments).
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "oneshot_calib/detection/edge_pixels.h"
+
+namespace oneshot_calib::core {
+
+struct EdgeSegment {
+  EdgeClass edge_class = EdgeClass::HPos;
+  std::vector<int> pixels;   ///< indices into EdgePixels::pixels
+  cv::Point2d centroid_px;
+  cv::Point2d direction;     ///< unit, pointing to +u for H segments, +v for V segments
+  cv::Point2d start_px;      ///< extreme point on the fitted line, low end (left / top)
+  cv::Point2d end_px;        ///< high end (right / bottom)
+  double length_px = 0.0;
+};
+
+/// Groups 8-connected edge pixels of the same class and fits each group's line by
+/// principal components. Groups shorter than min_length_px are dropped.
+std::vector<EdgeSegment> groupEdgeSegments(const EdgePixels& edges, double min_length_px);
+
+}  // namespace oneshot_calib::core

@@ -1,0 +1,31 @@
+#pragma once
+/// Rectification of stereo pairs: both cameras' fixed-point maps built once, then
+/// one cv::remap per image. Raw pairs -> rectified, or pairs rectified with
+/// calibration A -> rectified with calibration B (re-rectification, one resampling).
+#include <opencv2/core.hpp>
+
+#include "oneshot_calib/geometry/camera_rectifier.h"
+#include "oneshot_calib/io/kitti_calibration.h"
+#include "oneshot_calib/geometry/stereo_side.h"
+
+namespace oneshot_calib::core {
+
+class StereoRectifier {
+ public:
+  /// Raw pairs -> pairs rectified with `calibration` (its S_rect, R_rect, P_rect).
+  explicit StereoRectifier(const KittiCalibration& calibration, const RectifierOptions& options = {});
+  /// Pairs rectified with `input` -> pairs rectified with `target`.
+  StereoRectifier(const KittiCalibration& input, const KittiCalibration& target, const RectifierOptions& options = {});
+  /// From the two cameras' models and rectifications (e.g. two camera_info files).
+  StereoRectifier(const RectifiedCamera& left, const RectifiedCamera& right, const RectifierOptions& options = {});
+
+  /// Throws InvalidInputError naming both sizes if an image does not fit.
+  void rectify(const cv::Mat& left, const cv::Mat& right, cv::Mat* left_rect, cv::Mat* right_rect) const;
+  const CameraRectifier& camera(StereoSide side) const { return side == StereoSide::kLeft ? left_ : right_; }
+
+ private:
+  CameraRectifier left_;
+  CameraRectifier right_;
+};
+
+}  // namespace oneshot_calib::core

@@ -1,0 +1,26 @@
+#pragma once
+/// KITTI's calib_cam_to_cam.txt: reader and writer (the exact keys and number
+/// format of KITTI's own files, so KITTI tools read ours).
+#include <string>
+
+#include "oneshot_calib/geometry/camera_model.h"
+#include "oneshot_calib/geometry/stereo_rectification.h"
+
+namespace oneshot_calib::core {
+
+/// The grey stereo pair (cameras 00 and 01) of a calib_cam_to_cam.txt.
+struct KittiCalibration {
+  std::string calib_time;          ///< e.g. "09-Jan-2012 13:57:47"
+  double corner_dist_m = 0.0995;   ///< checkerboard square size [m]
+  StereoRig rig;                   ///< S_xx, K_xx, D_xx; R_01, T_01 (R_00 = I, T_00 = 0)
+  StereoRectification rectification;  ///< S_rect_xx, R_rect_xx, P_rect_xx
+};
+
+/// Reads cameras 00 and 01 of a KITTI calib_cam_to_cam.txt (others are ignored).
+/// Throws IoError naming the file and the missing or malformed key.
+KittiCalibration readKittiCalibration(const std::string& path);
+/// Writes calib_time, corner_dist, then S, K, D, R, T, S_rect, R_rect, P_rect for
+/// 00 and 01, numbers as "%e" like KITTI. Throws IoError.
+void writeKittiCalibration(const std::string& path, const KittiCalibration& calibration);
+
+}  // namespace oneshot_calib::core

@@ -1,0 +1,175 @@
+#include "oneshot_calib/calibration/bundle_adjustment.h"
+
+#include <string>
+
+#include <ceres/ceres.h>
+#include <Eigen/Cholesky>
+
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/calibration/homography_initializer.h"
+#include "oneshot_calib/calibration/reprojection_error.h"
+
+namespace oneshot_calib::core {
+namespace {
+
+ceres::LossFunction* makeLoss(const CalibrationOptions& options) {
+  switch (options.robust_loss) {
+    case RobustLoss::huber:
+      return new ceres::HuberLoss(options.robust_loss_scale);
+    case RobustLoss::cauchy:
+      return new ceres::CauchyLoss(options.robust_loss_scale);
+    case RobustLoss::none:
+      break;
+  }
+  return nullptr;
+}
+
+Eigen::Matrix2d cornerWhitening(const Board& board, size_t k, bool weighted) {
+  return weighted ? whiteningMatrix(board.covariances_px2[k]) : Eigen::Matrix2d::Identity();
+}
+
+}  // namespace
+
+Eigen::Matrix2d whiteningMatrix(const cv::Vec3d& covariance_px2) {
+  Eigen::Matrix2d S;
+  S << covariance_px2[0], covariance_px2[1], covariance_px2[1], covariance_px2[2];
+  const Eigen::LLT<Eigen::Matrix2d> llt(S);
+  if (!S.allFinite() || llt.info() != Eigen::Success || S.determinant() <= 0.0)
+    throw InvalidInputError("a corner covariance (" + std::to_string(covariance_px2[0]) + ", " +
+                            std::to_string(covariance_px2[1]) + ", " + std::to_string(covariance_px2[2]) +
+                            ") px^2 is not positive definite");
+  return Eigen::Matrix2d(llt.matrixL()).inverse();
+}
+
+BundleAdjustment::BundleAdjustment(const std::vector<CalibrationTarget>& targets, const CalibrationOptions& options,
+                                   bool stereo, bool weight_by_covariances, CalibrationParameters* parameters,
+                                   int excluded_target)
+    : options_(options), stereo_(stereo), parameters_(parameters), problem_(std::make_unique<ceres::Problem>()) {
+  // Owned here until the problem takes it with the first residual.
+  std::unique_ptr<ceres::LossFunction> loss_owner(makeLoss(options));
+  ceres::LossFunction* loss = loss_owner.get();
+  for (size_t i = 0; i < targets.size(); ++i) {
+    if (static_cast<int>(i) == excluded_target) continue;
+    const CalibrationTarget& target = targets[i];
+    double* pose = parameters->board_poses[i].data();
+    const std::vector<cv::Point3d> points = boardPoints(target.rows, target.cols, options.square_m);
+    for (size_t k = 0; k < points.size(); ++k) {
+      const Eigen::Vector3d X_b(points[k].x, points[k].y, points[k].z);
+      if (target.seenLeft()) {
+        const Eigen::Vector2d observed(target.left.corners_px[k].x, target.left.corners_px[k].y);
+        problem_->AddResidualBlock(
+            LeftReprojectionError::Create(observed, cornerWhitening(target.left, k, weight_by_covariances), X_b),
+            loss, parameters->left.data(), pose);
+        loss_owner.release();
+      }
+      if (stereo && target.seenRight()) {
+        const Eigen::Vector2d observed(target.right.corners_px[k].x, target.right.corners_px[k].y);
+        problem_->AddResidualBlock(
+            RightReprojectionError::Create(observed, cornerWhitening(target.right, k, weight_by_covariances), X_b),
+            loss, parameters->right.data(), pose, parameters->rotation_01.data(), parameters->direction_01.data(),
+            parameters->baseline_m.data());
+        loss_owner.release();
+      }
+    }
+    if (problem_->HasParameterBlock(pose)) board_blocks_.push_back(pose);
+  }
+  configureParameterBlocks();
+}
+
+BundleAdjustment::~BundleAdjustment() = default;
+
+void BundleAdjustment::configureParameterBlocks() {
+  const auto configure_intrinsics = [&](double* block, const CameraFixes& fixes) {
+    if (!problem_->HasParameterBlock(block)) return;
+    std::vector<int> fixed;
+    for (int i = 0; i < kNumIntrinsics; ++i)
+      if (fixes.values[i]) fixed.push_back(i);
+    if (static_cast<int>(fixed.size()) == kNumIntrinsics)
+      problem_->SetParameterBlockConstant(block);
+    else if (!fixed.empty())
+      problem_->SetManifold(block, new ceres::SubsetManifold(kNumIntrinsics, fixed));
+  };
+  configure_intrinsics(parameters_->left.data(), options_.fixed.left);
+  if (!stereo_) return;
+  configure_intrinsics(parameters_->right.data(), options_.fixed.right);
+  double* rotation = parameters_->rotation_01.data();
+  double* direction = parameters_->direction_01.data();
+  double* baseline = parameters_->baseline_m.data();
+  if (!problem_->HasParameterBlock(rotation)) return;
+  problem_->SetManifold(direction, new ceres::SphereManifold<3>());
+  if (options_.fixed.right_pose) {
+    problem_->SetParameterBlockConstant(rotation);
+    problem_->SetParameterBlockConstant(direction);
+  }
+  if (options_.fixed.right_pose || options_.fixed.baseline_m) problem_->SetParameterBlockConstant(baseline);
+}
+
+BundleAdjustment::SolveSummary BundleAdjustment::solve() {
+  ceres::Solver::Options options;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = board_blocks_.size() <= 200 ? ceres::DENSE_SCHUR : ceres::SPARSE_SCHUR;
+  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+  std::vector<double*> blocks;
+  problem_->GetParameterBlocks(&blocks);
+  for (double* block : blocks) ordering->AddElementToGroup(block, 1);
+  for (double* pose : board_blocks_) ordering->AddElementToGroup(pose, 0);
+  options.linear_solver_ordering = ordering;
+  options.max_num_iterations = options_.max_iterations;
+  options.function_tolerance = 1e-10;
+  options.gradient_tolerance = 1e-12;
+  options.parameter_tolerance = 1e-10;
+  options.num_threads = options_.num_threads;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, problem_.get(), &summary);
+  if (!summary.IsSolutionUsable() || !std::isfinite(summary.final_cost))
+    throw CalibrationError("the solver failed: " + summary.message);
+  return {summary.num_successful_steps + summary.num_unsuccessful_steps, summary.termination_type == ceres::CONVERGENCE};
+}
+
+Eigen::MatrixXd BundleAdjustment::blockCovariance() const {
+  std::vector<const double*> blocks = {parameters_->left.data()};
+  if (stereo_)
+    blocks.insert(blocks.end(), {parameters_->right.data(), parameters_->rotation_01.data(),
+                                 parameters_->direction_01.data(), parameters_->baseline_m.data()});
+  int size = 0;
+  for (const double* block : blocks) {
+    if (!problem_->HasParameterBlock(block))
+      throw CalibrationError("a camera has no observations left: its parameters are not observable");
+    size += problem_->ParameterBlockSize(block);
+  }
+  // Sparse QR of the Jacobian: five times faster than a dense SVD on a one-shot
+  // scene, and it detects a rank-deficient Jacobian.
+  ceres::Covariance::Options options;
+  options.algorithm_type = ceres::SPARSE_QR;
+  options.num_threads = options_.num_threads;
+  ceres::Covariance covariance(options);
+  std::vector<std::pair<const double*, const double*>> pairs;
+  for (size_t i = 0; i < blocks.size(); ++i)
+    for (size_t j = i; j < blocks.size(); ++j) pairs.emplace_back(blocks[i], blocks[j]);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> matrix(size, size);
+  if (!covariance.Compute(pairs, problem_.get()) || !covariance.GetCovarianceMatrix(blocks, matrix.data()))
+    throw CalibrationError(
+        "the covariance cannot be computed: the Jacobian is rank-deficient, some parameters are not observable "
+        "from these boards (fix them, or add boards at other distances and tilts)");
+  return matrix;
+}
+
+int BundleAdjustment::numResiduals() const { return problem_->NumResiduals(); }
+
+int BundleAdjustment::numFreeParameters() const {
+  std::vector<double*> blocks;
+  problem_->GetParameterBlocks(&blocks);
+  int count = 0;
+  for (double* block : blocks)
+    if (!problem_->IsParameterBlockConstant(block)) count += problem_->ParameterBlockTangentSize(block);
+  return count;
+}
+
+double BundleAdjustment::sumSquaredResiduals() const {
+  double cost = 0.0;
+  problem_->Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
+  return 2.0 * cost;
+}
+
+}  // namespace oneshot_calib::core

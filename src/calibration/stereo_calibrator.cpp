@@ -1,0 +1,119 @@
+#include "oneshot_calib/calibration/stereo_calibrator.h"
+
+#include <chrono>
+#include <limits>
+
+#include "oneshot_calib/calibration/board_pose_reseeder.h"
+#include "oneshot_calib/calibration/bundle_adjustment.h"
+#include "oneshot_calib/calibration/calibration_checks.h"
+#include "oneshot_calib/calibration/calibration_diagnostics.h"
+#include "oneshot_calib/calibration/calibration_target.h"
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/calibration/homography_initializer.h"
+#include "oneshot_calib/calibration/parameter_uncertainty.h"
+
+namespace oneshot_calib::core {
+namespace {
+
+bool allBoardsHaveCovariances(const std::vector<CalibrationTarget>& targets, bool stereo) {
+  for (const CalibrationTarget& t : targets) {
+    if (t.seenLeft() && t.left.covariances_px2.empty()) return false;
+    if (stereo && t.seenRight() && t.right.covariances_px2.empty()) return false;
+  }
+  return true;
+}
+
+/// Re-solves without each target in turn, starting from the solution.
+std::vector<BoardInfluence> leaveOneBoardOut(const std::vector<CalibrationTarget>& targets,
+                                             const CalibrationParameters& solution, const CalibrationProblem& problem,
+                                             bool weighted) {
+  const Eigen::VectorXd reference = reportedValues(solution, problem.stereo);
+  std::vector<BoardInfluence> influences;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    BoardInfluence influence;
+    influence.target = static_cast<int>(i);
+    try {
+      std::vector<CalibrationTarget> remaining = targets;
+      remaining.erase(remaining.begin() + i);
+      checkTargetCounts(remaining, problem);
+      CalibrationParameters parameters = solution;
+      BundleAdjustment adjustment(targets, problem.options, problem.stereo, weighted, &parameters,
+                                  static_cast<int>(i));
+      adjustment.solve();
+      influence.shift = reportedValues(parameters, problem.stereo) - reference;
+      influence.solved = true;
+    } catch (const CalibrationError& e) {
+      influence.reason = e.what();
+      influence.shift = Eigen::VectorXd::Constant(reference.size(), std::numeric_limits<double>::quiet_NaN());
+    }
+    influences.push_back(influence);
+  }
+  return influences;
+}
+
+/// From the homography start (zero distortion), strong lens distortion such as
+/// KITTI's (k1 about -0.37) can lead Levenberg-Marquardt into a local minimum when
+/// every term is free at once. A first solve with k1 the only free distortion term
+/// (k2, p1, p2, k3 held at zero unless the caller fixed them) gets the dominant
+/// term right; the full solve starts from there.
+void solveRadialFirst(const std::vector<CalibrationTarget>& targets, const CalibrationProblem& problem, bool weighted,
+                      CalibrationParameters* parameters) {
+  CalibrationOptions staged = problem.options;
+  for (CameraFixes* fixes : {&staged.fixed.left, &staged.fixed.right})
+    for (const Intrinsic term : {Intrinsic::k2, Intrinsic::p1, Intrinsic::p2, Intrinsic::k3})
+      if (!fixes->isFixed(term)) fixes->fix(term, 0.0);
+  BundleAdjustment(targets, staged, problem.stereo, weighted, parameters).solve();
+}
+
+}  // namespace
+
+CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem) const {
+  const auto start = std::chrono::steady_clock::now();
+  validateCalibrationProblem(problem);
+  const CalibrationOptions& options = problem.options;
+  const std::vector<CalibrationTarget> targets = buildCalibrationTargets(problem);
+  checkTargetCounts(targets, problem);
+  const cv::Size left_size = problem.frames.front().left_size_px;
+  const cv::Size right_size = problem.frames.front().right_size_px;
+  CalibrationParameters parameters =
+      HomographyInitializer(options).initialize(targets, left_size, right_size, problem.stereo);
+  checkBoardGeometry(targets, parameters, problem);
+
+  CalibrationResult result;
+  result.stereo = problem.stereo;
+  result.square_m = options.square_m;
+  const bool weighted = options.use_corner_covariances && allBoardsHaveCovariances(targets, problem.stereo);
+  if (options.use_corner_covariances && !weighted)
+    result.warnings.push_back("some boards carry no corner covariances: every corner is weighted alike");
+
+  solveRadialFirst(targets, problem, weighted, &parameters);
+  reseedBoardPoses(targets, options.square_m, &parameters);
+  BundleAdjustment adjustment(targets, options, problem.stereo, weighted, &parameters);
+  const BundleAdjustment::SolveSummary summary = adjustment.solve();
+  result.iterations = summary.iterations;
+  if (!summary.converged)
+    result.warnings.push_back("the solver stopped at the iteration limit before converging");
+  checkBoardGeometry(targets, parameters, problem);
+
+  result.num_residuals = adjustment.numResiduals();
+  result.num_free_parameters = adjustment.numFreeParameters();
+  if (result.num_residuals <= result.num_free_parameters)
+    throw CalibrationError("fewer residuals (" + std::to_string(result.num_residuals) + ") than free parameters (" +
+                           std::to_string(result.num_free_parameters) + ")");
+  result.residual_variance =
+      adjustment.sumSquaredResiduals() / (result.num_residuals - result.num_free_parameters);
+  fillParameterUncertainty(parameters, adjustment.blockCovariance(), result.residual_variance, problem, &result);
+  fillResidualDiagnostics(targets, parameters, problem, &result);
+  if (options.leave_one_board_out) result.leave_one_out = leaveOneBoardOut(targets, parameters, problem, weighted);
+
+  result.rig = parameters.rig(left_size, right_size);
+  if (!problem.stereo) {
+    result.rig.right = CameraModel();
+    result.rig.R_01.setIdentity();
+    result.rig.T_01_m.setZero();
+  }
+  result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace oneshot_calib::core

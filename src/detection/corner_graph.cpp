@@ -1,0 +1,229 @@
+#include "oneshot_calib/detection/corner_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace oneshot_calib::core {
+namespace {
+
+/// Two collinear segments of opposite sign meeting end to start.
+struct Junction {
+  int first = -1, second = -1;  ///< left / up segment, right / down segment
+  cv::Point2d point_px;
+  cv::Point2d direction;
+  double min_length_px = 0.0;
+};
+
+/// Buckets points on a coarse grid for neighbourhood queries.
+class PointBuckets {
+ public:
+  explicit PointBuckets(double cell_px) : cell_(cell_px) {}
+  void add(const cv::Point2d& p, int id) { buckets_[key(cellOf(p.x), cellOf(p.y))].push_back(id); }
+  template <typename F>
+  void forEachNear(const cv::Point2d& p, double radius, F f) const {
+    const int r = static_cast<int>(std::ceil(radius / cell_));
+    const int cx = cellOf(p.x), cy = cellOf(p.y);
+    for (int y = cy - r; y <= cy + r; ++y)
+      for (int x = cx - r; x <= cx + r; ++x) {
+        const auto it = buckets_.find(key(x, y));
+        if (it == buckets_.end()) continue;
+        for (int id : it->second) f(id);
+      }
+  }
+
+ private:
+  int cellOf(double v) const { return static_cast<int>(std::floor(v / cell_)); }
+  static long long key(int x, int y) { return (static_cast<long long>(x) << 32) ^ static_cast<unsigned int>(y); }
+  double cell_;
+  std::unordered_map<long long, std::vector<int>> buckets_;
+};
+
+double cross(const cv::Point2d& a, const cv::Point2d& b) { return a.x * b.y - a.y * b.x; }
+
+constexpr double kBucketCell = 16.0;
+
+/// Pairs H (or V) segments whose end meets the start of a collinear one of the
+/// opposite sign, greedily by gap.
+std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool horizontal, const DetectorOptions& o) {
+  PointBuckets starts(kBucketCell);
+  double max_length = 0.0;
+  for (size_t i = 0; i < segs.size(); ++i)
+    if (isHorizontal(segs[i].edge_class) == horizontal) {
+      starts.add(segs[i].start_px, static_cast<int>(i));
+      max_length = std::max(max_length, segs[i].length_px);
+    }
+  const double cos_max = std::cos(o.max_collinear_angle_deg * CV_PI / 180.0);
+  struct Pair {
+    double score;
+    int a, b;
+  };
+  std::vector<Pair> pairs;
+  for (size_t ia = 0; ia < segs.size(); ++ia) {
+    const EdgeSegment& a = segs[ia];
+    if (isHorizontal(a.edge_class) != horizontal) continue;
+    const double search = o.max_end_gap_px + o.max_end_gap_ratio * a.length_px;
+    starts.forEachNear(a.end_px, search, [&](int ib) {
+      const EdgeSegment& b = segs[ib];
+      if (isPositive(b.edge_class) == isPositive(a.edge_class)) return;
+      const double min_len = std::min(a.length_px, b.length_px);
+      if (std::max(a.length_px, b.length_px) > o.max_segment_length_ratio * min_len) return;
+      const cv::Point2d gap = b.start_px - a.end_px;
+      const double gap_px = std::hypot(gap.x, gap.y);
+      if (gap_px > o.max_end_gap_px + o.max_end_gap_ratio * min_len) return;
+      if (a.direction.dot(b.direction) < cos_max) return;
+      if (gap.dot(a.direction) < -1.5) return;  // overlapping, not meeting end to start
+      const double lateral = std::max(std::fabs(cross(a.direction, b.start_px - a.centroid_px)),
+                                      std::fabs(cross(b.direction, a.end_px - b.centroid_px)));
+      if (lateral > 1.5 + 0.2 * gap_px) return;
+      pairs.push_back({gap_px + lateral, static_cast<int>(ia), ib});
+    });
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& l, const Pair& r) { return l.score < r.score; });
+  std::vector<bool> end_used(segs.size(), false), start_used(segs.size(), false);
+  std::vector<Junction> junctions;
+  for (const Pair& p : pairs) {
+    if (end_used[p.a] || start_used[p.b]) continue;
+    end_used[p.a] = start_used[p.b] = true;
+    Junction j;
+    j.first = p.a;
+    j.second = p.b;
+    j.point_px = 0.5 * (segs[p.a].end_px + segs[p.b].start_px);
+    const cv::Point2d d = segs[p.a].direction + segs[p.b].direction;
+    j.direction = d * (1.0 / std::hypot(d.x, d.y));
+    j.min_length_px = std::min(segs[p.a].length_px, segs[p.b].length_px);
+    junctions.push_back(j);
+  }
+  return junctions;
+}
+
+/// Corners where one of the four segments is missing (occluded, or too short to
+/// survive): a junction left unmatched meets the end of a single perpendicular
+/// segment. `vertical` tells whether the junctions are V junctions.
+void addThreeSegmentCorners(const std::vector<EdgeSegment>& segs, const std::vector<Junction>& junctions,
+                            const std::vector<bool>& junction_used, bool vertical, const DetectorOptions& o,
+                            std::vector<CornerCandidate>* corners) {
+  std::vector<bool> low_end_used(segs.size(), false), high_end_used(segs.size(), false);
+  for (const CornerCandidate& c : *corners) {
+    for (int s : {c.left, c.up}) if (s >= 0) high_end_used[s] = true;
+    for (int s : {c.right, c.down}) if (s >= 0) low_end_used[s] = true;
+  }
+  PointBuckets ends(kBucketCell);
+  for (size_t i = 0; i < segs.size(); ++i)
+    if (isHorizontal(segs[i].edge_class) == vertical) {
+      ends.add(segs[i].start_px, static_cast<int>(2 * i));
+      ends.add(segs[i].end_px, static_cast<int>(2 * i + 1));
+    }
+  for (size_t ij = 0; ij < junctions.size(); ++ij) {
+    if (junction_used[ij]) continue;
+    const Junction& j = junctions[ij];
+    const bool positive = isPositive(segs[j.first].edge_class);
+    double best = 1e9;
+    CornerCandidate best_corner;
+    ends.forEachNear(j.point_px, o.max_end_gap_px + 0.5 * j.min_length_px, [&](int id) {
+      const int is = id / 2;
+      const bool at_high_end = (id & 1) != 0;  // the segment ends at the corner: it is the left / up one
+      if (at_high_end ? high_end_used[is] : low_end_used[is]) return;
+      const EdgeSegment& seg = segs[is];
+      // Sign rule of a checkerboard corner: sign(left) = sign(up) != sign(right) = sign(down).
+      if ((isPositive(seg.edge_class) == positive) != at_high_end) return;
+      if (std::max(seg.length_px, j.min_length_px) > o.max_segment_length_ratio * std::min(seg.length_px, j.min_length_px)) return;
+      const double denom = cross(j.direction, seg.direction);
+      if (std::fabs(denom) < 0.5) return;
+      const double lambda = cross(seg.centroid_px - j.point_px, seg.direction) / denom;
+      const cv::Point2d p = j.point_px + lambda * j.direction;
+      const cv::Point2d tip = at_high_end ? seg.end_px : seg.start_px;
+      const double d_j = std::hypot(p.x - j.point_px.x, p.y - j.point_px.y);
+      const double d_s = std::hypot(p.x - tip.x, p.y - tip.y);
+      if (d_j > 1.5 + 0.35 * std::min(j.min_length_px, seg.length_px) || d_s > o.max_end_gap_px + o.max_end_gap_ratio * seg.length_px) return;
+      // The segment must point away from the corner.
+      if ((at_high_end ? -1.0 : 1.0) * (seg.centroid_px - p).dot(seg.direction) <= 0.0) return;
+      if (d_j + d_s >= best) return;
+      best = d_j + d_s;
+      CornerCandidate c;
+      c.position_px = p;
+      int& low = vertical ? c.up : c.left;
+      int& high = vertical ? c.down : c.right;
+      low = j.first;
+      high = j.second;
+      int& single = vertical ? (at_high_end ? c.left : c.right) : (at_high_end ? c.up : c.down);
+      single = is;
+      c.positive = positive;
+      best_corner = c;
+    });
+    if (best > 1e8) continue;
+    for (int s : {best_corner.left, best_corner.up}) if (s >= 0) high_end_used[s] = true;
+    for (int s : {best_corner.right, best_corner.down}) if (s >= 0) low_end_used[s] = true;
+    corners->push_back(best_corner);
+  }
+}
+
+}  // namespace
+
+std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>& segments,
+                                                  const DetectorOptions& options) {
+  const std::vector<Junction> h = findJunctions(segments, true, options);
+  const std::vector<Junction> v = findJunctions(segments, false, options);
+  PointBuckets v_points(kBucketCell);
+  for (size_t i = 0; i < v.size(); ++i) v_points.add(v[i].point_px, static_cast<int>(i));
+  struct Match {
+    double distance;
+    int h, v;
+    cv::Point2d point;
+  };
+  std::vector<Match> matches;
+  for (size_t ih = 0; ih < h.size(); ++ih) {
+    const Junction& jh = h[ih];
+    const bool positive = isPositive(segments[jh.first].edge_class);
+    v_points.forEachNear(jh.point_px, 2.0 + 0.5 * jh.min_length_px, [&](int iv) {
+      const Junction& jv = v[iv];
+      if (isPositive(segments[jv.first].edge_class) != positive) return;
+      const double denom = cross(jh.direction, jv.direction);
+      if (std::fabs(denom) < 0.5) return;  // not a crossing of two distinct directions
+      const double lambda = cross(jv.point_px - jh.point_px, jv.direction) / denom;
+      const cv::Point2d p = jh.point_px + lambda * jh.direction;
+      const double d_h = std::hypot(p.x - jh.point_px.x, p.y - jh.point_px.y);
+      const double d_v = std::hypot(p.x - jv.point_px.x, p.y - jv.point_px.y);
+      const double limit = 1.5 + 0.35 * std::min(jh.min_length_px, jv.min_length_px);
+      if (d_h > limit || d_v > limit) return;
+      matches.push_back({d_h + d_v, static_cast<int>(ih), iv, p});
+    });
+  }
+  std::sort(matches.begin(), matches.end(), [](const Match& l, const Match& r) { return l.distance < r.distance; });
+  std::vector<bool> h_used(h.size(), false), v_used(v.size(), false);
+  std::vector<CornerCandidate> corners;
+  for (const Match& m : matches) {
+    if (h_used[m.h] || v_used[m.v]) continue;
+    h_used[m.h] = v_used[m.v] = true;
+    CornerCandidate c;
+    c.position_px = m.point;
+    c.left = h[m.h].first;
+    c.right = h[m.h].second;
+    c.up = v[m.v].first;
+    c.down = v[m.v].second;
+    c.positive = isPositive(segments[c.left].edge_class);
+    corners.push_back(c);
+  }
+  addThreeSegmentCorners(segments, h, h_used, false, options, &corners);
+  addThreeSegmentCorners(segments, v, v_used, true, options, &corners);
+  return corners;
+}
+
+void linkCornerCandidates(std::vector<CornerCandidate>* corners, const std::vector<bool>& dropped, size_t segment_count) {
+  std::vector<int> ends_at(segment_count, -1);  // corner whose left / up segment it is
+  for (size_t i = 0; i < corners->size(); ++i) {
+    if (dropped[i]) continue;
+    const CornerCandidate& c = (*corners)[i];
+    for (int s : {c.left, c.up}) if (s >= 0) ends_at[s] = static_cast<int>(i);
+  }
+  for (size_t i = 0; i < corners->size(); ++i) {
+    CornerCandidate& c = (*corners)[i];
+    c.right_neighbour = c.down_neighbour = -1;
+    if (dropped[i]) continue;
+    const int r = c.right >= 0 ? ends_at[c.right] : -1, d = c.down >= 0 ? ends_at[c.down] : -1;
+    if (r >= 0 && (*corners)[r].positive != c.positive) c.right_neighbour = r;
+    if (d >= 0 && (*corners)[d].positive != c.positive) c.down_neighbour = d;
+  }
+}
+
+}  // namespace oneshot_calib::core

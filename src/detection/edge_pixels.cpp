@@ -1,0 +1,56 @@
+#include "oneshot_calib/detection/edge_pixels.h"
+
+#include <cmath>
+
+namespace oneshot_calib::core {
+namespace {
+
+/// Offset of the peak of a parabola through (-1, log a), (0, log b), (1, log c).
+float logParabolaPeak(float a, float b, float c) {
+  const float la = std::log(std::max(a, 1e-6f));
+  const float lb = std::log(std::max(b, 1e-6f));
+  const float lc = std::log(std::max(c, 1e-6f));
+  const float denom = la - 2.0f * lb + lc;
+  if (denom >= 0.0f) return 0.0f;
+  const float offset = 0.5f * (la - lc) / denom;
+  return std::max(-0.5f, std::min(0.5f, offset));
+}
+
+}  // namespace
+
+EdgePixels extractEdgePixels(const ImageGradients& gradients, double min_gradient) {
+  const cv::Mat& mag = gradients.magnitude;
+  EdgePixels out;
+  out.index = cv::Mat(mag.size(), CV_32SC1, cv::Scalar(-1));
+  const float threshold = static_cast<float>(min_gradient);
+  for (int y = 1; y < mag.rows - 1; ++y) {
+    const float* m_prev = mag.ptr<float>(y - 1);
+    const float* m = mag.ptr<float>(y);
+    const float* m_next = mag.ptr<float>(y + 1);
+    const float* gx = gradients.gx.ptr<float>(y);
+    const float* gy = gradients.gy.ptr<float>(y);
+    int* index = out.index.ptr<int>(y);
+    for (int x = 1; x < mag.cols - 1; ++x) {
+      const float m0 = m[x];
+      if (m0 < threshold) continue;
+      EdgePixel p;
+      p.x = x;
+      p.y = y;
+      p.gradient = {gx[x], gy[x]};
+      if (std::fabs(gy[x]) >= std::fabs(gx[x])) {
+        if (!(m0 >= m_prev[x] && m0 > m_next[x])) continue;
+        p.point_px = {static_cast<float>(x), y + logParabolaPeak(m_prev[x], m0, m_next[x])};
+        p.edge_class = gy[x] > 0.0f ? EdgeClass::HPos : EdgeClass::HNeg;
+      } else {
+        if (!(m0 >= m[x - 1] && m0 > m[x + 1])) continue;
+        p.point_px = {x + logParabolaPeak(m[x - 1], m0, m[x + 1]), static_cast<float>(y)};
+        p.edge_class = gx[x] > 0.0f ? EdgeClass::VPos : EdgeClass::VNeg;
+      }
+      index[x] = static_cast<int>(out.pixels.size());
+      out.pixels.push_back(p);
+    }
+  }
+  return out;
+}
+
+}  // namespace oneshot_calib::core

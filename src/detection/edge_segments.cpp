@@ -1,0 +1,107 @@
+#include "oneshot_calib/detection/edge_segments.h"
+
+#include <cmath>
+#include <numeric>
+
+namespace oneshot_calib::core {
+namespace {
+
+int findRoot(std::vector<int>& parent, int i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+/// Principal axis of the given points: centroid and unit direction.
+void principalAxis(const EdgePixels& edges, const std::vector<int>& pixels, cv::Point2d* mean, cv::Point2d* dir) {
+  cv::Point2d m(0, 0);
+  for (int i : pixels) m += cv::Point2d(edges.pixels[i].point_px);
+  m *= 1.0 / static_cast<double>(pixels.size());
+  double sxx = 0, sxy = 0, syy = 0;
+  for (int i : pixels) {
+    const cv::Point2d d = cv::Point2d(edges.pixels[i].point_px) - m;
+    sxx += d.x * d.x;
+    sxy += d.x * d.y;
+    syy += d.y * d.y;
+  }
+  const double angle = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+  *mean = m;
+  *dir = {std::cos(angle), std::sin(angle)};
+}
+
+/// Fits the segment's line. Pixels near a corner, where the perpendicular edge bends
+/// the gradient, would tilt the axis: a second fit leaves out the pixels whose
+/// gradient is not perpendicular to the first axis or which lie off it.
+void fitSegment(const EdgePixels& edges, EdgeSegment* s) {
+  constexpr double kMaxGradientTiltDeg = 20.0;
+  constexpr double kMaxOffAxisPx = 0.75;
+  cv::Point2d mean, dir;
+  principalAxis(edges, s->pixels, &mean, &dir);
+  if (s->pixels.size() >= 4) {
+    const double cos_max = std::cos(kMaxGradientTiltDeg * CV_PI / 180.0);
+    std::vector<int> core;
+    for (int i : s->pixels) {
+      const EdgePixel& p = edges.pixels[i];
+      const cv::Point2d g(p.gradient);
+      const cv::Point2d d = cv::Point2d(p.point_px) - mean;
+      const double along_normal = std::fabs(g.x * -dir.y + g.y * dir.x) / std::hypot(g.x, g.y);
+      if (along_normal >= cos_max && std::fabs(d.x * -dir.y + d.y * dir.x) <= kMaxOffAxisPx) core.push_back(i);
+    }
+    if (core.size() >= 2 && core.size() < s->pixels.size()) principalAxis(edges, core, &mean, &dir);
+  }
+  if (isHorizontal(s->edge_class) ? dir.x < 0 : dir.y < 0) dir = -dir;
+  double lo = 0, hi = 0;
+  for (int i : s->pixels) {
+    const double t = (cv::Point2d(edges.pixels[i].point_px) - mean).dot(dir);
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+  }
+  s->centroid_px = mean;
+  s->direction = dir;
+  s->start_px = mean + lo * dir;
+  s->end_px = mean + hi * dir;
+  s->length_px = hi - lo;
+}
+
+}  // namespace
+
+std::vector<EdgeSegment> groupEdgeSegments(const EdgePixels& edges, double min_length_px) {
+  const int n = static_cast<int>(edges.pixels.size());
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  const cv::Mat& index = edges.index;
+  for (int i = 0; i < n; ++i) {
+    const EdgePixel& p = edges.pixels[i];
+    static const int kNeighbours[4][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}};
+    for (const auto& d : kNeighbours) {
+      const int x = p.x + d[0], y = p.y + d[1];
+      if (x < 0 || y < 0 || x >= index.cols) continue;
+      const int j = index.at<int>(y, x);
+      if (j < 0 || edges.pixels[j].edge_class != p.edge_class) continue;
+      const int ri = findRoot(parent, i), rj = findRoot(parent, j);
+      if (ri != rj) parent[ri] = rj;
+    }
+  }
+  std::vector<int> segment_of_root(n, -1);
+  std::vector<EdgeSegment> groups;
+  for (int i = 0; i < n; ++i) {
+    const int r = findRoot(parent, i);
+    if (segment_of_root[r] < 0) {
+      segment_of_root[r] = static_cast<int>(groups.size());
+      groups.emplace_back();
+      groups.back().edge_class = edges.pixels[i].edge_class;
+    }
+    groups[segment_of_root[r]].pixels.push_back(i);
+  }
+  std::vector<EdgeSegment> segments;
+  for (EdgeSegment& s : groups) {
+    if (s.pixels.size() < 2) continue;
+    fitSegment(edges, &s);
+    if (s.length_px >= min_length_px) segments.push_back(std::move(s));
+  }
+  return segments;
+}
+
+}  // namespace oneshot_calib::core

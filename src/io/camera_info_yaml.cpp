@@ -1,0 +1,179 @@
+#include "oneshot_calib/io/camera_info_yaml.h"
+
+#include <Eigen/Dense>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <opencv2/core/eigen.hpp>
+#include <vector>
+
+#include "oneshot_calib/errors.h"
+
+namespace oneshot_calib::core {
+namespace {
+
+void writeMatrix(std::FILE* out, const char* key, const double* row_major, int rows, int cols) {
+  std::fprintf(out, "%s:\n  rows: %d\n  cols: %d\n  data: [", key, rows, cols);
+  for (int i = 0; i < rows * cols; ++i) std::fprintf(out, "%s%.12g", i == 0 ? "" : ", ", row_major[i]);
+  std::fprintf(out, "]\n");
+}
+
+template <int Rows, int Cols>
+void writeEigen(std::FILE* out, const char* key, const Eigen::Matrix<double, Rows, Cols>& m) {
+  const Eigen::Matrix<double, Rows, Cols, Eigen::RowMajor> row_major = m;
+  writeMatrix(out, key, row_major.data(), Rows, Cols);
+}
+
+class YamlReader {
+ public:
+  explicit YamlReader(const std::string& path) : path_(path) {
+    std::ifstream in(path);
+    if (!in) throw IoError(path + ": cannot open");
+    std::ostringstream text;
+    text << in.rdbuf();
+    // cv::FileStorage wants a YAML directive; camera_calibration_parsers writes none.
+    std::string contents = text.str();
+    if (contents.rfind("%YAML", 0) != 0) contents = "%YAML:1.0\n" + contents;
+    try {
+      storage_.open(contents, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    } catch (const cv::Exception& e) {
+      throw IoError(path + ": not a YAML file (" + e.err + ")");
+    }
+    if (!storage_.isOpened()) throw IoError(path + ": not a YAML file");
+  }
+
+  cv::FileNode node(const std::string& key) const {
+    cv::FileNode n = storage_[key];
+    if (n.empty()) throw IoError(path_ + ": missing key " + key);
+    return n;
+  }
+
+  int integer(const std::string& key) const {
+    const cv::FileNode n = node(key);
+    if (!n.isInt()) throw IoError(path_ + ": key " + key + " is not an integer");
+    return static_cast<int>(n);
+  }
+
+  std::string text(const std::string& key) const {
+    const cv::FileNode n = node(key);
+    if (!n.isString()) throw IoError(path_ + ": key " + key + " is not a string");
+    return static_cast<std::string>(n);
+  }
+
+  /// A {rows, cols, data} matrix with the expected shape, row-major.
+  std::vector<double> matrix(const std::string& key, int rows, int cols) const {
+    const cv::FileNode n = node(key);
+    const cv::FileNode data = n["data"];
+    const bool shaped = n["rows"].isInt() && n["cols"].isInt() && static_cast<int>(n["rows"]) == rows &&
+                        static_cast<int>(n["cols"]) == cols;
+    if (!shaped || !data.isSeq() || static_cast<int>(data.size()) != rows * cols) {
+      throw IoError(path_ + ": key " + key + " must be a " + std::to_string(rows) + "x" + std::to_string(cols) +
+                    " matrix");
+    }
+    std::vector<double> values;
+    for (const cv::FileNode& value : data) {
+      if (!value.isReal() && !value.isInt()) throw IoError(path_ + ": key " + key + " has a non-number");
+      values.push_back(static_cast<double>(value));
+    }
+    return values;
+  }
+
+ private:
+  std::string path_;
+  cv::FileStorage storage_;
+};
+
+Eigen::Vector3d offsetInRectifiedFrame(const Eigen::Matrix<double, 3, 4>& P) {
+  return P.leftCols<3>().fullPivLu().solve(P.col(3));
+}
+
+}  // namespace
+
+void writeCameraInfoYaml(const std::string& path, const CameraInfoCalibration& info) {
+  std::FILE* out = std::fopen(path.c_str(), "w");
+  if (out == nullptr) throw IoError(path + ": cannot open for writing");
+  std::fprintf(out, "image_width: %d\nimage_height: %d\ncamera_name: %s\n", info.model.width_px,
+               info.model.height_px, info.camera_name.c_str());
+  writeMatrix(out, "camera_matrix", info.model.K().val, 3, 3);
+  std::fprintf(out, "distortion_model: plumb_bob\n");
+  writeMatrix(out, "distortion_coefficients", info.model.D().val, 1, 5);
+  writeEigen(out, "rectification_matrix", info.R);
+  writeEigen(out, "projection_matrix", info.P);
+  const bool failed = std::ferror(out) != 0;
+  if (std::fclose(out) != 0 || failed) throw IoError(path + ": write failed");
+}
+
+CameraInfoCalibration readCameraInfoYaml(const std::string& path) {
+  const YamlReader yaml(path);
+  CameraInfoCalibration info;
+  info.model.width_px = yaml.integer("image_width");
+  info.model.height_px = yaml.integer("image_height");
+  if (info.model.width_px <= 0 || info.model.height_px <= 0) throw IoError(path + ": image size not positive");
+  info.camera_name = yaml.text("camera_name");
+  const std::vector<double> K = yaml.matrix("camera_matrix", 3, 3);
+  info.model.setK(cv::Matx33d(K.data()));
+  if (!(info.model.fx > 0.0 && info.model.fy > 0.0)) throw IoError(path + ": key camera_matrix: focal not positive");
+  if (yaml.text("distortion_model") != "plumb_bob") throw IoError(path + ": key distortion_model must be plumb_bob");
+  const std::vector<double> D = yaml.matrix("distortion_coefficients", 1, 5);
+  info.model.setD(cv::Matx<double, 1, 5>(D.data()));
+  const std::vector<double> R = yaml.matrix("rectification_matrix", 3, 3);
+  const std::vector<double> P = yaml.matrix("projection_matrix", 3, 4);
+  info.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data());
+  info.P = Eigen::Map<const Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>(P.data());
+  return info;
+}
+
+CameraInfoCalibration cameraInfoFromKitti(const KittiCalibration& calibration, StereoSide side,
+                                          const std::string& camera_name) {
+  const bool left = side == StereoSide::kLeft;
+  const StereoRectification& rect = calibration.rectification;
+  CameraInfoCalibration info;
+  info.camera_name = camera_name;
+  info.model = left ? calibration.rig.left : calibration.rig.right;
+  info.R = left ? rect.R_rect_00 : rect.R_rect_01;
+  info.P = left ? rect.P_rect_00 : rect.P_rect_01;
+  return info;
+}
+
+CameraInfoCalibration rectifiedCameraInfo(const RectifiedCamera& camera, const std::string& camera_name) {
+  CameraInfoCalibration info;
+  info.camera_name = camera_name;
+  info.model.width_px = camera.rectifiedSize().width;
+  info.model.height_px = camera.rectifiedSize().height;
+  cv::Matx33d K;
+  const Eigen::Matrix3d K_rect = camera.P_rect().leftCols<3>();
+  cv::eigen2cv(K_rect, K);
+  info.model.setK(K);
+  info.P = camera.P_rect();
+  return info;
+}
+
+CameraInfoCalibration rectifiedCameraInfo(const KittiCalibration& calibration, StereoSide side,
+                                          const std::string& camera_name) {
+  return rectifiedCameraInfo(RectifiedCamera::fromCalibration(calibration, side), camera_name);
+}
+
+RectifiedCamera rectifiedCamera(const CameraInfoCalibration& info) {
+  return RectifiedCamera(info.model, info.R, info.P, {info.model.width_px, info.model.height_px});
+}
+
+KittiCalibration kittiFromCameraInfos(const CameraInfoCalibration& left, const CameraInfoCalibration& right) {
+  const cv::Size size(left.model.width_px, left.model.height_px);
+  if (size != cv::Size(right.model.width_px, right.model.height_px)) {
+    throw InvalidInputError("camera_info pair: the left and right image sizes differ");
+  }
+  KittiCalibration calibration;
+  calibration.rig.left = left.model;
+  calibration.rig.right = right.model;
+  calibration.rig.R_01 = right.R.transpose() * left.R;
+  calibration.rig.T_01_m = right.R.transpose() * (offsetInRectifiedFrame(right.P) - offsetInRectifiedFrame(left.P));
+  StereoRectification& rect = calibration.rectification;
+  rect.size_rect_px = size;
+  rect.R_rect_00 = left.R;
+  rect.R_rect_01 = right.R;
+  rect.P_rect_00 = left.P;
+  rect.P_rect_01 = right.P;
+  return calibration;
+}
+
+}  // namespace oneshot_calib::core

@@ -1,0 +1,190 @@
+#include "oneshot_calib/io/kitti_calibration.h"
+
+#include <Eigen/Dense>
+#include <opencv2/core/eigen.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "oneshot_calib/errors.h"
+
+namespace oneshot_calib::core {
+namespace {
+
+/// The "key: value" lines of a KITTI calibration file.
+class KeyValueFile {
+ public:
+  explicit KeyValueFile(const std::string& path) : path_(path) {
+    std::ifstream in(path);
+    if (!in) throw IoError(path + ": cannot open");
+    std::string line;
+    while (std::getline(in, line)) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      const size_t colon = line.find(':');
+      if (colon == std::string::npos) continue;
+      std::string value = line.substr(colon + 1);
+      const size_t first = value.find_first_not_of(" \t");
+      values_[line.substr(0, colon)] = first == std::string::npos ? "" : value.substr(first);
+    }
+  }
+
+  const std::string& text(const std::string& key) const {
+    const auto it = values_.find(key);
+    if (it == values_.end()) throw IoError(path_ + ": missing key " + key);
+    return it->second;
+  }
+
+  std::vector<double> numbers(const std::string& key, size_t count) const {
+    std::istringstream in(text(key));
+    std::vector<double> result;
+    std::string token;
+    while (in >> token) {
+      size_t used = 0;
+      double value = 0.0;
+      try {
+        value = std::stod(token, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != token.size() || !std::isfinite(value)) {
+        throw IoError(path_ + ": key " + key + ": '" + token + "' is not a number");
+      }
+      result.push_back(value);
+    }
+    if (result.size() != count) {
+      throw IoError(path_ + ": key " + key + " needs " + std::to_string(count) + " numbers, has " +
+                    std::to_string(result.size()));
+    }
+    return result;
+  }
+
+  template <int Rows, int Cols>
+  Eigen::Matrix<double, Rows, Cols> matrix(const std::string& key) const {
+    const std::vector<double> v = numbers(key, Rows * Cols);
+    Eigen::Matrix<double, Rows, Cols> m;
+    for (int i = 0; i < Rows * Cols; ++i) m(i / Cols, i % Cols) = v[i];
+    return m;
+  }
+
+  cv::Size size(const std::string& key) const {
+    const std::vector<double> v = numbers(key, 2);
+    if (v[0] < 1 || v[1] < 1 || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1])) {
+      throw IoError(path_ + ": key " + key + " is not an image size");
+    }
+    return {static_cast<int>(v[0]), static_cast<int>(v[1])};
+  }
+
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::map<std::string, std::string> values_;
+};
+
+CameraModel readCamera(const KeyValueFile& file, const std::string& id) {
+  CameraModel camera;
+  const cv::Size size = file.size("S_" + id);
+  camera.width_px = size.width;
+  camera.height_px = size.height;
+  const Eigen::Matrix3d K = file.matrix<3, 3>("K_" + id);
+  const bool pinhole = K(0, 1) == 0.0 && K(1, 0) == 0.0 && K(2, 0) == 0.0 && K(2, 1) == 0.0 && K(2, 2) == 1.0 &&
+                       K(0, 0) > 0.0 && K(1, 1) > 0.0;
+  if (!pinhole) throw IoError(file.path() + ": key K_" + id + " is not a pinhole camera matrix");
+  camera.fx = K(0, 0);
+  camera.fy = K(1, 1);
+  camera.cx = K(0, 2);
+  camera.cy = K(1, 2);
+  const std::vector<double> D = file.numbers("D_" + id, 5);
+  camera.setD({D[0], D[1], D[2], D[3], D[4]});
+  return camera;
+}
+
+/// The file's 7 digits leave a rotation ~1e-7 from orthonormal; the rig gets the
+/// nearest rotation (the one cv::stereoRectify uses, via Rodrigues).
+Eigen::Matrix3d nearestRotation(const Eigen::Matrix3d& R) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  return svd.matrixU() * svd.matrixV().transpose();
+}
+
+void writeNumbers(std::FILE* out, const std::string& key, const double* values, int count) {
+  std::fprintf(out, "%s:", key.c_str());
+  for (int i = 0; i < count; ++i) std::fprintf(out, " %e", values[i]);
+  std::fprintf(out, "\n");
+}
+
+template <int Rows, int Cols>
+void writeMatrix(std::FILE* out, const std::string& key, const Eigen::Matrix<double, Rows, Cols>& m) {
+  const Eigen::Matrix<double, Rows, Cols, Eigen::RowMajor> row_major = m;
+  writeNumbers(out, key, row_major.data(), Rows * Cols);
+}
+
+void writeSize(std::FILE* out, const std::string& key, const cv::Size& size) {
+  const double values[2] = {static_cast<double>(size.width), static_cast<double>(size.height)};
+  writeNumbers(out, key, values, 2);
+}
+
+void writeCamera(std::FILE* out, const std::string& id, const CameraModel& camera, const Eigen::Matrix3d& R,
+                 const Eigen::Vector3d& T, const cv::Size& size_rect, const Eigen::Matrix3d& R_rect,
+                 const Eigen::Matrix<double, 3, 4>& P_rect) {
+  writeSize(out, "S_" + id, {camera.width_px, camera.height_px});
+  Eigen::Matrix3d K;
+  cv::cv2eigen(camera.K(), K);
+  writeMatrix(out, "K_" + id, K);
+  const cv::Matx<double, 1, 5> D = camera.D();
+  writeNumbers(out, "D_" + id, D.val, 5);
+  writeMatrix(out, "R_" + id, R);
+  writeNumbers(out, "T_" + id, T.data(), 3);
+  writeSize(out, "S_rect_" + id, size_rect);
+  writeMatrix(out, "R_rect_" + id, R_rect);
+  writeMatrix(out, "P_rect_" + id, P_rect);
+}
+
+}  // namespace
+
+KittiCalibration readKittiCalibration(const std::string& path) {
+  const KeyValueFile file(path);
+  KittiCalibration calibration;
+  calibration.calib_time = file.text("calib_time");
+  calibration.corner_dist_m = file.numbers("corner_dist", 1)[0];
+  StereoRig& rig = calibration.rig;
+  rig.left = readCamera(file, "00");
+  rig.right = readCamera(file, "01");
+  // R_xx, T_xx map camera 00 to camera xx; KITTI's R_00, T_00 are the identity up
+  // to rounding, composing keeps a file with another reference frame consistent.
+  const Eigen::Matrix3d R_00 = file.matrix<3, 3>("R_00");
+  const Eigen::Vector3d T_00 = file.matrix<3, 1>("T_00");
+  const Eigen::Matrix3d R_01 = file.matrix<3, 3>("R_01");
+  const Eigen::Vector3d T_01 = file.matrix<3, 1>("T_01");
+  rig.R_01 = nearestRotation(R_01 * R_00.transpose());
+  rig.T_01_m = T_01 - rig.R_01 * T_00;
+
+  StereoRectification& rect = calibration.rectification;
+  rect.size_rect_px = file.size("S_rect_00");
+  if (file.size("S_rect_01") != rect.size_rect_px) {
+    throw IoError(path + ": S_rect_00 and S_rect_01 differ");
+  }
+  rect.R_rect_00 = file.matrix<3, 3>("R_rect_00");
+  rect.R_rect_01 = file.matrix<3, 3>("R_rect_01");
+  rect.P_rect_00 = file.matrix<3, 4>("P_rect_00");
+  rect.P_rect_01 = file.matrix<3, 4>("P_rect_01");
+  return calibration;
+}
+
+void writeKittiCalibration(const std::string& path, const KittiCalibration& calibration) {
+  std::FILE* out = std::fopen(path.c_str(), "w");
+  if (out == nullptr) throw IoError(path + ": cannot open for writing");
+  const StereoRig& rig = calibration.rig;
+  const StereoRectification& rect = calibration.rectification;
+  std::fprintf(out, "calib_time: %s\n", calibration.calib_time.c_str());
+  writeNumbers(out, "corner_dist", &calibration.corner_dist_m, 1);
+  writeCamera(out, "00", rig.left, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), rect.size_rect_px,
+              rect.R_rect_00, rect.P_rect_00);
+  writeCamera(out, "01", rig.right, rig.R_01, rig.T_01_m, rect.size_rect_px, rect.R_rect_01, rect.P_rect_01);
+  const bool failed = std::ferror(out) != 0;
+  if (std::fclose(out) != 0 || failed) throw IoError(path + ": write failed");
+}
+
+}  // namespace oneshot_calib::core

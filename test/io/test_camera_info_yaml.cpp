@@ -1,0 +1,100 @@
+#include "oneshot_calib/io/camera_info_yaml.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "oneshot_calib/errors.h"
+#include "support/rectification_fixtures.h"
+
+namespace oneshot_calib::core {
+namespace {
+
+void expectSameInfo(const CameraInfoCalibration& a, const CameraInfoCalibration& b, double tolerance) {
+  EXPECT_EQ(a.camera_name, b.camera_name);
+  EXPECT_EQ(a.model.width_px, b.model.width_px);
+  EXPECT_EQ(a.model.height_px, b.model.height_px);
+  EXPECT_LT(cv::norm(a.model.K(), b.model.K(), cv::NORM_INF), tolerance * 1e3);
+  EXPECT_LT(cv::norm(a.model.D(), b.model.D(), cv::NORM_INF), tolerance);
+  EXPECT_LT((a.R - b.R).cwiseAbs().maxCoeff(), tolerance);
+  EXPECT_LT((a.P - b.P).cwiseAbs().maxCoeff(), tolerance * 1e3);
+}
+
+TEST(CameraInfoYaml, WriteThenReadGivesTheSameNumbers) {
+  const KittiCalibration calibration = test::kittiRigCalibration();
+  for (const StereoSide side : {StereoSide::kLeft, StereoSide::kRight}) {
+    const CameraInfoCalibration info = cameraInfoFromKitti(calibration, side, toString(side));
+    const std::string path = test::temporaryPath(std::string(toString(side)) + ".yaml");
+    writeCameraInfoYaml(path, info);
+    expectSameInfo(readCameraInfoYaml(path), info, 1e-11);
+    std::remove(path.c_str());
+  }
+}
+
+TEST(CameraInfoYaml, KittiCalibrationSurvivesTheCameraInfoPair) {
+  const KittiCalibration calibration = test::perturbedKittiCalibration();
+  const KittiCalibration back =
+      kittiFromCameraInfos(cameraInfoFromKitti(calibration, StereoSide::kLeft, "left"),
+                           cameraInfoFromKitti(calibration, StereoSide::kRight, "right"));
+  EXPECT_LT((back.rig.R_01 - calibration.rig.R_01).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((back.rig.T_01_m - calibration.rig.T_01_m).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(back.rectification.size_rect_px, cv::Size(1392, 512));
+}
+
+TEST(CameraInfoYaml, RectifiedCameraInfoHasNoDistortion) {
+  const KittiCalibration calibration = test::kittiRigCalibration();
+  const CameraInfoCalibration info = rectifiedCameraInfo(calibration, StereoSide::kRight, "right");
+  EXPECT_EQ(info.model.width_px, 1242);
+  EXPECT_EQ(info.model.height_px, 375);
+  EXPECT_EQ(cv::norm(info.model.D()), 0.0);
+  EXPECT_EQ(info.R, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(info.P, calibration.rectification.P_rect_01);
+  EXPECT_DOUBLE_EQ(info.model.fx, calibration.rectification.P_rect_01(0, 0));
+  EXPECT_DOUBLE_EQ(info.model.cy, calibration.rectification.P_rect_01(1, 2));
+}
+
+TEST(CameraInfoYaml, ReadsTheRosCalibratorsLayout) {
+  // As written by the ROS camera calibrator (flow lists split over lines, ints).
+  const std::string path = test::temporaryPath("ros.yaml");
+  std::ofstream(path) << "image_width: 640\nimage_height: 480\ncamera_name: narrow_stereo/left\n"
+                         "camera_matrix:\n  rows: 3\n  cols: 3\n  data: [500.1, 0, 320.5,\n    0, 501, 240, 0, 0, 1]\n"
+                         "distortion_model: plumb_bob\ndistortion_coefficients:\n  rows: 1\n  cols: 5\n"
+                         "  data: [-0.1, 0.01, 0.001, -0.002, 0]\n"
+                         "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
+                         "projection_matrix:\n  rows: 3\n  cols: 4\n"
+                         "  data: [480, 0, 321, 0, 0, 480, 241, 0, 0, 0, 1, 0]\n";
+  const CameraInfoCalibration info = readCameraInfoYaml(path);
+  EXPECT_EQ(info.camera_name, "narrow_stereo/left");
+  EXPECT_EQ(info.model.width_px, 640);
+  EXPECT_DOUBLE_EQ(info.model.fx, 500.1);
+  EXPECT_DOUBLE_EQ(info.model.fy, 501.0);
+  EXPECT_DOUBLE_EQ(info.model.p2, -0.002);
+  EXPECT_DOUBLE_EQ(info.P(1, 2), 241.0);
+  std::remove(path.c_str());
+}
+
+TEST(CameraInfoYaml, MissingOrMalformedKeysNameFileAndKey) {
+  const std::string path = test::temporaryPath("bad.yaml");
+  const auto expectError = [&](const std::string& contents, const std::string& fragment) {
+    std::ofstream(path) << contents;
+    try {
+      readCameraInfoYaml(path);
+      ADD_FAILURE() << "no error for " << fragment;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  };
+  const std::string head = "image_width: 640\nimage_height: 480\ncamera_name: left\n";
+  const std::string K = "camera_matrix:\n  rows: 3\n  cols: 3\n  data: [500, 0, 320, 0, 500, 240, 0, 0, 1]\n";
+  expectError(head, "camera_matrix");
+  expectError(head + "camera_matrix:\n  rows: 3\n  cols: 3\n  data: [500, 0, 320]\n", "camera_matrix");
+  expectError(head + K + "distortion_model: equidistant\n", "distortion_model");
+  expectError(head + K + "distortion_model: plumb_bob\n", "distortion_coefficients");
+  expectError("image_width: [1\n", path);
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace oneshot_calib::core
