@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra)
 
 set(ROS_COMPONENTS
   roscpp rosbag sensor_msgs std_msgs std_srvs geometry_msgs visualization_msgs
-  image_transport cv_bridge tf2_ros camera_calibration_parsers message_generation)
+  image_transport cv_bridge tf2_ros message_generation)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d)
 find_package(Eigen3 REQUIRED)
@@ -20,12 +20,31 @@ file(GLOB MSG_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/msg ${CMAKE_CURRENT_SOU
 add_message_files(FILES ${MSG_FILES})
 generate_messages(DEPENDENCIES std_msgs sensor_msgs geometry_msgs)
 
+# catkin exports a dependency through <NAME>_INCLUDE_DIRS and <NAME>_LIBRARIES; Ceres
+# names an imported target there, which a dependent package could not resolve, so the
+# export spells out the library file and its include folders.
+get_target_property(CERES_EXPORT_LIBRARIES Ceres::ceres LOCATION)
+get_filename_component(CERES_LIBRARY_DIR ${CERES_EXPORT_LIBRARIES} DIRECTORY)
+if(EXISTS ${CERES_LIBRARY_DIR}/libceres.so)
+  # Debian's Ceres target names the static archive; the shared library brings its own
+  # dependencies (glog, SuiteSparse, BLAS), which a dependent package would otherwise need.
+  set(CERES_EXPORT_LIBRARIES ${CERES_LIBRARY_DIR}/libceres.so)
+endif()
+get_target_property(CERES_EXPORT_INCLUDE_DIRS Ceres::ceres INTERFACE_INCLUDE_DIRECTORIES)
+# What a package that depends on oneshot_calib gets: the headers, the core, simulation
+# and ROS libraries and everything their headers include (Ceres, std_srvs, ...).
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES oneshot_calib_core oneshot_calib_ros
-  CATKIN_DEPENDS roscpp sensor_msgs std_msgs geometry_msgs visualization_msgs
+  LIBRARIES oneshot_calib_core oneshot_calib_sim oneshot_calib_ros
+  CATKIN_DEPENDS roscpp rosbag sensor_msgs std_msgs std_srvs geometry_msgs visualization_msgs
                  image_transport cv_bridge tf2_ros message_runtime
-  DEPENDS OpenCV EIGEN3)
+  DEPENDS OpenCV EIGEN3 CERES_EXPORT)
+
+# build_ws/src/oneshot_calib holds links into the checkout (scripts/build.sh): the real
+# checkout is the folder of the file package.xml links to; folders are installed from
+# there (install(DIRECTORY) will not copy a link), and ../shared sits beside it.
+get_filename_component(REAL_PACKAGE_XML ${CMAKE_CURRENT_SOURCE_DIR}/package.xml REALPATH)
+get_filename_component(REAL_SOURCE_DIR ${REAL_PACKAGE_XML} DIRECTORY)
 
 # --- ROS-free libraries: oneshot_calib_core, oneshot_calib_sim (cmake/core_libraries.cmake)
 set(ONESHOT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
@@ -84,16 +103,16 @@ install(TARGETS oneshot_calib_core oneshot_calib_sim oneshot_calib_ros oneshot_c
                 oneshot_calib_tool_bag
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
-install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY ${REAL_SOURCE_DIR}/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+install(DIRECTORY ${REAL_SOURCE_DIR}/launch ${REAL_SOURCE_DIR}/config ${REAL_SOURCE_DIR}/rviz
+        DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- tests ----------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  # build_ws/src/oneshot_calib holds links into the checkout: ../shared sits beside the
-  # real checkout, the folder of the file package.xml links to.
-  get_filename_component(REAL_PACKAGE_XML ${CMAKE_CURRENT_SOURCE_DIR}/package.xml REALPATH)
-  get_filename_component(REAL_SOURCE_DIR ${REAL_PACKAGE_XML} DIRECTORY)
+  # Only tests read camera_info files with camera_calibration_parsers (the core has its own
+  # reader and writer; the tests check that camera_calibration_parsers reads what it writes).
+  find_package(camera_calibration_parsers REQUIRED)
   # Core tests: one gtest binary per test/<subsystem>/test_<name>.cpp, no ROS master,
   # linked with the simulation library (rendered scenes, ground truth).
   foreach(subsystem ${ONESHOT_CORE_SUBSYSTEMS} ${ONESHOT_SIM_SUBSYSTEMS})
@@ -113,9 +132,17 @@ if(CATKIN_ENABLE_TESTING)
   foreach(src ${ROS_GTESTS})
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(ros_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(ros_${name} oneshot_calib_ros GTest::gtest_main)
+    target_link_libraries(ros_${name} oneshot_calib_ros ${camera_calibration_parsers_LIBRARIES} GTest::gtest_main)
     target_include_directories(ros_${name} PRIVATE test)
   endforeach()
+  # Installation: `cmake --install` of this build into a temporary DESTDIR, then
+  # detect_boards and calibrate run from there and a dependent package builds against it
+  # (test/install/test_install.cpp).
+  catkin_add_gtest(install_test_install test/install/test_install.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(install_test_install GTest::gtest_main)
+  target_compile_definitions(install_test_install PRIVATE
+    ONESHOT_WORKSPACE_BUILD_DIR="${CMAKE_BINARY_DIR}" ONESHOT_CMAKE_COMMAND="${CMAKE_COMMAND}"
+    ONESHOT_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}" ONESHOT_SOURCE_DIR="${REAL_SOURCE_DIR}")
   # Node tests: test/ros/<name>.test with a gtest node test/ros/<name>.cpp.
   file(GLOB ROS_TESTS CONFIGURE_DEPENDS test/ros/*.test)
   foreach(launch ${ROS_TESTS})

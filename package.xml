@@ -26,11 +26,15 @@
   <depend>image_transport</depend>
   <depend>cv_bridge</depend>
   <depend>tf2_ros</depend>
-  <depend>camera_calibration_parsers</depend>
   <depend>libopencv-dev</depend>
   <depend>eigen</depend>
   <depend>libceres-dev</depend>
 
+  <!-- the rviz demo (launch/demo.launch, rviz/oneshot_calib.rviz) -->
+  <exec_depend>rviz</exec_depend>
+
   <test_depend>rostest</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>camera_calibration_parsers</test_depend>
   <test_depend>gtest</test_depend>
 </package>
