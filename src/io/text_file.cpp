@@ -1,0 +1,44 @@
+#include "oneshot_calib/io/text_file.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <vector>
+
+#include "oneshot_calib/errors.h"
+
+namespace oneshot_calib::core {
+
+void writeTextFile(const std::string& path, const std::function<void(std::FILE*)>& write) {
+  const std::string pattern = path + ".tmp.XXXXXX";
+  std::vector<char> temporary(pattern.begin(), pattern.end());
+  temporary.push_back('\0');
+  const int descriptor = mkstemp(temporary.data());
+  if (descriptor < 0) throw IoError(path + ": cannot write (" + std::strerror(errno) + ")");
+  fchmod(descriptor, 0644);  // mkstemp's 0600 would hide the file from other users
+  std::FILE* file = fdopen(descriptor, "w");
+  if (file == nullptr) {
+    close(descriptor);
+    unlink(temporary.data());
+    throw IoError(path + ": cannot write (" + std::strerror(errno) + ")");
+  }
+  try {
+    write(file);
+  } catch (...) {
+    std::fclose(file);
+    unlink(temporary.data());
+    throw;
+  }
+  std::string failure;
+  if (std::fflush(file) != 0 || std::ferror(file) != 0 || fsync(fileno(file)) != 0) failure = std::strerror(errno);
+  if (std::fclose(file) != 0 && failure.empty()) failure = std::strerror(errno);
+  if (failure.empty() && std::rename(temporary.data(), path.c_str()) != 0) failure = std::strerror(errno);
+  if (!failure.empty()) {
+    unlink(temporary.data());
+    throw IoError(path + ": write error (" + failure + ")");
+  }
+}
+
+}  // namespace oneshot_calib::core
