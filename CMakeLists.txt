@@ -58,8 +58,9 @@ target_link_libraries(oneshot_calib_ros PUBLIC oneshot_calib_core ${catkin_LIBRA
 add_dependencies(oneshot_calib_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- shared code of the tools (src/tools/support), each library only what it needs --
-# oneshot_calib_tool_support: the command line and image files (core only).
-add_library(oneshot_calib_tool_support src/tools/support/command_line.cpp src/tools/support/image_sources.cpp)
+# oneshot_calib_tool_support: the command line, image files and plots (core only).
+add_library(oneshot_calib_tool_support src/tools/support/command_line.cpp src/tools/support/image_sources.cpp
+  src/tools/support/line_plot.cpp)
 target_link_libraries(oneshot_calib_tool_support PUBLIC oneshot_calib_core)
 # oneshot_calib_tool_bag: stereo pairs in rosbags (rosbag API, no master).
 add_library(oneshot_calib_tool_bag src/tools/support/stereo_bag.cpp)
