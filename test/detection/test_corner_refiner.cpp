@@ -1,34 +1,27 @@
 // Stage 6 of the detector on the corner candidates of a rendered board: accuracy of
-// the line intersections, the quadrant check, and covariances that follow the noise.
+// the line intersections, the quadrant check, covariances that follow the noise, and
+// the refined corners of a KITTI-like scene pinned to the values stored in test/data.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "support/detector_fixtures.h"
+#include "support/detector_stages.h"
 #include "oneshot_calib/detection/corner_refiner.h"
+#include "oneshot_calib/simulation/scene_layout.h"
 
 namespace oneshot_calib::core::test {
 namespace {
-
-/// The detector's stages up to the corner candidates, on a rendered view.
-struct Stages {
-  DetectorOptions options;
-  ImageGradients gradients;
-  EdgePixels edges;
-  std::vector<EdgeSegment> segments;
-  std::vector<CornerCandidate> candidates;
-
-  explicit Stages(const cv::Mat& image) {
-    gradients = computeImageGradients(image, options.gaussian_sigma_px);
-    edges = extractEdgePixels(gradients, options.min_gradient);
-    segments = groupEdgeSegments(edges, options.min_segment_length_px);
-    candidates = findCornerCandidates(segments, options);
-  }
-};
 
 /// Refined corners of every candidate that refines, with their distance to the
 /// nearest true corner [px].
@@ -39,7 +32,7 @@ struct Refined {
 };
 
 Refined refineAll(const RenderedView& view) {
-  const Stages s(view.image);
+  const DetectorStages s(view.image);
   const CornerRefiner refiner(s.gradients, s.edges, s.segments, s.options);
   Refined out;
   out.candidates = s.candidates.size();
@@ -95,7 +88,7 @@ TEST(CornerRefiner, IntersectionsAreAccurate) {
 
 TEST(CornerRefiner, RejectsCandidatesWhoseQuadrantsContradictTheirSign) {
   const RenderedView view = renderBoard(1.5, 4);
-  const Stages s(view.image);
+  const DetectorStages s(view.image);
   const CornerRefiner refiner(s.gradients, s.edges, s.segments, s.options);
   int kept = 0, kept_flipped = 0;
   for (CornerCandidate c : s.candidates) {
@@ -139,6 +132,116 @@ TEST(CornerRefiner, DISABLED_CovariancesMatchTheErrorAtHighNoise) {
     const auto [sigma, axis_rms] = sigmaAndAxisRms(noise);
     EXPECT_GT(axis_rms, sigma / 1.5);
     EXPECT_LT(axis_rms, sigma * 1.5);
+  }
+}
+
+/// What the refiner makes of every candidate of one scene, folded into sums that change
+/// when any refined corner moves by more than 1e-9 px (or its covariance by more than
+/// 1e-9 of itself), or when another set of candidates refines; plus every
+/// kSampleEvery-th refined corner in full, to show where a change is.
+struct RefinementDigest {
+  static constexpr int kSampleEvery = 40;
+  std::map<std::string, double> sums;
+  std::map<int, std::vector<double>> samples;  ///< candidate index -> u, v, sxx, sxy, syy
+};
+
+RefinementDigest digestRefinement(const cv::Mat& image) {
+  const DetectorStages s(image);
+  const CornerRefiner refiner(s.gradients, s.edges, s.segments, s.options);
+  RefinementDigest digest;
+  std::map<std::string, double>& sum = digest.sums;
+  sum["candidates"] = static_cast<double>(s.candidates.size());
+  for (size_t i = 0; i < s.candidates.size(); ++i) {
+    RefinedCorner r;
+    if (!refiner.refine(s.candidates[i], &r)) continue;
+    const cv::Point2d& p = r.position_px;
+    const cv::Vec3d& c = r.covariance_px2;
+    if (static_cast<int>(sum["refined"]) % RefinementDigest::kSampleEvery == 0)
+      digest.samples[static_cast<int>(i)] = {p.x, p.y, c[0], c[1], c[2]};
+    sum["refined"] += 1.0;
+    sum["index_sum"] += static_cast<double>(i);
+    sum["u_sum_px"] += p.x;
+    sum["v_sum_px"] += p.y;
+    sum["weighted_sum_px"] += static_cast<double>(i % 97 + 1) * (p.x - 0.5 * p.y);
+    sum["variance_sum_px2"] += c[0] + c[2];
+    sum["covariance_sum_px2"] += c[1];
+  }
+  return digest;
+}
+
+/// The scene whose refined corners are pinned: KITTI-like layout of seed 3, left camera.
+cv::Mat pinnedSceneImage() {
+  LayoutOptions layout;
+  layout.seed = 3;
+  return renderView(makeKittiLikeScene(layout), kLeftCamera, kittiRender(3));
+}
+
+const char* const kPinnedFile = "test/data/corner_refiner_seed3_left.txt";
+
+/// Writes the digest in the format readPinned reads: "name value" lines and
+/// "corner index u v sxx sxy syy" lines, every number exact (17 digits).
+void writePinned(const RefinementDigest& digest) {
+  std::ofstream out(kPinnedFile);
+  out << "# Refined corners of the KITTI-like scene of seed 3, left camera (test_corner_refiner.cpp,\n"
+         "# RefinedCornersOfAKittiLikeSceneArePinned). Written by that test when\n"
+         "# ONESHOT_CALIB_WRITE_PINNED=1 is set: only when the refiner is meant to change.\n";
+  char line[256];
+  for (const auto& [name, value] : digest.sums) {
+    std::snprintf(line, sizeof(line), "%s %.17g\n", name.c_str(), value);
+    out << line;
+  }
+  for (const auto& [index, v] : digest.samples) {
+    std::snprintf(line, sizeof(line), "corner %d %.17g %.17g %.17g %.17g %.17g\n", index, v[0], v[1], v[2], v[3], v[4]);
+    out << line;
+  }
+}
+
+RefinementDigest readPinned() {
+  std::ifstream in(kPinnedFile);
+  RefinementDigest digest;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string name;
+    fields >> name;
+    if (name == "corner") {
+      int index = 0;
+      std::vector<double> v(5);
+      fields >> index >> v[0] >> v[1] >> v[2] >> v[3] >> v[4];
+      digest.samples[index] = v;
+    } else {
+      fields >> digest.sums[name];
+    }
+  }
+  return digest;
+}
+
+/// Equal to 1e-9 px for positions (plus a few units in the last place of a large sum),
+/// to 1e-9 of the value for (co)variances; counts exactly.
+void expectPinned(const std::string& what, double actual, double pinned, bool relative) {
+  const double ulps = 8.0 * std::numeric_limits<double>::epsilon() * std::fabs(pinned);
+  const double tolerance = relative ? 1e-9 * std::fabs(pinned) : 1e-9 + ulps;
+  EXPECT_NEAR(actual, pinned, tolerance) << what;
+}
+
+TEST(CornerRefiner, RefinedCornersOfAKittiLikeSceneArePinned) {
+  const RefinementDigest actual = digestRefinement(pinnedSceneImage());
+  if (std::getenv("ONESHOT_CALIB_WRITE_PINNED") != nullptr) writePinned(actual);
+  const RefinementDigest pinned = readPinned();
+  ASSERT_FALSE(pinned.sums.empty()) << kPinnedFile << " missing or empty";
+  std::printf("[ measured ] %.0f of %.0f candidates refined\n", actual.sums.at("refined"),
+              actual.sums.at("candidates"));
+  for (const auto& [name, value] : pinned.sums) {
+    ASSERT_EQ(actual.sums.count(name), 1u) << name;
+    expectPinned(name, actual.sums.at(name), value, name.find("px2") != std::string::npos);
+  }
+  ASSERT_EQ(actual.samples.size(), pinned.samples.size());
+  for (const auto& [index, v] : pinned.samples) {
+    ASSERT_EQ(actual.samples.count(index), 1u) << "candidate " << index << " no longer sampled";
+    const std::vector<double>& a = actual.samples.at(index);
+    const std::string corner = "candidate " + std::to_string(index);
+    for (int k = 0; k < 5; ++k) expectPinned(corner + " value " + std::to_string(k), a[k], v[k], k >= 2);
   }
 }
 
