@@ -108,49 +108,69 @@ std::vector<CornerRefiner::Sample> CornerRefiner::collectSamples(int segment, bo
 bool CornerRefiner::fitEdge(int before, int after, const cv::Point2d& origin, const cv::Point2d& t,
                             EdgeFit* fit) const {
   const cv::Point2d n(-t.y, t.x);
-  const std::vector<Sample> lo = collectSamples(before, true, origin, t, n);
-  const std::vector<Sample> hi = collectSamples(after, false, origin, t, n);
-  const bool one_sided = before < 0 || after < 0;
-  if ((!one_sided && (lo.empty() || hi.empty())) || lo.size() + hi.size() < 2) return false;
-  std::vector<Sample> all(lo);
-  all.insert(all.end(), hi.begin(), hi.end());
-
-  const size_t min_side = std::min(lo.size(), hi.size());
-  EdgeModel model;
-  model.step = !one_sided && min_side >= 2;
-  model.quadratic = !one_sided && options_.fit_curvature && min_side >= static_cast<size_t>(options_.curvature_min_points);
-  const double cos_max = std::cos(options_.max_gradient_angle_deg * CV_PI / 180.0);
-
-  // RANSAC on the straight model with a step: two points from one side, one from
-  // the other (a straight line through two points of one side when one-sided).
-  EdgeModel minimal;
-  minimal.step = model.step;
-  const size_t minimal_size = minimal.terms();
-  const bool sample_two_first = minimal.step || one_sided;
+  EdgeSamples samples;
+  if (!sampleEdge(before, after, origin, t, n, &samples)) return false;
   cv::RNG rng(0x5eed + before * 7919 + after);
-  std::vector<bool> best_inliers;
+  std::vector<bool> inliers;
+  if (!findInliers(samples, t, n, rng, &inliers) || !refitInliers(samples, inliers, fit)) return false;
+  fit->origin = origin;
+  fit->t = t;
+  fit->n = n;
+  return true;
+}
+
+bool CornerRefiner::sampleEdge(int before, int after, const cv::Point2d& origin, const cv::Point2d& t,
+                               const cv::Point2d& n, EdgeSamples* samples) const {
+  samples->lo = collectSamples(before, true, origin, t, n);
+  samples->hi = collectSamples(after, false, origin, t, n);
+  samples->one_sided = before < 0 || after < 0;
+  const std::vector<Sample>& lo = samples->lo;
+  const std::vector<Sample>& hi = samples->hi;
+  if ((!samples->one_sided && (lo.empty() || hi.empty())) || lo.size() + hi.size() < 2) return false;
+  samples->all = lo;
+  samples->all.insert(samples->all.end(), hi.begin(), hi.end());
+  return true;
+}
+
+void CornerRefiner::drawTrial(const EdgeSamples& samples, bool two_from_one_side, cv::RNG& rng, std::vector<double>* ss,
+                              std::vector<double>* dd) {
+  const std::vector<Sample>& lo = samples.lo;
+  const std::vector<Sample>& hi = samples.hi;
+  ss->clear();
+  dd->clear();
+  const bool two_low = samples.one_sided ? !lo.empty() : rng.uniform(0, 2) == 0;
+  const std::vector<Sample>& a = (two_low && lo.size() >= 2) || hi.size() < 2 ? lo : hi;
+  const std::vector<Sample>& b = &a == &lo ? hi : lo;
+  const int i0 = rng.uniform(0, static_cast<int>(a.size()));
+  ss->push_back(a[i0].s);
+  dd->push_back(a[i0].d);
+  if (two_from_one_side) {
+    int i1 = rng.uniform(0, static_cast<int>(a.size()) - 1);
+    if (i1 >= i0) ++i1;
+    ss->push_back(a[i1].s);
+    dd->push_back(a[i1].d);
+  }
+  if (!samples.one_sided) {
+    const int j = rng.uniform(0, static_cast<int>(b.size()));
+    ss->push_back(b[j].s);
+    dd->push_back(b[j].d);
+  }
+}
+
+bool CornerRefiner::findInliers(const EdgeSamples& samples, const cv::Point2d& t, const cv::Point2d& n, cv::RNG& rng,
+                                std::vector<bool>* best_inliers) const {
+  const std::vector<Sample>& all = samples.all;
+  // Two points from one side, one from the other (a straight line through two
+  // points of one side when one-sided).
+  EdgeModel minimal;
+  minimal.step = !samples.one_sided && std::min(samples.lo.size(), samples.hi.size()) >= 2;
+  const size_t minimal_size = minimal.terms();
+  const bool sample_two_first = minimal.step || samples.one_sided;
+  const double cos_max = std::cos(options_.max_gradient_angle_deg * CV_PI / 180.0);
   size_t best_count = 0;
   std::vector<double> ss, dd;
   for (int it = 0; it < options_.ransac_iterations; ++it) {
-    ss.clear();
-    dd.clear();
-    const bool two_low = one_sided ? !lo.empty() : rng.uniform(0, 2) == 0;
-    const std::vector<Sample>& a = (two_low && lo.size() >= 2) || hi.size() < 2 ? lo : hi;
-    const std::vector<Sample>& b = &a == &lo ? hi : lo;
-    const int i0 = rng.uniform(0, static_cast<int>(a.size()));
-    ss.push_back(a[i0].s);
-    dd.push_back(a[i0].d);
-    if (sample_two_first) {
-      int i1 = rng.uniform(0, static_cast<int>(a.size()) - 1);
-      if (i1 >= i0) ++i1;
-      ss.push_back(a[i1].s);
-      dd.push_back(a[i1].d);
-    }
-    if (!one_sided) {
-      const int j = rng.uniform(0, static_cast<int>(b.size()));
-      ss.push_back(b[j].s);
-      dd.push_back(b[j].d);
-    }
+    drawTrial(samples, sample_two_first, rng, &ss, &dd);
     ModelFit trial;
     if (!leastSquares(ss, dd, minimal, &trial)) continue;
     const cv::Point2d normal = n - trial.coeffs(1) * t;
@@ -165,30 +185,31 @@ bool CornerRefiner::fitEdge(int before, int after, const cv::Point2d& origin, co
     }
     if (count > best_count) {
       best_count = count;
-      best_inliers.swap(inliers);
+      best_inliers->swap(inliers);
     }
     if (best_count == all.size()) break;
   }
-  if (best_count < minimal_size) return false;
+  return best_count >= minimal_size;
+}
 
-  ss.clear();
-  dd.clear();
+bool CornerRefiner::refitInliers(const EdgeSamples& samples, const std::vector<bool>& inliers, EdgeFit* fit) const {
+  std::vector<double> ss, dd;
   size_t inliers_lo = 0;
-  for (size_t k = 0; k < all.size(); ++k) {
-    if (!best_inliers[k]) continue;
-    ss.push_back(all[k].s);
-    dd.push_back(all[k].d);
-    inliers_lo += all[k].s < 0;
+  for (size_t k = 0; k < samples.all.size(); ++k) {
+    if (!inliers[k]) continue;
+    ss.push_back(samples.all[k].s);
+    dd.push_back(samples.all[k].d);
+    inliers_lo += samples.all[k].s < 0;
   }
   const size_t inliers_min_side = std::min(inliers_lo, ss.size() - inliers_lo);
-  if (inliers_min_side == 0 && !one_sided) return false;
-  model.step = model.step && inliers_min_side >= 2;
-  model.quadratic = model.quadratic && inliers_min_side >= static_cast<size_t>(options_.curvature_min_points);
+  if (inliers_min_side == 0 && !samples.one_sided) return false;
+  // A step needs two inliers on each side, a bend curvature_min_points.
+  EdgeModel model;
+  model.step = !samples.one_sided && inliers_min_side >= 2;
+  model.quadratic = !samples.one_sided && options_.fit_curvature &&
+                    inliers_min_side >= static_cast<size_t>(options_.curvature_min_points);
   ModelFit result;
   if (!leastSquares(ss, dd, model, &result)) return false;
-  fit->origin = origin;
-  fit->t = t;
-  fit->n = n;
   fit->a = result.coeffs(0);
   fit->b = result.coeffs(1);
   fit->c = model.quadratic ? result.coeffs(2) : 0.0;

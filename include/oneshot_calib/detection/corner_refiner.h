@@ -46,13 +46,37 @@ class CornerRefiner {
     double a = 0, b = 0, c = 0;
     double var_a = 0;
   };
+  /// An edge point in the local frame: s along the edge, d across it.
   struct Sample {
     double s, d;
     cv::Point2d gradient_dir;
   };
+  /// The edge points of an edge's two segments, on either side of the corner.
+  struct EdgeSamples {
+    std::vector<Sample> lo;   ///< of the segment before the corner (s < 0)
+    std::vector<Sample> hi;   ///< of the segment after it (s > 0)
+    std::vector<Sample> all;  ///< lo, then hi
+    bool one_sided = false;   ///< one of the two segments is missing
+  };
   std::vector<Sample> collectSamples(int segment, bool before, const cv::Point2d& origin, const cv::Point2d& t,
                                      const cv::Point2d& n) const;
+  /// Fits the edge through segments `before` and `after` (either may be -1) in the
+  /// frame at `origin` along `t`: sampleEdge, findInliers, refitInliers.
   bool fitEdge(int before, int after, const cv::Point2d& origin, const cv::Point2d& t, EdgeFit* fit) const;
+  /// Step 1: the two segments' usable points; false if too few for a fit.
+  bool sampleEdge(int before, int after, const cv::Point2d& origin, const cv::Point2d& t, const cv::Point2d& n,
+                  EdgeSamples* samples) const;
+  /// Step 2: RANSAC on the straight model (with a step when both sides have two
+  /// points); false if no trial gathers as many inliers as the model has terms.
+  /// One RANSAC trial: a point of each side and, if two_from_one_side, a second
+  /// point of one of them (of the only side when one-sided), as (s, d) pairs.
+  static void drawTrial(const EdgeSamples& samples, bool two_from_one_side, cv::RNG& rng, std::vector<double>* ss,
+                        std::vector<double>* dd);
+  bool findInliers(const EdgeSamples& samples, const cv::Point2d& t, const cv::Point2d& n, cv::RNG& rng,
+                   std::vector<bool>* inliers) const;
+  /// Step 3: least squares through the inliers with the full model (step, bend) that
+  /// they support; false if one side has no inlier left or the fit is degenerate.
+  bool refitInliers(const EdgeSamples& samples, const std::vector<bool>& inliers, EdgeFit* fit) const;
   static bool intersect(const EdgeFit& h, const EdgeFit& v, const cv::Point2d& start, RefinedCorner* out);
   cv::Point2d direction(int segment) const;
   bool quadrantsAlternate(const CornerCandidate& c, const cv::Point2d& p, const cv::Point2d& t_h,
