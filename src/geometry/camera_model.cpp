@@ -1,5 +1,7 @@
 #include "oneshot_calib/geometry/camera_model.h"
 
+#include "oneshot_calib/geometry/distortion.h"
+
 #include <Eigen/Dense>
 #include <cmath>
 
@@ -25,19 +27,18 @@ void CameraModel::setD(const cv::Matx<double, 1, 5>& D) {
 }
 
 Eigen::Vector2d CameraModel::distortNormalized(const Eigen::Vector2d& xy) const {
-  const double x = xy.x(), y = xy.y();
-  const double r2 = x * x + y * y;
-  const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
-  return {x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x),
-          y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y};
+  Eigen::Vector2d distorted;
+  core::distortNormalized(xy.x(), xy.y(), D().val, &distorted.x(), &distorted.y());
+  return distorted;
 }
 
 bool CameraModel::undistortNormalized(const Eigen::Vector2d& xy_distorted, Eigen::Vector2d* xy) const {
+  const cv::Matx<double, 1, 5> coefficients = D();
   Eigen::Vector2d p = xy_distorted;
   for (int iter = 0; iter < 50; ++iter) {
     const double x = p.x(), y = p.y();
     const double r2 = x * x + y * y;
-    const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+    const double radial = radialDistortionFactor(r2, coefficients.val);
     const double dradial = k1 + r2 * (2.0 * k2 + 3.0 * r2 * k3);  // d radial / d r2
     Eigen::Matrix2d J;
     J(0, 0) = radial + 2.0 * x * x * dradial + 2.0 * p1 * y + 6.0 * p2 * x;

@@ -10,25 +10,20 @@
 #include <Eigen/Core>
 
 #include "oneshot_calib/calibration/calibration_problem.h"
+#include "oneshot_calib/geometry/distortion.h"
 
 namespace oneshot_calib::core {
 
 /// Projects a point of a camera frame with an intrinsic block (fx, fy, cx, cy, k1, k2,
-/// p1, p2, k3; camera_model.h's model); false if the point is not in front.
+/// p1, p2, k3; camera_model.h's model, distortion.h's distortion); false if the point
+/// is not in front.
 template <typename T>
 bool projectWithIntrinsics(const T* intrinsics, const T* X_cam, T* uv) {
   if (!(X_cam[2] > T(0))) return false;
   const T x = X_cam[0] / X_cam[2];
   const T y = X_cam[1] / X_cam[2];
-  const T& k1 = intrinsics[4];
-  const T& k2 = intrinsics[5];
-  const T& p1 = intrinsics[6];
-  const T& p2 = intrinsics[7];
-  const T& k3 = intrinsics[8];
-  const T r2 = x * x + y * y;
-  const T radial = T(1) + r2 * (k1 + r2 * (k2 + r2 * k3));
-  const T xd = x * radial + T(2) * p1 * x * y + p2 * (r2 + T(2) * x * x);
-  const T yd = y * radial + p1 * (r2 + T(2) * y * y) + T(2) * p2 * x * y;
+  T xd, yd;
+  distortNormalized(x, y, intrinsics + 4, &xd, &yd);
   uv[0] = intrinsics[0] * xd + intrinsics[2];
   uv[1] = intrinsics[1] * yd + intrinsics[3];
   return true;

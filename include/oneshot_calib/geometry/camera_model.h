@@ -8,6 +8,8 @@
 ///   xd = x radial + 2 p1 x y + p2 (r2 + 2 x^2)
 ///   yd = y radial + p1 (r2 + 2 y^2) + 2 p2 x y
 ///   u = fx xd + cx, v = fy yd + cy
+/// The distortion is implemented once, in geometry/distortion.h (also used by the
+/// calibration's Ceres residuals).
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
@@ -26,7 +28,7 @@ struct CameraModel {
   void setK(const cv::Matx33d& K);
   void setD(const cv::Matx<double, 1, 5>& D);
 
-  /// Normalised undistorted -> normalised distorted coordinates.
+  /// Normalised undistorted -> normalised distorted coordinates (distortion.h).
   Eigen::Vector2d distortNormalized(const Eigen::Vector2d& xy) const;
   /// Inverse of distortNormalized by Newton iteration; exact to ~1e-12 inside the image.
   /// Returns false if the iteration does not converge (far outside the valid field).
