@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/geometry/camera_id.h"
 
 namespace oneshot_calib::core {
 namespace {
@@ -61,8 +62,9 @@ void validateBoard(const Board& board, const cv::Size& image_size, const std::st
   }
 }
 
-void validateCamera(const CalibrationProblem& problem, bool right) {
-  const char* camera = right ? "right" : "left";
+void validateCamera(const CalibrationProblem& problem, CameraId id) {
+  const bool right = id == CameraId::kRight;
+  const char* camera = cameraName(id);
   const cv::Size& first = right ? problem.frames.front().right_size_px : problem.frames.front().left_size_px;
   for (size_t f = 0; f < problem.frames.size(); ++f) {
     const CalibrationFrame& frame = problem.frames[f];
@@ -120,9 +122,9 @@ void checkCameraGeometry(const std::vector<BoardPlane>& planes, const CameraFixe
 void validateCalibrationProblem(const CalibrationProblem& problem) {
   validateOptions(problem.options);
   if (problem.frames.empty()) throw CalibrationError("no frames were given");
-  validateCamera(problem, false);
+  validateCamera(problem, CameraId::kLeft);
   if (problem.stereo) {
-    validateCamera(problem, true);
+    validateCamera(problem, CameraId::kRight);
   } else {
     for (const CalibrationFrame& frame : problem.frames)
       if (!frame.right.empty()) throw InvalidInputError("a mono calibration was given right boards");
@@ -142,9 +144,9 @@ void checkTargetCounts(const std::vector<CalibrationTarget>& targets, const Cali
       throw CalibrationError(std::string("fewer than two boards: the ") + camera +
                              " camera sees only 1 board; a calibration needs at least two");
   };
-  require(left, "left");
+  require(left, cameraName(CameraId::kLeft));
   if (!problem.stereo) return;
-  require(right, "right");
+  require(right, cameraName(CameraId::kRight));
   if (both == 0 && !problem.options.fixed.right_pose)
     throw CalibrationError("no board is seen by both cameras: the right camera's pose cannot be found");
 }
@@ -162,8 +164,8 @@ void checkBoardGeometry(const std::vector<CalibrationTarget>& targets, const Cal
     if (targets[i].seenLeft()) left.push_back({R.col(2), centre});
     if (problem.stereo && targets[i].seenRight()) right.push_back({R_01 * R.col(2), R_01 * centre + T_01});
   }
-  checkCameraGeometry(left, problem.options.fixed.left, problem.options, "left");
-  if (problem.stereo) checkCameraGeometry(right, problem.options.fixed.right, problem.options, "right");
+  checkCameraGeometry(left, problem.options.fixed.left, problem.options, cameraName(CameraId::kLeft));
+  if (problem.stereo) checkCameraGeometry(right, problem.options.fixed.right, problem.options, cameraName(CameraId::kRight));
 }
 
 }  // namespace oneshot_calib::core

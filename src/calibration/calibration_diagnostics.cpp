@@ -12,7 +12,8 @@ namespace {
 
 /// Sum of squared corner distances [px^2] of target i seen by one camera.
 double sumSquaredDistances(const CalibrationTarget& target, const PoseBlock& pose,
-                           const CalibrationParameters& parameters, bool right, double square_m) {
+                           const CalibrationParameters& parameters, CameraId camera, double square_m) {
+  const bool right = camera == CameraId::kRight;
   const Board& board = right ? target.right : target.left;
   const IntrinsicBlock& intrinsics = right ? parameters.right : parameters.left;
   const Eigen::Matrix3d R_01 = parameters.R_01();
@@ -37,7 +38,7 @@ double median(std::vector<double> values) {
 }
 
 void flagOutliers(const CalibrationOptions& options, CalibrationResult* result) {
-  for (const char* camera : {"left", "right"}) {
+  for (const CameraId camera : kStereoCameras) {
     std::vector<double> rms;
     for (const BoardResidual& b : result->boards)
       if (b.camera == camera) rms.push_back(b.rms_px);
@@ -50,7 +51,7 @@ void flagOutliers(const CalibrationOptions& options, CalibrationResult* result) 
       std::snprintf(text, sizeof(text),
                     "board %d (%s camera, frame %d, %dx%d) has an RMS of %.3f px, %.1f times the median %.3f px: "
                     "bent, misdetected or moved?",
-                    b.board_id, camera, b.frame, b.rows, b.cols, b.rms_px, b.rms_px / typical, typical);
+                    b.board_id, cameraName(camera), b.frame, b.rows, b.cols, b.rms_px, b.rms_px / typical, typical);
       result->warnings.push_back(text);
     }
   }
@@ -67,22 +68,23 @@ void fillResidualDiagnostics(const std::vector<CalibrationTarget>& targets, cons
   for (size_t i = 0; i < targets.size(); ++i) {
     const CalibrationTarget& target = targets[i];
     const PoseBlock& pose = parameters.board_poses[i];
-    for (int camera = 0; camera < (problem.stereo ? 2 : 1); ++camera) {
-      const bool right = camera == 1;
+    for (const CameraId camera : kStereoCameras) {
+      if (camera == CameraId::kRight && !problem.stereo) continue;
+      const bool right = camera == CameraId::kRight;
       if (!(right ? target.seenRight() : target.seenLeft())) continue;
-      const double squared = sumSquaredDistances(target, pose, parameters, right, problem.options.square_m);
+      const double squared = sumSquaredDistances(target, pose, parameters, camera, problem.options.square_m);
       const int corners = target.rows * target.cols;
       BoardResidual residual;
       residual.target = static_cast<int>(i);
       residual.frame = target.frame;
       residual.board_id = right ? target.right.id : target.left.id;
-      residual.camera = right ? "right" : "left";
+      residual.camera = camera;
       residual.rows = target.rows;
       residual.cols = target.cols;
       residual.rms_px = std::sqrt(squared / corners);
       result->boards.push_back(residual);
-      sum[camera] += squared;
-      count[camera] += corners;
+      sum[cameraIndex(camera)] += squared;
+      count[cameraIndex(camera)] += corners;
     }
     BoardPoseEstimate estimate;
     estimate.target = static_cast<int>(i);

@@ -33,7 +33,7 @@ std::string calibrationSummary(const CalibrationResult& result) {
   out += format(", total %.4f\n", result.rms_total_px);
   for (const BoardResidual& b : result.boards) {
     if (!b.outlier) continue;
-    out += "outlier board: " + b.camera + " board " + std::to_string(b.board_id) + " (frame " +
+    out += "outlier board: " + std::string(cameraName(b.camera)) + " board " + std::to_string(b.board_id) + " (frame " +
            std::to_string(b.frame) + ", " + std::to_string(b.rows) + "x" + std::to_string(b.cols) +
            format("), rms %.3f px\n", b.rms_px);
   }

@@ -102,7 +102,7 @@ HomographyInitializer::HomographyInitializer(const CalibrationOptions& options) 
 
 IntrinsicBlock HomographyInitializer::initialIntrinsics(const std::vector<const Board*>& boards,
                                                         const cv::Size& size_px, const CameraFixes& fixes,
-                                                        const char* camera_name) const {
+                                                        CameraId camera) const {
   IntrinsicBlock block{};
   block[2] = 0.5 * (size_px.width - 1);
   block[3] = 0.5 * (size_px.height - 1);
@@ -123,7 +123,7 @@ IntrinsicBlock HomographyInitializer::initialIntrinsics(const std::vector<const 
     try {
       focal = estimateFocalFromHomographies(homographies, {block[2], block[3]});
     } catch (const CalibrationError& e) {
-      throw CalibrationError(std::string(camera_name) + " camera: " + e.what());
+      throw CalibrationError(std::string(cameraName(camera)) + " camera: " + e.what());
     }
   }
   if (!fx_fixed) block[0] = focal;
@@ -140,13 +140,13 @@ CalibrationParameters HomographyInitializer::initialize(const std::vector<Calibr
     if (stereo && t.seenRight()) right_boards.push_back(&t.right);
   }
   CalibrationParameters parameters;
-  parameters.left = initialIntrinsics(left_boards, left_size_px, options_.fixed.left, "left");
+  parameters.left = initialIntrinsics(left_boards, left_size_px, options_.fixed.left, CameraId::kLeft);
   parameters.board_poses.resize(targets.size());
   std::vector<RigidPose> left_poses(targets.size()), right_poses(targets.size());
   for (size_t i = 0; i < targets.size(); ++i)
     if (targets[i].seenLeft()) left_poses[i] = boardPose(targets[i].left, parameters.left, options_.square_m);
   if (stereo) {
-    parameters.right = initialIntrinsics(right_boards, right_size_px, options_.fixed.right, "right");
+    parameters.right = initialIntrinsics(right_boards, right_size_px, options_.fixed.right, CameraId::kRight);
     std::vector<RigidPose> estimates;
     for (size_t i = 0; i < targets.size(); ++i) {
       if (!targets[i].seenRight()) continue;

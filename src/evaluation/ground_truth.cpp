@@ -124,19 +124,19 @@ RenderOptions readRender(const Reader& r, const cv::FileNode& node) {
 
 }  // namespace
 
-int GroundTruth::cornersInImage(int camera) const {
+int GroundTruth::cornersInImage(CameraId camera) const {
   rigCamera(scene.rig, camera);
   int count = 0;
   for (const auto& board : corners)
-    for (const ProjectedCorner& c : board[camera]) count += c.in_image ? 1 : 0;
+    for (const ProjectedCorner& c : board[cameraIndex(camera)]) count += c.in_image ? 1 : 0;
   return count;
 }
 
 GroundTruth makeGroundTruth(const Scene& scene, const RenderOptions& render) {
   GroundTruth truth{scene, render, {}};
   for (const BoardTarget& board : scene.boards)
-    truth.corners.push_back({projectCorners(scene.rig, board, kLeftCamera),
-                             projectCorners(scene.rig, board, kRightCamera)});
+    truth.corners.push_back({projectCorners(scene.rig, board, CameraId::kLeft),
+                             projectCorners(scene.rig, board, CameraId::kRight)});
   return truth;
 }
 
@@ -220,7 +220,7 @@ GroundTruth readGroundTruth(const std::string& path) {
   return truth;
 }
 
-std::vector<Board> trueBoardsInImage(const GroundTruth& truth, int camera) {
+std::vector<Board> trueBoardsInImage(const GroundTruth& truth, CameraId camera) {
   std::vector<Board> boards;
   for (size_t b = 0; b < truth.scene.boards.size(); ++b) {
     const BoardTarget& target = truth.scene.boards[b];
@@ -229,7 +229,7 @@ std::vector<Board> trueBoardsInImage(const GroundTruth& truth, int camera) {
     board.rows = target.rows;
     board.cols = target.cols;
     bool inside = true;
-    for (const ProjectedCorner& corner : truth.corners[b][static_cast<size_t>(camera)]) {
+    for (const ProjectedCorner& corner : truth.corners[b][cameraIndex(camera)]) {
       inside = inside && corner.in_image;
       board.corners_px.emplace_back(corner.uv_px.x(), corner.uv_px.y());
     }

@@ -27,8 +27,8 @@ VerticalDisparity measureVerticalDisparity(const GroundTruth& truth, const Recti
   VerticalDisparity result;
   double sum_px = 0.0, sum_sq_px2 = 0.0;
   for (const auto& board : truth.corners) {
-    const std::vector<ProjectedCorner>& in_left = board[kLeftCamera];
-    const std::vector<ProjectedCorner>& in_right = board[kRightCamera];
+    const std::vector<ProjectedCorner>& in_left = board[cameraIndex(CameraId::kLeft)];
+    const std::vector<ProjectedCorner>& in_right = board[cameraIndex(CameraId::kRight)];
     for (std::size_t i = 0; i < in_left.size() && i < in_right.size(); ++i) {
       if (!in_left[i].in_image || !in_right[i].in_image) continue;
       Eigen::Vector2d left_rect_px, right_rect_px;

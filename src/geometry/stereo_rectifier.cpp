@@ -7,15 +7,15 @@
 namespace oneshot_calib::core {
 
 StereoRectifier::StereoRectifier(const KittiCalibration& calibration, const RectifierOptions& options)
-    : StereoRectifier(RectifiedCamera::fromCalibration(calibration, StereoSide::kLeft),
-                      RectifiedCamera::fromCalibration(calibration, StereoSide::kRight), options) {}
+    : StereoRectifier(RectifiedCamera::fromCalibration(calibration, CameraId::kLeft),
+                      RectifiedCamera::fromCalibration(calibration, CameraId::kRight), options) {}
 
 StereoRectifier::StereoRectifier(const KittiCalibration& input, const KittiCalibration& target,
                                  const RectifierOptions& options)
-    : left_(RectifiedCamera::fromCalibration(input, StereoSide::kLeft),
-            RectifiedCamera::fromCalibration(target, StereoSide::kLeft), options),
-      right_(RectifiedCamera::fromCalibration(input, StereoSide::kRight),
-             RectifiedCamera::fromCalibration(target, StereoSide::kRight), options) {}
+    : left_(RectifiedCamera::fromCalibration(input, CameraId::kLeft),
+            RectifiedCamera::fromCalibration(target, CameraId::kLeft), options),
+      right_(RectifiedCamera::fromCalibration(input, CameraId::kRight),
+             RectifiedCamera::fromCalibration(target, CameraId::kRight), options) {}
 
 StereoRectifier::StereoRectifier(const RectifiedCamera& left, const RectifiedCamera& right,
                                  const RectifierOptions& options)

@@ -57,8 +57,8 @@ CalibrationOutputs makeCalibrationOutputs(const CalibrationResult& result, const
   rectification.size_rect_px = options.size_rect_px;
   rectification.alpha = options.alpha;
   kitti.rectification = computeRectification(result.rig, rectification);
-  outputs.left = cameraInfoFromKitti(kitti, StereoSide::kLeft, options.left_camera_name);
-  outputs.right = cameraInfoFromKitti(kitti, StereoSide::kRight, options.right_camera_name);
+  outputs.left = cameraInfoFromKitti(kitti, CameraId::kLeft, options.left_camera_name);
+  outputs.right = cameraInfoFromKitti(kitti, CameraId::kRight, options.right_camera_name);
   outputs.kitti = kitti;
   return outputs;
 }

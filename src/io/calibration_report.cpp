@@ -78,7 +78,7 @@ std::string calibrationReportYaml(const CalibrationResult& result) {
   out << ", total: " << number(result.rms_total_px) << "}\n";
   out << "boards:" << (result.boards.empty() ? " []" : "") << "\n";
   for (const BoardResidual& b : result.boards)
-    out << "  - {id: " << b.board_id << ", frame: " << b.frame << ", camera: " << b.camera << ", rows: " << b.rows
+    out << "  - {id: " << b.board_id << ", frame: " << b.frame << ", camera: " << cameraName(b.camera) << ", rows: " << b.rows
         << ", cols: " << b.cols << ", rms_px: " << number(b.rms_px) << ", outlier: " << (b.outlier ? "true" : "false")
         << "}\n";
   out << "weakly_constrained: " << stringList(result.weakly_constrained) << "\n";

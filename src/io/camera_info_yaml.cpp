@@ -123,9 +123,9 @@ CameraInfoCalibration readCameraInfoYaml(const std::string& path) {
   return info;
 }
 
-CameraInfoCalibration cameraInfoFromKitti(const KittiCalibration& calibration, StereoSide side,
+CameraInfoCalibration cameraInfoFromKitti(const KittiCalibration& calibration, CameraId side,
                                           const std::string& camera_name) {
-  const bool left = side == StereoSide::kLeft;
+  const bool left = side == CameraId::kLeft;
   const StereoRectification& rect = calibration.rectification;
   CameraInfoCalibration info;
   info.camera_name = camera_name;
@@ -148,7 +148,7 @@ CameraInfoCalibration rectifiedCameraInfo(const RectifiedCamera& camera, const s
   return info;
 }
 
-CameraInfoCalibration rectifiedCameraInfo(const KittiCalibration& calibration, StereoSide side,
+CameraInfoCalibration rectifiedCameraInfo(const KittiCalibration& calibration, CameraId side,
                                           const std::string& camera_name) {
   return rectifiedCameraInfo(RectifiedCamera::fromCalibration(calibration, side), camera_name);
 }

@@ -107,26 +107,26 @@ StereoCalibratorNode::StereoCalibratorNode(const ros::NodeHandle& nh, const ros:
   right_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("right/camera_info", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("board_markers", 1, true);
   left_sub_ = nh_.subscribe<BoardDetections>("left/boards", 10,
-                                             [this](const DetectionsPtr& msg) { onBoards(msg, true); });
+                                             [this](const DetectionsPtr& msg) { onBoards(msg, core::CameraId::kLeft); });
   right_sub_ = nh_.subscribe<BoardDetections>("right/boards", 10,
-                                              [this](const DetectionsPtr& msg) { onBoards(msg, false); });
+                                              [this](const DetectionsPtr& msg) { onBoards(msg, core::CameraId::kRight); });
   calibrate_srv_ = pnh_.advertiseService("calibrate", &StereoCalibratorNode::onCalibrate, this);
 }
 
-void StereoCalibratorNode::onBoards(const DetectionsPtr& msg, bool left) {
-  std::map<ros::Time, DetectionsPtr>& mine = waiting_[left ? 0 : 1];
-  std::map<ros::Time, DetectionsPtr>& other = waiting_[left ? 1 : 0];
+void StereoCalibratorNode::onBoards(const DetectionsPtr& msg, core::CameraId camera) {
+  std::map<ros::Time, DetectionsPtr>& mine = waiting_[core::cameraIndex(camera)];
+  std::map<ros::Time, DetectionsPtr>& other = waiting_[core::cameraIndex(core::otherCamera(camera))];
   const auto partner = other.find(msg->header.stamp);
   if (partner != other.end()) {
     const DetectionsPtr other_msg = partner->second;
     other.erase(partner);
-    addFrame(left ? msg : other_msg, left ? other_msg : msg);
+    addFrame(camera == core::CameraId::kLeft ? msg : other_msg, camera == core::CameraId::kLeft ? other_msg : msg);
     return;
   }
   mine[msg->header.stamp] = msg;
   while (mine.size() > pair_buffer_) {
     ROS_WARN_THROTTLE(kWarnPeriodS, "stereo_calibrator: %s/boards at %.6f has no %s/boards of the same stamp; dropped",
-                      left ? "left" : "right", mine.begin()->first.toSec(), left ? "right" : "left");
+                      core::cameraName(camera), mine.begin()->first.toSec(), core::cameraName(core::otherCamera(camera)));
     mine.erase(mine.begin());
   }
 }

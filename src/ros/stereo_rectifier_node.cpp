@@ -35,14 +35,14 @@ StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle pri
   row_lines_px_ = private_nh_.param<int>("row_lines_px", 0);
   const std::string input_file = private_nh_.param<std::string>("input_calibration", "");
   if (!input_file.empty()) input_calibration_ = core::readStereoCalibration(input_file);
-  setUpCamera(left_, core::StereoSide::kLeft);
-  setUpCamera(right_, core::StereoSide::kRight);
+  setUpCamera(left_, core::CameraId::kLeft);
+  setUpCamera(right_, core::CameraId::kRight);
 
   const std::string calibration_file = private_nh_.param<std::string>("calibration_file", "");
   if (!calibration_file.empty()) {
     const core::KittiCalibration calibration = core::readStereoCalibration(calibration_file);
-    setCalibration(left_, core::RectifiedCamera::fromCalibration(calibration, core::StereoSide::kLeft));
-    setCalibration(right_, core::RectifiedCamera::fromCalibration(calibration, core::StereoSide::kRight));
+    setCalibration(left_, core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kLeft));
+    setCalibration(right_, core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kRight));
     ROS_INFO("stereo_rectifier: calibration from %s", calibration_file.c_str());
   } else {
     for (Camera* camera : {&left_, &right_}) {
@@ -53,9 +53,9 @@ StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle pri
   }
 }
 
-void StereoRectifierNode::setUpCamera(Camera& camera, core::StereoSide side) {
+void StereoRectifierNode::setUpCamera(Camera& camera, core::CameraId side) {
   camera.side = side;
-  camera.name = core::toString(side);
+  camera.name = core::cameraName(side);
   const auto image_status = [this, &camera](const image_transport::SingleSubscriberPublisher&) {
     updateSubscription(camera);
   };

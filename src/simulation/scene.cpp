@@ -42,24 +42,23 @@ std::vector<Eigen::Vector3d> BoardTarget::outlineBoard(int points_per_side) cons
   return outline;
 }
 
-const CameraModel& rigCamera(const StereoRig& rig, int camera) {
-  if (camera == kLeftCamera) return rig.left;
-  if (camera == kRightCamera) return rig.right;
-  throw InvalidInputError("camera index must be 0 (left) or 1 (right), got " +
-                          std::to_string(camera));
+const CameraModel& rigCamera(const StereoRig& rig, CameraId camera) {
+  if (camera == CameraId::kLeft) return rig.left;
+  if (camera == CameraId::kRight) return rig.right;
+  throw InvalidInputError(std::string("a stereo rig has no camera ") + std::to_string(static_cast<int>(camera)));
 }
 
-Eigen::Isometry3d T_cam_cam0(const StereoRig& rig, int camera) {
+Eigen::Isometry3d T_cam_cam0(const StereoRig& rig, CameraId camera) {
   rigCamera(rig, camera);  // validates the index
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  if (camera == kRightCamera) {
+  if (camera == CameraId::kRight) {
     T.linear() = rig.R_01;
     T.translation() = rig.T_01_m;
   }
   return T;
 }
 
-Eigen::Isometry3d T_cam_board(const StereoRig& rig, const BoardTarget& board, int camera) {
+Eigen::Isometry3d T_cam_board(const StereoRig& rig, const BoardTarget& board, CameraId camera) {
   return T_cam_cam0(rig, camera) * board.T_cam0_board;
 }
 
@@ -74,7 +73,7 @@ ProjectedCorner projectPoint(const CameraModel& camera, const Eigen::Vector3d& X
 }
 
 std::vector<ProjectedCorner> projectCorners(const StereoRig& rig, const BoardTarget& board,
-                                            int camera) {
+                                            CameraId camera) {
   const CameraModel& model = rigCamera(rig, camera);
   const Eigen::Isometry3d T = T_cam_board(rig, board, camera);
   std::vector<ProjectedCorner> projected;
@@ -83,7 +82,7 @@ std::vector<ProjectedCorner> projectCorners(const StereoRig& rig, const BoardTar
   return projected;
 }
 
-bool projectedOutlineBox(const StereoRig& rig, const BoardTarget& board, int camera,
+bool projectedOutlineBox(const StereoRig& rig, const BoardTarget& board, CameraId camera,
                          cv::Rect2d* box_px) {
   const CameraModel& model = rigCamera(rig, camera);
   const Eigen::Isometry3d T = T_cam_board(rig, board, camera);
@@ -100,7 +99,7 @@ bool projectedOutlineBox(const StereoRig& rig, const BoardTarget& board, int cam
   return true;
 }
 
-double meanSquareSizePx(const StereoRig& rig, const BoardTarget& board, int camera) {
+double meanSquareSizePx(const StereoRig& rig, const BoardTarget& board, CameraId camera) {
   const std::vector<ProjectedCorner> corners = projectCorners(rig, board, camera);
   double sum = 0.0;
   int count = 0;

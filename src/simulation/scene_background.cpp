@@ -81,7 +81,7 @@ void drawClutter(cv::Mat& canvas, const BackgroundOptions& o, const std::vector<
 
 }  // namespace
 
-cv::Mat1f renderBackground(const Scene& scene, int camera, const BackgroundOptions& options,
+cv::Mat1f renderBackground(const Scene& scene, CameraId camera, const BackgroundOptions& options,
                            std::uint64_t seed) {
   const StereoRig& rig = scene.rig;
   const CameraModel& model = rigCamera(rig, camera);
@@ -102,17 +102,17 @@ cv::Mat1f renderBackground(const Scene& scene, int camera, const BackgroundOptio
   if (options.clutter) {
     std::vector<cv::Rect2d> keep_out;
     for (const BoardTarget& board : scene.boards) {
-      for (int cam = 0; cam < 2; ++cam) {
+      for (const CameraId cam : kStereoCameras) {
         cv::Rect2d box;
         if (!projectedOutlineBox(rig, board, cam, &box)) box = cv::Rect2d(0, 0, width, height);
-        keep_out.emplace_back(box.x + x0[cam], box.y, box.width, box.height);
+        keep_out.emplace_back(box.x + x0[cameraIndex(cam)], box.y, box.width, box.height);
       }
     }
     DeterministicRng rng(seed);
     drawClutter(canvas, options, keep_out, rng);
   }
   cv::Mat1f background;
-  canvas(cv::Rect(x0[camera], 0, model.width_px, model.height_px)).convertTo(background, CV_32F);
+  canvas(cv::Rect(x0[cameraIndex(camera)], 0, model.width_px, model.height_px)).convertTo(background, CV_32F);
   return background;
 }
 

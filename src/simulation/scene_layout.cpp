@@ -81,7 +81,7 @@ bool boxesApart(const cv::Rect2d& a, const cv::Rect2d& b, double gap_px) {
 
 double leftCentroidU(const StereoRig& rig, const BoardTarget& board) {
   double sum = 0.0;
-  for (const ProjectedCorner& c : projectCorners(rig, board, kLeftCamera)) sum += c.uv_px.x();
+  for (const ProjectedCorner& c : projectCorners(rig, board, CameraId::kLeft)) sum += c.uv_px.x();
   return sum / board.cornerCount();
 }
 
@@ -117,14 +117,14 @@ std::optional<Placement> tryPlace(const LayoutOptions& o, BoardTarget board,
   board.T_cam0_board.translation() = ray * depth_m - R * centre_board;
 
   Placement p{board, {}, 0.0, true};
-  if (!projectedOutlineBox(o.rig, board, kLeftCamera, &p.box[kLeftCamera]) ||
-      !boxInside(p.box[kLeftCamera], left, o.image_margin_px))
+  if (!projectedOutlineBox(o.rig, board, CameraId::kLeft, &p.box[cameraIndex(CameraId::kLeft)]) ||
+      !boxInside(p.box[cameraIndex(CameraId::kLeft)], left, o.image_margin_px))
     return std::nullopt;
-  const double square_px = meanSquareSizePx(o.rig, board, kLeftCamera);
+  const double square_px = meanSquareSizePx(o.rig, board, CameraId::kLeft);
   if (square_px < o.min_square_px || square_px > o.max_square_px) return std::nullopt;
   p.centroid_u = leftCentroidU(o.rig, board);
-  if (!projectedOutlineBox(o.rig, board, kRightCamera, &p.box[kRightCamera])) return std::nullopt;
-  p.inside_right = boxInside(p.box[kRightCamera], o.rig.right, o.image_margin_px);
+  if (!projectedOutlineBox(o.rig, board, CameraId::kRight, &p.box[cameraIndex(CameraId::kRight)])) return std::nullopt;
+  p.inside_right = boxInside(p.box[cameraIndex(CameraId::kRight)], o.rig.right, o.image_margin_px);
 
   for (const Placement& q : placed) {
     for (int cam = 0; cam < 2; ++cam)

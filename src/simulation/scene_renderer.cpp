@@ -41,7 +41,7 @@ struct BoardRaster {
   cv::Rect box;  ///< pixels whose sub-samples may hit the board
 };
 
-std::vector<BoardRaster> rasterBoards(const Scene& scene, int camera) {
+std::vector<BoardRaster> rasterBoards(const Scene& scene, CameraId camera) {
   const CameraModel& model = rigCamera(scene.rig, camera);
   const cv::Rect image(0, 0, model.width_px, model.height_px);
   std::vector<BoardRaster> rasters;
@@ -263,7 +263,7 @@ bool uniformPixel(const BoardRaster& b, const PixelUndistorter& undistorter, dou
 }
 
 /// The supersampled, noise-free image before blur [grey levels].
-cv::Mat1f renderRadiance(const Scene& scene, int camera, const RenderOptions& o) {
+cv::Mat1f renderRadiance(const Scene& scene, CameraId camera, const RenderOptions& o) {
   const CameraModel& model = rigCamera(scene.rig, camera);
   const std::vector<BoardRaster> rasters = rasterBoards(scene, camera);
   const std::vector<Eigen::Vector2d> offsets = subSampleOffsets(o.supersampling);
@@ -311,11 +311,11 @@ cv::Mat1f renderRadiance(const Scene& scene, int camera, const RenderOptions& o)
 
 }  // namespace
 
-cv::Mat renderView(const Scene& scene, int camera, const RenderOptions& options) {
+cv::Mat renderView(const Scene& scene, CameraId camera, const RenderOptions& options) {
   validate(options);
   const CameraModel& model = rigCamera(scene.rig, camera);
   if (model.width_px <= 0 || model.height_px <= 0)
-    throw InvalidInputError("renderView: camera " + std::to_string(camera) + " has no image size");
+    throw InvalidInputError(std::string("renderView: camera ") + cameraName(camera) + " has no image size");
   cv::Mat1f image = renderRadiance(scene, camera, options);
   if (options.blur_sigma_px > 0.0) {
     const int half = static_cast<int>(std::ceil(4.0 * options.blur_sigma_px));

@@ -133,7 +133,7 @@ struct MethodTally {
       const core::Board& b = frame.truth[static_cast<size_t>(t)];
       char text[80];
       std::snprintf(text, sizeof text, "%llu/%s: %dx%d, %.1f px", static_cast<unsigned long long>(frame.seed),
-                    frame.camera == core::kLeftCamera ? "L" : "R", b.rows, b.cols, tools::meanCornerSpacingPx(b));
+                    frame.camera == core::CameraId::kLeft ? "L" : "R", b.rows, b.cols, tools::meanCornerSpacingPx(b));
       missed.emplace_back(text);
     }
     frame_ms.push_back(ms);

@@ -65,8 +65,8 @@ int run(int argc, char** argv) {
   const core::StereoRectifier rectifier(calibration);
 
   cv::Mat left_xy, left_fraction, right_xy, right_fraction;
-  plainMaps(core::RectifiedCamera::fromCalibration(calibration, core::StereoSide::kLeft), &left_xy, &left_fraction);
-  plainMaps(core::RectifiedCamera::fromCalibration(calibration, core::StereoSide::kRight), &right_xy, &right_fraction);
+  plainMaps(core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kLeft), &left_xy, &left_fraction);
+  plainMaps(core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kRight), &right_xy, &right_fraction);
 
   cv::Mat left_rect, right_rect;
   const double plain_ms = medianMs(iterations, [&] {

@@ -297,8 +297,8 @@ int run(int argc, char** argv) {
     layout.seed = static_cast<std::uint64_t>(seed);
     render.seed = static_cast<std::uint64_t>(seed);
     const core::Scene scene = core::makeKittiLikeScene(layout);
-    const cv::Mat images[2] = {core::renderView(scene, core::kLeftCamera, render),
-                               core::renderView(scene, core::kRightCamera, render)};
+    const cv::Mat images[2] = {core::renderView(scene, core::CameraId::kLeft, render),
+                               core::renderView(scene, core::CameraId::kRight, render)};
     const core::GroundTruth truth = core::makeGroundTruth(scene, render);
     OpenCvInput ours_input;
     const MethodRun runs[3] = {runOurs(images[0], images[1], layout.square_m, &ours_input),

@@ -31,8 +31,7 @@ bool parseNumber(const std::string& text, double* value) {
 
 int run(int argc, char** argv) {
   const tools::CommandLine args(argc, argv, {"calib", "to-calib", "camera", "from", "to"});
-  const core::StereoSide side =
-      args.choice("camera", {"left", "right"}, "") == "left" ? core::StereoSide::kLeft : core::StereoSide::kRight;
+  const core::CameraId side = core::parseCameraName(args.choice("camera", {"left", "right"}, ""));
   const bool from_raw = args.choice("from", {"raw", "rect"}, "") == "raw";
   const bool to_raw = args.choice("to", {"raw", "rect"}, "") == "raw";
   const core::RectifiedCamera a =

@@ -26,7 +26,7 @@ constexpr const char* kUsage =
     "  LEFT.json, RIGHT.json  detect_boards --json output for the scene's left and right image\n"
     "exit codes: 0 done, 1 bad arguments, 2 an input file that cannot be read\n";
 
-void printCamera(const char* name, const core::GroundTruth& truth, int camera, const core::ImageDetections& d) {
+void printCamera(const char* name, const core::GroundTruth& truth, core::CameraId camera, const core::ImageDetections& d) {
   const std::vector<core::Board> present = core::trueBoardsInImage(truth, camera);
   std::vector<int> scene_index;  // of each present board
   for (const core::Board& b : present) scene_index.push_back(b.id);
@@ -86,8 +86,7 @@ int main(int argc, char** argv) {
   std::printf("detections vs ground truth %s (errors: distance to the exact corner [px])\n", argv[1]);
   std::printf("%-6s %13s %7s %5s %7s %7s %8s %8s %8s %7s\n", "camera", "found/present", "partial", "false",
               "reorder", "corners", "RMS", "p95", "max", "ms");
-  const char* names[] = {"left", "right"};
-  const int cameras[] = {core::kLeftCamera, core::kRightCamera};
-  for (size_t i = 0; i < detections.size(); ++i) printCamera(names[i], truth, cameras[i], detections[i]);
+  for (size_t i = 0; i < detections.size(); ++i)
+    printCamera(core::cameraName(core::kStereoCameras[i]), truth, core::kStereoCameras[i], detections[i]);
   return 0;
 }

@@ -22,8 +22,8 @@ int run(int argc, char** argv) {
   const core::GroundTruth truth = core::readGroundTruth(args.value("truth"));
   const core::KittiCalibration calibration = core::readStereoCalibration(args.value("calib"));
   const core::VerticalDisparity disparity = core::measureVerticalDisparity(
-      truth, core::RectifiedCamera::fromCalibration(calibration, core::StereoSide::kLeft),
-      core::RectifiedCamera::fromCalibration(calibration, core::StereoSide::kRight));
+      truth, core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kLeft),
+      core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kRight));
   std::printf("rectification_error: %d true corners in both images; vertical disparity v_left - v_right after "
               "rectification: RMS %.4g px, mean %+.4g px, max |.| %.4g px\n",
               disparity.corners, disparity.rms_px, disparity.mean_px, disparity.max_abs_px);

@@ -53,8 +53,8 @@ int interpolationFlag(const std::string& name) {
 void writeCalibrations(const fs::path& out, const core::KittiCalibration& calibration) {
   core::writeKittiCalibration((out / "calib_cam_to_cam.txt").string(), calibration);
   core::writeKittiOdometryCalibration((out / "calib.txt").string(), calibration.rectification);
-  for (const core::StereoSide side : {core::StereoSide::kLeft, core::StereoSide::kRight}) {
-    const std::string name = core::toString(side);
+  for (const core::CameraId side : core::kStereoCameras) {
+    const std::string name = core::cameraName(side);
     core::writeCameraInfoYaml((out / (name + "_rect.yaml")).string(),
                               core::rectifiedCameraInfo(calibration, side, name));
   }

@@ -142,8 +142,8 @@ int main(int argc, char** argv) {
     const core::Scene scene = core::makeKittiLikeScene(args.layout);
     const double layout_s = secondsSince(start);
     const auto render_start = std::chrono::steady_clock::now();
-    const cv::Mat left = core::renderView(scene, core::kLeftCamera, args.render);
-    const cv::Mat right = core::renderView(scene, core::kRightCamera, args.render);
+    const cv::Mat left = core::renderView(scene, core::CameraId::kLeft, args.render);
+    const cv::Mat right = core::renderView(scene, core::CameraId::kRight, args.render);
     const double render_s = secondsSince(render_start);
     const core::GroundTruth truth = core::makeGroundTruth(scene, args.render);
 
@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
     std::printf("synth_scene: seed %llu, %zu boards, %d corners, %d in left / %d in right image, "
                 "layout %.2f s, render %.2f s (2 views, %dx%d samples), wrote %s\n",
                 static_cast<unsigned long long>(args.render.seed), scene.boards.size(), corners,
-                truth.cornersInImage(core::kLeftCamera), truth.cornersInImage(core::kRightCamera),
+                truth.cornersInImage(core::CameraId::kLeft), truth.cornersInImage(core::CameraId::kRight),
                 layout_s, render_s, args.render.supersampling, args.render.supersampling,
                 dir.string().c_str());
     return 0;

@@ -180,7 +180,7 @@ TEST(StereoCalibrator, NamesABentBoardAndMeasuresItsInfluence) {
     outliers += b.outlier;
     if (b.outlier) {
       EXPECT_EQ(b.board_id, bent.id);
-      EXPECT_EQ(b.camera, "left");
+      EXPECT_EQ(b.camera, CameraId::kLeft);
     }
   }
   EXPECT_EQ(outliers, 1);

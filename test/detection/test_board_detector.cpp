@@ -394,7 +394,7 @@ TEST(BoardDetector, NoBoardsInImagesWithoutBoards) {
   empty.rig = StereoRig::kitti_2011_09_26();
   for (const std::uint64_t seed : {1u, 2u, 3u}) {
     RenderOptions render = kittiRender(seed, 1);
-    images.emplace_back("clutter seed " + std::to_string(seed), renderView(empty, kLeftCamera, render));
+    images.emplace_back("clutter seed " + std::to_string(seed), renderView(empty, CameraId::kLeft, render));
   }
   for (const auto& [name, image] : images) {
     const std::vector<Board> detected = detect(image);
@@ -435,7 +435,7 @@ TEST(BoardDetector, SixteenBitAndFloatImagesGiveTheSameBoards) {
   LayoutOptions layout;
   layout.seed = 9;
   layout.board_count = 6;
-  const cv::Mat image8 = renderView(makeKittiLikeScene(layout), kLeftCamera, kittiRender(9, 2));
+  const cv::Mat image8 = renderView(makeKittiLikeScene(layout), CameraId::kLeft, kittiRender(9, 2));
   const std::vector<Board> reference = detect(image8);
   ASSERT_EQ(reference.size(), 6u);
   cv::Mat image16, image16_full_range, image32;

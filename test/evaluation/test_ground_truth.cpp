@@ -27,12 +27,12 @@ TEST(GroundTruth, CornersAreTheSceneProjections) {
   int corners = 0;
   for (size_t b = 0; b < scene.boards.size(); ++b) {
     corners += scene.boards[b].cornerCount();
-    const std::vector<ProjectedCorner> right = projectCorners(scene.rig, scene.boards[b], kRightCamera);
-    ASSERT_EQ(truth.corners[b][kRightCamera].size(), right.size());
-    EXPECT_EQ(truth.corners[b][kRightCamera][0].uv_px, right[0].uv_px);
+    const std::vector<ProjectedCorner> right = projectCorners(scene.rig, scene.boards[b], CameraId::kRight);
+    ASSERT_EQ(truth.corners[b][cameraIndex(CameraId::kRight)].size(), right.size());
+    EXPECT_EQ(truth.corners[b][cameraIndex(CameraId::kRight)][0].uv_px, right[0].uv_px);
   }
-  EXPECT_EQ(truth.cornersInImage(kLeftCamera), corners);
-  EXPECT_EQ(truth.cornersInImage(kRightCamera), corners);
+  EXPECT_EQ(truth.cornersInImage(CameraId::kLeft), corners);
+  EXPECT_EQ(truth.cornersInImage(CameraId::kRight), corners);
 }
 
 TEST(GroundTruth, TrueBoardsInImageKeepOnlyWholeBoardsWithTheirSceneIndex) {
@@ -42,14 +42,14 @@ TEST(GroundTruth, TrueBoardsInImageKeepOnlyWholeBoardsWithTheirSceneIndex) {
   // Push board 0 (left-most) out of the left image, partly or wholly.
   scene.boards[0].T_cam0_board.translation().x() -= 3.0;
   const GroundTruth truth = makeGroundTruth(scene, RenderOptions());
-  const std::vector<Board> left = trueBoardsInImage(truth, kLeftCamera);
+  const std::vector<Board> left = trueBoardsInImage(truth, CameraId::kLeft);
   ASSERT_EQ(left.size(), scene.boards.size() - 1);
   for (const Board& b : left) {
     ASSERT_GT(b.id, 0);
     EXPECT_EQ(b.rows, scene.boards[b.id].rows);
     EXPECT_EQ(b.cols, scene.boards[b.id].cols);
     ASSERT_EQ(b.corners_px.size(), static_cast<size_t>(b.rows * b.cols));
-    EXPECT_EQ(b.corners_px[0].x, truth.corners[b.id][kLeftCamera][0].uv_px.x());
+    EXPECT_EQ(b.corners_px[0].x, truth.corners[b.id][cameraIndex(CameraId::kLeft)][0].uv_px.x());
   }
 }
 
@@ -63,7 +63,7 @@ TEST(GroundTruth, WriteReadRoundTripIsExact) {
   render.gain = 1.6;
   render.background.clutter = false;
   GroundTruth truth = makeGroundTruth(scene, render);
-  truth.corners[0][kRightCamera][0].in_image = false;  // flags survive both ways
+  truth.corners[0][cameraIndex(CameraId::kRight)][0].in_image = false;  // flags survive both ways
 
   const std::string path = testing::TempDir() + "ground_truth_round_trip.yaml";
   writeGroundTruth(path, truth);

@@ -19,8 +19,8 @@ KittiCalibration calibrationOf(const StereoRig& rig) {
 }
 
 VerticalDisparity measure(const GroundTruth& truth, const KittiCalibration& calibration) {
-  return measureVerticalDisparity(truth, RectifiedCamera::fromCalibration(calibration, StereoSide::kLeft),
-                                  RectifiedCamera::fromCalibration(calibration, StereoSide::kRight));
+  return measureVerticalDisparity(truth, RectifiedCamera::fromCalibration(calibration, CameraId::kLeft),
+                                  RectifiedCamera::fromCalibration(calibration, CameraId::kRight));
 }
 
 TEST(VerticalDisparity, TrueCalibrationAlignsTheRows) {

@@ -18,7 +18,7 @@ bool insideSize(const Eigen::Vector2d& uv, const cv::Size& size) {
 TEST(PointConverter, RoundTripsAreExactInsideTheImage) {
   const KittiCalibration a = test::kittiRigCalibration();
   const KittiCalibration b = test::perturbedKittiCalibration();
-  for (const StereoSide side : {StereoSide::kLeft, StereoSide::kRight}) {
+  for (const CameraId side : kStereoCameras) {
     const PointConverter converter(RectifiedCamera::fromCalibration(a, side),
                                    RectifiedCamera::fromCalibration(b, side));
     const cv::Size rect_size = a.rectification.size_rect_px;
@@ -42,7 +42,7 @@ TEST(PointConverter, RoundTripsAreExactInsideTheImage) {
       }
     }
     EXPECT_GT(count, 5000);
-    EXPECT_LT(worst, 1e-6) << toString(side);
+    EXPECT_LT(worst, 1e-6) << cameraName(side);
   }
 }
 
@@ -51,7 +51,7 @@ TEST(PointConverter, RoundTripsAreExactWithKittisOwnFile) {
   const std::string path = test::sharedKittiCalibrationPath();
   if (!std::ifstream(path)) GTEST_SKIP() << "shared data absent: " << path;
   const KittiCalibration kitti = readKittiCalibration(path);
-  for (const StereoSide side : {StereoSide::kLeft, StereoSide::kRight}) {
+  for (const CameraId side : kStereoCameras) {
     const PointConverter converter(RectifiedCamera::fromCalibration(kitti, side));
     double worst = 0.0;
     for (double v = 0.0; v < 375.0; v += 9.7) {
@@ -62,7 +62,7 @@ TEST(PointConverter, RoundTripsAreExactWithKittisOwnFile) {
         worst = std::max(worst, (back - Eigen::Vector2d(u, v)).norm());
       }
     }
-    EXPECT_LT(worst, 1e-6) << toString(side);
+    EXPECT_LT(worst, 1e-6) << cameraName(side);
   }
 }
 
@@ -70,7 +70,7 @@ TEST(PointConverter, RejectsPointsBeyondTheFoldOfTheDistortion) {
   // KITTI's barrel distortion folds back beyond ~1.2 normalised radius: a raw pixel
   // far outside the image has a spurious undistorted root on the image's far side.
   const KittiCalibration calibration = test::kittiRigCalibration();
-  const PointConverter converter(RectifiedCamera::fromCalibration(calibration, StereoSide::kLeft));
+  const PointConverter converter(RectifiedCamera::fromCalibration(calibration, CameraId::kLeft));
   Eigen::Vector2d out;
   EXPECT_FALSE(converter.convert({-500.0, -500.0}, PixelSpace::kRaw, PixelSpace::kRectifiedA, &out));
   EXPECT_FALSE(converter.convert({-3000.0, -1500.0}, PixelSpace::kRectifiedA, PixelSpace::kRaw, &out));
@@ -80,8 +80,8 @@ TEST(PointConverter, RejectsPointsBeyondTheFoldOfTheDistortion) {
 TEST(PointConverter, RectifiedRowsOfTrueStereoPointsAlign) {
   const KittiCalibration calibration = test::kittiRigCalibration();
   const StereoRig& rig = calibration.rig;
-  const PointConverter left(RectifiedCamera::fromCalibration(calibration, StereoSide::kLeft));
-  const PointConverter right(RectifiedCamera::fromCalibration(calibration, StereoSide::kRight));
+  const PointConverter left(RectifiedCamera::fromCalibration(calibration, CameraId::kLeft));
+  const PointConverter right(RectifiedCamera::fromCalibration(calibration, CameraId::kRight));
   const StereoRectification& rect = calibration.rectification;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> lateral(-0.6, 0.6), depth(4.0, 40.0);
@@ -104,7 +104,7 @@ TEST(PointConverter, RectifiedRowsOfTrueStereoPointsAlign) {
 }
 
 TEST(PointConverter, RectifiedToRawAgreesWithOpenCvsMaps) {
-  const RectifiedCamera camera = RectifiedCamera::fromCalibration(test::kittiRigCalibration(), StereoSide::kRight);
+  const RectifiedCamera camera = RectifiedCamera::fromCalibration(test::kittiRigCalibration(), CameraId::kRight);
   cv::Mat map_x, map_y;
   camera.rectifiedToRawMaps(&map_x, &map_y);
   double worst = 0.0;
@@ -121,8 +121,8 @@ TEST(PointConverter, RectifiedToRawAgreesWithOpenCvsMaps) {
 TEST(PointConverter, RejectsCalibrationsOfDifferentCameras) {
   KittiCalibration b = test::kittiRigCalibration();
   b.rig.left.width_px = 1242;
-  EXPECT_THROW(PointConverter(RectifiedCamera::fromCalibration(test::kittiRigCalibration(), StereoSide::kLeft),
-                              RectifiedCamera::fromCalibration(b, StereoSide::kLeft)),
+  EXPECT_THROW(PointConverter(RectifiedCamera::fromCalibration(test::kittiRigCalibration(), CameraId::kLeft),
+                              RectifiedCamera::fromCalibration(b, CameraId::kLeft)),
                InvalidInputError);
 }
 

@@ -72,7 +72,7 @@ TEST(StereoRectifier, ShiftedPrincipalPointAndSmallerSizeCrop) {
   const cv::Mat image = smoothRandomImage({640, 360}, 1.0, CV_8UC1, 3);
   for (const int interpolation : {cv::INTER_NEAREST, cv::INTER_LINEAR, cv::INTER_CUBIC}) {
     const StereoRectifier rectifier(calibration, {interpolation, 0.0});
-    const cv::Mat rectified = rectifier.camera(StereoSide::kRight).rectify(image);
+    const cv::Mat rectified = rectifier.camera(CameraId::kRight).rectify(image);
     ASSERT_EQ(rectified.size(), crop.size());
     EXPECT_EQ(cv::norm(rectified, image(crop), cv::NORM_INF), 0.0) << "interpolation " << interpolation;
   }
@@ -139,8 +139,8 @@ TEST(StereoRectifier, ReRectificationEqualsDirectRectification) {
   for (const ReRectificationCase c : {ReRectificationCase{cv::INTER_LINEAR, 6.0}, {cv::INTER_LANCZOS4, 3.0}}) {
     const RectifierOptions options{c.interpolation, 0.0};
     const StereoRectifier raw_to_a(a, options), raw_to_b(b, options), a_to_b(a, b, options);
-    for (const StereoSide side : {StereoSide::kLeft, StereoSide::kRight}) {
-      const uint64_t seed = side == StereoSide::kLeft ? 11 : 12;
+    for (const CameraId side : kStereoCameras) {
+      const uint64_t seed = side == CameraId::kLeft ? 11 : 12;
       const cv::Mat raw = smoothRandomImage({1392, 512}, c.blur_sigma_px, CV_32FC1, seed);
       const cv::Mat rect_a = raw_to_a.camera(side).rectify(raw);
       const cv::Mat direct = raw_to_b.camera(side).rectify(raw);
@@ -149,7 +149,7 @@ TEST(StereoRectifier, ReRectificationEqualsDirectRectification) {
       const double rms = rmsAwayFromEdges(composed, direct, RectifiedCamera::fromCalibration(a, side),
                                           RectifiedCamera::fromCalibration(b, side));
       std::printf("%s, interpolation %d, blur %.0f px: re-rectified vs direct %.3f grey levels RMS\n",
-                  toString(side), c.interpolation, c.blur_sigma_px, rms);
+                  cameraName(side), c.interpolation, c.blur_sigma_px, rms);
       EXPECT_LT(rms, 0.2);
     }
   }
@@ -164,7 +164,7 @@ TEST(StereoRectifier, ReRectificationMapsRawCoordinatesLikeTheDirectMap) {
   cv::Mat ramp_u(512, 1392, CV_32FC1), ramp_v(512, 1392, CV_32FC1);
   ramp_u.forEach<float>([](float& value, const int* position) { value = static_cast<float>(position[1]); });
   ramp_v.forEach<float>([](float& value, const int* position) { value = static_cast<float>(position[0]); });
-  for (const StereoSide side : {StereoSide::kLeft, StereoSide::kRight}) {
+  for (const CameraId side : kStereoCameras) {
     const RectifiedCamera camera_a = RectifiedCamera::fromCalibration(a, side);
     const RectifiedCamera camera_b = RectifiedCamera::fromCalibration(b, side);
     for (const cv::Mat& ramp : {ramp_u, ramp_v}) {
@@ -179,8 +179,8 @@ TEST(StereoRectifier, ReRectificationMapsRawCoordinatesLikeTheDirectMap) {
 TEST(StereoRectifier, ReRectifyingWithTheSameCalibrationKeepsTheImage) {
   const KittiCalibration a = test::kittiRigCalibration();
   const cv::Mat raw = smoothRandomImage({1392, 512}, 2.0, CV_32FC1, 5);
-  const cv::Mat rect_a = StereoRectifier(a).camera(StereoSide::kLeft).rectify(raw);
-  const cv::Mat same = StereoRectifier(a, a).camera(StereoSide::kLeft).rectify(rect_a);
+  const cv::Mat rect_a = StereoRectifier(a).camera(CameraId::kLeft).rectify(raw);
+  const cv::Mat same = StereoRectifier(a, a).camera(CameraId::kLeft).rectify(rect_a);
   EXPECT_LT(cv::norm(same, rect_a, cv::NORM_INF), 1e-3);
 }
 

@@ -48,7 +48,7 @@ TEST(CalibrationReport, StereoReportReadsBackWithFileStorage) {
   ASSERT_EQ(boards.size(), result.boards.size());
   for (size_t i = 0; i < result.boards.size(); ++i) {
     EXPECT_EQ(static_cast<int>(boards[i]["id"]), result.boards[i].board_id);
-    EXPECT_EQ(static_cast<std::string>(boards[i]["camera"]), result.boards[i].camera);
+    EXPECT_EQ(static_cast<std::string>(boards[i]["camera"]), cameraName(result.boards[i].camera));
     EXPECT_EQ(static_cast<int>(boards[i]["rows"]), result.boards[i].rows);
     EXPECT_EQ(static_cast<int>(boards[i]["cols"]), result.boards[i].cols);
     EXPECT_NEAR(static_cast<double>(boards[i]["rms_px"]), result.boards[i].rms_px, 1e-9);

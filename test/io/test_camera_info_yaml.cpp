@@ -23,9 +23,9 @@ void expectSameInfo(const CameraInfoCalibration& a, const CameraInfoCalibration&
 
 TEST(CameraInfoYaml, WriteThenReadGivesTheSameNumbers) {
   const KittiCalibration calibration = test::kittiRigCalibration();
-  for (const StereoSide side : {StereoSide::kLeft, StereoSide::kRight}) {
-    const CameraInfoCalibration info = cameraInfoFromKitti(calibration, side, toString(side));
-    const std::string path = test::temporaryPath(std::string(toString(side)) + ".yaml");
+  for (const CameraId side : kStereoCameras) {
+    const CameraInfoCalibration info = cameraInfoFromKitti(calibration, side, cameraName(side));
+    const std::string path = test::temporaryPath(std::string(cameraName(side)) + ".yaml");
     writeCameraInfoYaml(path, info);
     expectSameInfo(readCameraInfoYaml(path), info, 1e-11);
     std::remove(path.c_str());
@@ -35,8 +35,8 @@ TEST(CameraInfoYaml, WriteThenReadGivesTheSameNumbers) {
 TEST(CameraInfoYaml, KittiCalibrationSurvivesTheCameraInfoPair) {
   const KittiCalibration calibration = test::perturbedKittiCalibration();
   const KittiCalibration back =
-      kittiFromCameraInfos(cameraInfoFromKitti(calibration, StereoSide::kLeft, "left"),
-                           cameraInfoFromKitti(calibration, StereoSide::kRight, "right"));
+      kittiFromCameraInfos(cameraInfoFromKitti(calibration, CameraId::kLeft, "left"),
+                           cameraInfoFromKitti(calibration, CameraId::kRight, "right"));
   EXPECT_LT((back.rig.R_01 - calibration.rig.R_01).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((back.rig.T_01_m - calibration.rig.T_01_m).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_EQ(back.rectification.size_rect_px, cv::Size(1392, 512));
@@ -44,7 +44,7 @@ TEST(CameraInfoYaml, KittiCalibrationSurvivesTheCameraInfoPair) {
 
 TEST(CameraInfoYaml, RectifiedCameraInfoHasNoDistortion) {
   const KittiCalibration calibration = test::kittiRigCalibration();
-  const CameraInfoCalibration info = rectifiedCameraInfo(calibration, StereoSide::kRight, "right");
+  const CameraInfoCalibration info = rectifiedCameraInfo(calibration, CameraId::kRight, "right");
   EXPECT_EQ(info.model.width_px, 1242);
   EXPECT_EQ(info.model.height_px, 375);
   EXPECT_EQ(cv::norm(info.model.D()), 0.0);

@@ -54,8 +54,8 @@ class FullChainTest : public testing::Test {
     render.supersampling = 4;
     const core::Scene scene = core::makeKittiLikeScene(core::LayoutOptions());
     truth_ = core::makeGroundTruth(scene, render);
-    raw_["left"] = core::renderView(scene, core::kLeftCamera, render);
-    raw_["right"] = core::renderView(scene, core::kRightCamera, render);
+    raw_["left"] = core::renderView(scene, core::CameraId::kLeft, render);
+    raw_["right"] = core::renderView(scene, core::CameraId::kRight, render);
     frame_ids_ = {{"left", "camera_gray_left"}, {"right", "camera_gray_right"}};
     raw_pubs_["left"] = nh_.advertise<sensor_msgs::Image>("/kitti/camera_gray_left/image_raw", 2);
     raw_pubs_["right"] = nh_.advertise<sensor_msgs::Image>("/kitti/camera_gray_right/image_raw", 2);
@@ -143,7 +143,7 @@ TEST_F(FullChainTest, RectifiedImagesAlignTheTrueCornersRows) {
   const core::VerticalDisparity disparity = core::measureVerticalDisparity(truth_, left, right);
   std::printf("full chain: %d true corners, vertical disparity after rectification: RMS %.4g px, max %.4g px\n",
               disparity.corners, disparity.rms_px, disparity.max_abs_px);
-  EXPECT_GT(disparity.corners, truth_.cornersInImage(core::kLeftCamera) / 2);
+  EXPECT_GT(disparity.corners, truth_.cornersInImage(core::CameraId::kLeft) / 2);
   EXPECT_LE(disparity.max_abs_px, 0.1);
 
   for (const std::string side : kSides) {

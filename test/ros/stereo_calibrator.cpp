@@ -46,8 +46,8 @@ TEST(StereoCalibratorNode, CalibratesARenderedSceneFromTheDetectorsBoards) {
   const core::Scene scene = core::makeKittiLikeScene();  // square 0.06 m, seed 1
   core::RenderOptions render;
   render.supersampling = 4;
-  const cv::Mat left = core::renderView(scene, core::kLeftCamera, render);
-  const cv::Mat right = core::renderView(scene, core::kRightCamera, render);
+  const cv::Mat left = core::renderView(scene, core::CameraId::kLeft, render);
+  const cv::Mat right = core::renderView(scene, core::CameraId::kRight, render);
 
   sensor_msgs::CameraInfoConstPtr left_info, right_info;
   visualization_msgs::MarkerArrayConstPtr markers;

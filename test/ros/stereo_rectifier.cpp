@@ -98,10 +98,10 @@ TEST_F(StereoRectifierNodeTest, RectifiesOnceCalibratedAndSurvivesBadImages) {
   EXPECT_TRUE(received_["left"].images.empty());
 
   // The calibration arrives later, as the calibrator would latch it.
-  for (const core::StereoSide side : {core::StereoSide::kLeft, core::StereoSide::kRight}) {
-    sensor_msgs::CameraInfo info = toMsg(core::cameraInfoFromKitti(calibration_, side, core::toString(side)));
-    info.header.frame_id = std::string(core::toString(side)) + "_camera";
-    info_pubs_[core::toString(side)].publish(info);
+  for (const core::CameraId side : core::kStereoCameras) {
+    sensor_msgs::CameraInfo info = toMsg(core::cameraInfoFromKitti(calibration_, side, core::cameraName(side)));
+    info.header.frame_id = std::string(core::cameraName(side)) + "_camera";
+    info_pubs_[core::cameraName(side)].publish(info);
   }
   // Repeat until the node has taken the calibration.
   ASSERT_TRUE(waitFor([&] {
@@ -121,18 +121,18 @@ TEST_F(StereoRectifierNodeTest, RectifiesOnceCalibratedAndSurvivesBadImages) {
   }));
   EXPECT_EQ(received_["left"].images.count(3.0), 0U);
 
-  for (const core::StereoSide side : {core::StereoSide::kLeft, core::StereoSide::kRight}) {
-    const std::string name = core::toString(side);
-    const double stamp = side == core::StereoSide::kLeft ? 4.0 : 2.0;
+  for (const core::CameraId side : core::kStereoCameras) {
+    const std::string name = core::cameraName(side);
+    const double stamp = side == core::CameraId::kLeft ? 4.0 : 2.0;
     ASSERT_TRUE(waitFor([&] { return received_[name].infos.count(stamp) > 0; })) << name;
     const sensor_msgs::Image& image = *received_[name].images.at(stamp);
-    EXPECT_EQ(image.encoding, side == core::StereoSide::kLeft ? "mono8" : "bgr8");
+    EXPECT_EQ(image.encoding, side == core::CameraId::kLeft ? "mono8" : "bgr8");
     EXPECT_EQ(image.header.frame_id, name + "_camera");
     EXPECT_EQ(image.width, 1392U);
     EXPECT_EQ(image.height, 512U);
     // The same pixels as the core rectifier gives.
     const core::CameraRectifier rectifier(core::RectifiedCamera::fromCalibration(calibration_, side));
-    const cv::Mat expected = rectifier.rectify(side == core::StereoSide::kLeft ? left : right);
+    const cv::Mat expected = rectifier.rectify(side == core::CameraId::kLeft ? left : right);
     EXPECT_EQ(cv::norm(cv_bridge::toCvCopy(image)->image, expected, cv::NORM_INF), 0.0) << name;
 
     const sensor_msgs::CameraInfo& info = *received_[name].infos.at(stamp);
@@ -140,7 +140,7 @@ TEST_F(StereoRectifierNodeTest, RectifiesOnceCalibratedAndSurvivesBadImages) {
     EXPECT_EQ(info.width, 1392U);
     for (const double d : info.D) EXPECT_EQ(d, 0.0);
     const Eigen::Matrix<double, 3, 4>& P =
-        side == core::StereoSide::kLeft ? calibration_.rectification.P_rect_00 : calibration_.rectification.P_rect_01;
+        side == core::CameraId::kLeft ? calibration_.rectification.P_rect_00 : calibration_.rectification.P_rect_01;
     for (int i = 0; i < 12; ++i) EXPECT_DOUBLE_EQ(info.P[i], P(i / 4, i % 4)) << name << " P[" << i << "]";
     EXPECT_DOUBLE_EQ(info.K[0], P(0, 0));
     EXPECT_DOUBLE_EQ(info.R[0], 1.0);

@@ -18,16 +18,16 @@ TEST(CameraInfoYamlRos, CameraCalibrationParsersReadOurFiles) {
   core::KittiCalibration calibration;
   calibration.rig = core::StereoRig::kitti_2011_09_26();
   calibration.rectification = core::computeRectification(calibration.rig);
-  for (const core::StereoSide side : {core::StereoSide::kLeft, core::StereoSide::kRight}) {
-    const core::CameraInfoCalibration ours = core::cameraInfoFromKitti(calibration, side, core::toString(side));
+  for (const core::CameraId side : core::kStereoCameras) {
+    const core::CameraInfoCalibration ours = core::cameraInfoFromKitti(calibration, side, core::cameraName(side));
     const std::string path =
-        testing::TempDir() + "/" + std::to_string(getpid()) + "_" + core::toString(side) + ".yaml";
+        testing::TempDir() + "/" + std::to_string(getpid()) + "_" + core::cameraName(side) + ".yaml";
     core::writeCameraInfoYaml(path, ours);
 
     std::string camera_name;
     sensor_msgs::CameraInfo info;
     ASSERT_TRUE(camera_calibration_parsers::readCalibration(path, camera_name, info));
-    EXPECT_EQ(camera_name, core::toString(side));
+    EXPECT_EQ(camera_name, core::cameraName(side));
     EXPECT_EQ(info.width, 1392U);
     EXPECT_EQ(info.height, 512U);
     EXPECT_EQ(info.distortion_model, "plumb_bob");
@@ -39,7 +39,7 @@ TEST(CameraInfoYamlRos, CameraCalibrationParsersReadOurFiles) {
     for (int i = 0; i < 12; ++i) EXPECT_NEAR(info.P[i], ours.P(i / 4, i % 4), 1e-9);
     // ROS's stereo convention, like KITTI's: the right P carries Tx = -fx' * baseline.
     const double baseline_m = calibration.rectification.baseline_m();
-    const double expected_Tx = side == core::StereoSide::kLeft ? 0.0 : -info.P[0] * baseline_m;
+    const double expected_Tx = side == core::CameraId::kLeft ? 0.0 : -info.P[0] * baseline_m;
     EXPECT_NEAR(info.P[3], expected_Tx, 1e-9);
     std::remove(path.c_str());
   }

@@ -50,10 +50,10 @@ TEST(Scene, OutlineIncludesTheOuterSquaresAndTheMargin) {
 TEST(Scene, RightCameraUsesKittiConvention) {
   const StereoRig rig = StereoRig::kitti_2011_09_26();
   const Eigen::Vector3d X0(0.3, -0.2, 5.0);
-  EXPECT_TRUE((T_cam_cam0(rig, kLeftCamera) * X0).isApprox(X0));
-  EXPECT_TRUE((T_cam_cam0(rig, kRightCamera) * X0).isApprox(rig.R_01 * X0 + rig.T_01_m, 1e-15));
-  EXPECT_THROW(T_cam_cam0(rig, 2), InvalidInputError);
-  EXPECT_THROW(rigCamera(rig, -1), InvalidInputError);
+  EXPECT_TRUE((T_cam_cam0(rig, CameraId::kLeft) * X0).isApprox(X0));
+  EXPECT_TRUE((T_cam_cam0(rig, CameraId::kRight) * X0).isApprox(rig.R_01 * X0 + rig.T_01_m, 1e-15));
+  EXPECT_THROW(T_cam_cam0(rig, static_cast<CameraId>(2)), InvalidInputError);
+  EXPECT_THROW(rigCamera(rig, static_cast<CameraId>(-1)), InvalidInputError);
 }
 
 TEST(Scene, CornerProjectionRoundTripsToTheBoardPlane) {
@@ -63,7 +63,7 @@ TEST(Scene, CornerProjectionRoundTripsToTheBoardPlane) {
   double worst_m = 0.0;
   int checked = 0;
   for (const BoardTarget& board : scene.boards) {
-    for (int cam = 0; cam < 2; ++cam) {
+    for (const CameraId cam : kStereoCameras) {
       const CameraModel& model = rigCamera(scene.rig, cam);
       const Eigen::Isometry3d T = T_cam_board(scene.rig, board, cam);
       const std::vector<ProjectedCorner> projected = projectCorners(scene.rig, board, cam);
@@ -103,9 +103,9 @@ TEST(Scene, MeanSquareSizeOfAFrontoParallelBoard) {
   BoardTarget board;
   board.square_m = 0.1;
   board.T_cam0_board.translation() = Eigen::Vector3d(-0.2, -0.3, 5.0);
-  EXPECT_NEAR(meanSquareSizePx(rig, board, kLeftCamera), 10.0, 1e-9);
+  EXPECT_NEAR(meanSquareSizePx(rig, board, CameraId::kLeft), 10.0, 1e-9);
   cv::Rect2d box;
-  ASSERT_TRUE(projectedOutlineBox(rig, board, kLeftCamera, &box));
+  ASSERT_TRUE(projectedOutlineBox(rig, board, CameraId::kLeft, &box));
   EXPECT_NEAR(box.width, (board.cols + 3) * 10.0, 1e-9);  // outer squares and 1-square margins
   EXPECT_NEAR(box.height, (board.rows + 3) * 10.0, 1e-9);
 }

@@ -14,7 +14,7 @@ int countSize(const Scene& scene, int rows, int cols) {
   return n;
 }
 
-bool allInImage(const Scene& scene, const BoardTarget& board, int camera) {
+bool allInImage(const Scene& scene, const BoardTarget& board, CameraId camera) {
   for (const ProjectedCorner& c : projectCorners(scene.rig, board, camera))
     if (!c.in_image) return false;
   return true;
@@ -22,7 +22,7 @@ bool allInImage(const Scene& scene, const BoardTarget& board, int camera) {
 
 double centroidU(const Scene& scene, const BoardTarget& board) {
   double sum = 0.0;
-  for (const ProjectedCorner& c : projectCorners(scene.rig, board, kLeftCamera)) sum += c.uv_px.x();
+  for (const ProjectedCorner& c : projectCorners(scene.rig, board, CameraId::kLeft)) sum += c.uv_px.x();
   return sum / board.cornerCount();
 }
 
@@ -40,9 +40,9 @@ TEST(SceneLayout, KittiLikeBoardsApartInsideBothImagesWithSquaresOf6To20Px) {
     EXPECT_GE(countSize(scene, 7, 5), 6);
     for (size_t i = 0; i < scene.boards.size(); ++i) {
       const BoardTarget& b = scene.boards[i];
-      EXPECT_TRUE(allInImage(scene, b, kLeftCamera));
-      EXPECT_TRUE(allInImage(scene, b, kRightCamera));
-      const double square_px = meanSquareSizePx(scene.rig, b, kLeftCamera);
+      EXPECT_TRUE(allInImage(scene, b, CameraId::kLeft));
+      EXPECT_TRUE(allInImage(scene, b, CameraId::kRight));
+      const double square_px = meanSquareSizePx(scene.rig, b, CameraId::kLeft);
       EXPECT_GE(square_px, 6.0);
       EXPECT_LE(square_px, 20.0);
       const double depth_m = (b.T_cam0_board * Eigen::Vector3d(0.5 * (b.cols - 1) * b.square_m,
@@ -54,11 +54,11 @@ TEST(SceneLayout, KittiLikeBoardsApartInsideBothImagesWithSquaresOf6To20Px) {
         EXPECT_LE(centroidU(scene, scene.boards[i - 1]), centroidU(scene, b));
       }
       for (size_t j = 0; j < i; ++j) {
-        for (int cam = 0; cam < 2; ++cam) {
+        for (const CameraId cam : kStereoCameras) {
           cv::Rect2d a, c;
           ASSERT_TRUE(projectedOutlineBox(scene.rig, b, cam, &a));
           ASSERT_TRUE(projectedOutlineBox(scene.rig, scene.boards[j], cam, &c));
-          EXPECT_EQ((a & c).area(), 0.0) << "boards " << j << " and " << i << " overlap in camera " << cam;
+          EXPECT_EQ((a & c).area(), 0.0) << "boards " << j << " and " << i << " overlap in camera " << cameraName(cam);
         }
       }
     }
@@ -112,8 +112,8 @@ TEST(SceneLayout, OnlyTheLeftMostBoardMayLeaveTheRightImage) {
     options.allow_left_board_outside_right = true;
     const Scene scene = makeKittiLikeScene(options);
     for (size_t i = 1; i < scene.boards.size(); ++i)
-      EXPECT_TRUE(allInImage(scene, scene.boards[i], kRightCamera)) << "seed " << seed << " board " << i;
-    scenes_with_a_cut_board += allInImage(scene, scene.boards[0], kRightCamera) ? 0 : 1;
+      EXPECT_TRUE(allInImage(scene, scene.boards[i], CameraId::kRight)) << "seed " << seed << " board " << i;
+    scenes_with_a_cut_board += allInImage(scene, scene.boards[0], CameraId::kRight) ? 0 : 1;
   }
   EXPECT_GT(scenes_with_a_cut_board, 0);
 }

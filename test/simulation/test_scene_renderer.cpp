@@ -54,7 +54,7 @@ double edgeFromProfile(const cv::Mat& image, bool along_u, int fixed, int first,
 }
 
 /// Grey value at the image of a board point given in squares.
-int greyAt(const cv::Mat& image, const Scene& scene, const BoardTarget& b, int camera, double x_sq,
+int greyAt(const cv::Mat& image, const Scene& scene, const BoardTarget& b, CameraId camera, double x_sq,
            double y_sq) {
   const ProjectedCorner p = projectPoint(rigCamera(scene.rig, camera),
                                          T_cam_board(scene.rig, b, camera) *
@@ -75,7 +75,7 @@ TEST(SceneRenderer, EdgesSitAtTheirExactPositionToAFractionOfAPixel) {
     SCOPED_TRACE("fraction " + std::to_string(fraction));
     const double u0 = 60.0 + fraction, v0 = 50.0 + 0.5 * fraction;
     const Scene scene = frontoParallelScene(u0, v0);
-    const cv::Mat image = renderView(scene, kLeftCamera, o);
+    const cv::Mat image = renderView(scene, CameraId::kLeft, o);
     const int mid_row = static_cast<int>(std::lround(v0 - 6.25));  // middle of the top outer row
     EXPECT_NEAR(edgeFromProfile(image, true, mid_row, 55, 66, o), u0, 0.011);
     // Left of u0 + 12.5 the first inner column: white above v0, black below, so
@@ -93,7 +93,7 @@ TEST(SceneRenderer, BlurKeepsEdgesInPlace) {
   o.blur_sigma_px = 1.0;
   const double u0 = 60.29;
   const Scene scene = frontoParallelScene(u0, 50.0);
-  const cv::Mat image = renderView(scene, kLeftCamera, o);
+  const cv::Mat image = renderView(scene, CameraId::kLeft, o);
   EXPECT_NEAR(edgeFromProfile(image, true, 44, 55, 66, o), u0, 0.03);
 }
 
@@ -106,8 +106,8 @@ TEST(SceneRenderer, SquaresMarginsAndOverExposureOnAKittiLikeScene) {
     o.supersampling = 2;
     o.gain = gain;
     const double black = gain * o.black_level, white = std::min(255.0, gain * o.white_level);
-    for (int cam = 0; cam < 2; ++cam) {
-      SCOPED_TRACE("gain " + std::to_string(gain) + " camera " + std::to_string(cam));
+    for (const CameraId cam : kStereoCameras) {
+      SCOPED_TRACE("gain " + std::to_string(gain) + " camera " + cameraName(cam));
       const cv::Mat image = renderView(scene, cam, o);
       ASSERT_EQ(image.type(), CV_8UC1);
       ASSERT_EQ(image.cols, 1392);
@@ -133,9 +133,9 @@ TEST(SceneRenderer, OverExposedWhiteSquaresGrow) {
   o.blur_sigma_px = 1.3;
   const Scene scene = frontoParallelScene(60.5, 50.0);
   o.gain = 1.0;
-  const cv::Mat normal = renderView(scene, kLeftCamera, o);
+  const cv::Mat normal = renderView(scene, CameraId::kLeft, o);
   o.gain = 2.0;
-  const cv::Mat bright = renderView(scene, kLeftCamera, o);
+  const cv::Mat bright = renderView(scene, CameraId::kLeft, o);
   const auto crossing = [](const cv::Mat& image, double level) {
     for (int u = 55; u < 66; ++u) {
       const double a = image.at<unsigned char>(44, u), b = image.at<unsigned char>(44, u + 1);
@@ -153,11 +153,11 @@ TEST(SceneRenderer, DeterministicGivenTheSeed) {
   const Scene scene = makeKittiLikeScene();
   RenderOptions o;
   o.supersampling = 2;
-  const cv::Mat a = renderView(scene, kLeftCamera, o);
-  const cv::Mat b = renderView(scene, kLeftCamera, o);
+  const cv::Mat a = renderView(scene, CameraId::kLeft, o);
+  const cv::Mat b = renderView(scene, CameraId::kLeft, o);
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
   o.seed = 2;
-  const cv::Mat c = renderView(scene, kLeftCamera, o);
+  const cv::Mat c = renderView(scene, CameraId::kLeft, o);
   EXPECT_GT(cv::norm(a, c, cv::NORM_L1), 0.0);
 }
 
@@ -166,14 +166,14 @@ TEST(SceneRenderer, ClutterIsOptionalAndTheBackgroundIsMidGrey) {
   Scene empty = scene;
   empty.rig = StereoRig::kitti_2011_09_26();
   RenderOptions o = exactOptions();
-  const cv::Mat plain = renderView(empty, kLeftCamera, o);
+  const cv::Mat plain = renderView(empty, CameraId::kLeft, o);
   EXPECT_NEAR(cv::mean(plain)[0], o.background.level, 1.0);
   double lo, hi;
   cv::minMaxLoc(plain, &lo, &hi);
   EXPECT_GE(lo, o.background.level - 0.5 * o.background.gradient - 1.0);
   EXPECT_LE(hi, o.background.level + 0.5 * o.background.gradient + 1.0);
   o.background.clutter = true;
-  const cv::Mat cluttered = renderView(empty, kLeftCamera, o);
+  const cv::Mat cluttered = renderView(empty, CameraId::kLeft, o);
   EXPECT_GT(cv::norm(plain, cluttered, cv::NORM_L1), 1e5);
 }
 
@@ -181,14 +181,14 @@ TEST(SceneRenderer, RejectsBadOptions) {
   const Scene scene = makeKittiLikeScene();
   RenderOptions o;
   o.supersampling = 0;
-  EXPECT_THROW(renderView(scene, kLeftCamera, o), InvalidInputError);
+  EXPECT_THROW(renderView(scene, CameraId::kLeft, o), InvalidInputError);
   o = RenderOptions();
   o.blur_sigma_px = -1.0;
-  EXPECT_THROW(renderView(scene, kLeftCamera, o), InvalidInputError);
-  EXPECT_THROW(renderView(scene, 2, RenderOptions()), InvalidInputError);
+  EXPECT_THROW(renderView(scene, CameraId::kLeft, o), InvalidInputError);
+  EXPECT_THROW(renderView(scene, static_cast<CameraId>(2), RenderOptions()), InvalidInputError);
   Scene bad_board = scene;
   bad_board.boards[0].square_m = 0.0;
-  EXPECT_THROW(renderView(bad_board, kLeftCamera, RenderOptions()), InvalidInputError);
+  EXPECT_THROW(renderView(bad_board, CameraId::kLeft, RenderOptions()), InvalidInputError);
 }
 
 int main(int argc, char** argv) {

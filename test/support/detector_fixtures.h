@@ -59,12 +59,12 @@ inline Board imageOrdered(int rows, int cols, const std::vector<cv::Point2d>& co
 
 /// The true boards of one camera's view in the detector's order: corners in the
 /// image convention, boards sorted by centroid u and numbered from 0.
-inline std::vector<Board> trueBoards(const GroundTruth& truth, int camera) {
+inline std::vector<Board> trueBoards(const GroundTruth& truth, CameraId camera) {
   std::vector<Board> boards;
   for (size_t i = 0; i < truth.scene.boards.size(); ++i) {
     const BoardTarget& target = truth.scene.boards[i];
     std::vector<cv::Point2d> corners;
-    for (const ProjectedCorner& p : truth.corners[i][static_cast<size_t>(camera)])
+    for (const ProjectedCorner& p : truth.corners[i][cameraIndex(camera)])
       corners.emplace_back(p.uv_px.x(), p.uv_px.y());
     boards.push_back(imageOrdered(target.rows, target.cols, corners));
   }
@@ -112,7 +112,7 @@ struct RenderedView {
 };
 
 inline RenderedView renderLeft(const Scene& scene, const RenderOptions& render) {
-  return {renderView(scene, kLeftCamera, render), trueBoards(makeGroundTruth(scene, render), kLeftCamera)};
+  return {renderView(scene, CameraId::kLeft, render), trueBoards(makeGroundTruth(scene, render), CameraId::kLeft)};
 }
 
 /// Success if every detected corner lies within tol_px of a distinct corner of the true

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "oneshot_calib/geometry/camera_id.h"
 #include "oneshot_calib/geometry/camera_model.h"
 
 namespace oneshot_calib::core {
@@ -29,7 +30,7 @@ struct BoardResidual {
   int target = 0;         ///< index of the board placement (and its pose)
   int frame = 0;          ///< combined frame
   int board_id = 0;       ///< Board::id in that camera's detection
-  std::string camera;     ///< "left" or "right"
+  CameraId camera = CameraId::kLeft;
   int rows = 0;
   int cols = 0;
   double rms_px = 0.0;    ///< sqrt(mean squared corner distance) [px]

@@ -12,6 +12,7 @@
 #include "oneshot_calib/calibration/calibration_parameters.h"
 #include "oneshot_calib/calibration/calibration_problem.h"
 #include "oneshot_calib/calibration/calibration_target.h"
+#include "oneshot_calib/geometry/camera_id.h"
 
 namespace oneshot_calib::core {
 
@@ -36,7 +37,7 @@ class HomographyInitializer {
 
  private:
   IntrinsicBlock initialIntrinsics(const std::vector<const Board*>& boards, const cv::Size& size_px,
-                                   const CameraFixes& fixes, const char* camera_name) const;
+                                   const CameraFixes& fixes, CameraId camera) const;
 
   CalibrationOptions options_;
 };

@@ -11,7 +11,7 @@
 
 #include "oneshot_calib/geometry/camera_model.h"
 #include "oneshot_calib/io/kitti_calibration.h"
-#include "oneshot_calib/geometry/stereo_side.h"
+#include "oneshot_calib/geometry/camera_id.h"
 
 namespace oneshot_calib::core {
 
@@ -21,7 +21,7 @@ class RectifiedCamera {
   RectifiedCamera(const CameraModel& raw, const Eigen::Matrix3d& R_rect, const Eigen::Matrix<double, 3, 4>& P_rect,
                   const cv::Size& size_rect_px);
   /// Camera 00 (left) or 01 (right) of a KITTI calibration.
-  static RectifiedCamera fromCalibration(const KittiCalibration& calibration, StereoSide side);
+  static RectifiedCamera fromCalibration(const KittiCalibration& calibration, CameraId side);
 
   /// Raw distorted pixel -> rectified pixel; false if the undistortion does not
   /// converge, lands beyond the radius where the distortion folds back, or the

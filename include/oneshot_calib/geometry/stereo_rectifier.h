@@ -6,7 +6,7 @@
 
 #include "oneshot_calib/geometry/camera_rectifier.h"
 #include "oneshot_calib/io/kitti_calibration.h"
-#include "oneshot_calib/geometry/stereo_side.h"
+#include "oneshot_calib/geometry/camera_id.h"
 
 namespace oneshot_calib::core {
 
@@ -21,7 +21,7 @@ class StereoRectifier {
 
   /// Throws InvalidInputError naming both sizes if an image does not fit.
   void rectify(const cv::Mat& left, const cv::Mat& right, cv::Mat* left_rect, cv::Mat* right_rect) const;
-  const CameraRectifier& camera(StereoSide side) const { return side == StereoSide::kLeft ? left_ : right_; }
+  const CameraRectifier& camera(CameraId side) const { return side == CameraId::kLeft ? left_ : right_; }
 
  private:
   CameraRectifier left_;

@@ -8,7 +8,7 @@
 #include "oneshot_calib/geometry/camera_model.h"
 #include "oneshot_calib/io/kitti_calibration.h"
 #include "oneshot_calib/geometry/rectified_camera.h"
-#include "oneshot_calib/geometry/stereo_side.h"
+#include "oneshot_calib/geometry/camera_id.h"
 
 namespace oneshot_calib::core {
 
@@ -27,12 +27,12 @@ void writeCameraInfoYaml(const std::string& path, const CameraInfoCalibration& i
 CameraInfoCalibration readCameraInfoYaml(const std::string& path);
 
 /// One camera of a KITTI calibration: raw model, R_rect_0x, P_rect_0x.
-CameraInfoCalibration cameraInfoFromKitti(const KittiCalibration& calibration, StereoSide side,
+CameraInfoCalibration cameraInfoFromKitti(const KittiCalibration& calibration, CameraId side,
                                           const std::string& camera_name);
 /// The camera_info of the rectified image: S_rect, K = P_rect's 3x3 block, zero
 /// distortion, R = I, P = P_rect (as image_proc's rectified output implies).
 CameraInfoCalibration rectifiedCameraInfo(const RectifiedCamera& camera, const std::string& camera_name);
-CameraInfoCalibration rectifiedCameraInfo(const KittiCalibration& calibration, StereoSide side,
+CameraInfoCalibration rectifiedCameraInfo(const KittiCalibration& calibration, CameraId side,
                                           const std::string& camera_name);
 /// The camera a camera_info describes; its rectified size is its image size (ROS).
 RectifiedCamera rectifiedCamera(const CameraInfoCalibration& info);

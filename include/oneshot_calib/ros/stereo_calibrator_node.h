@@ -50,7 +50,7 @@ class StereoCalibratorNode {
  private:
   using DetectionsPtr = oneshot_calib::BoardDetectionsConstPtr;
 
-  void onBoards(const DetectionsPtr& msg, bool left);
+  void onBoards(const DetectionsPtr& msg, core::CameraId camera);
   void addFrame(const DetectionsPtr& left, const DetectionsPtr& right);
   bool onCalibrate(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
   /// Solves with all frames, writes the files (if ~output_dir is set), then publishes;

@@ -33,7 +33,7 @@
 
 #include "oneshot_calib/geometry/camera_rectifier.h"
 #include "oneshot_calib/io/kitti_calibration.h"
-#include "oneshot_calib/geometry/stereo_side.h"
+#include "oneshot_calib/geometry/camera_id.h"
 
 namespace oneshot_calib {
 
@@ -44,7 +44,7 @@ class StereoRectifierNode {
 
  private:
   struct Camera {
-    core::StereoSide side = core::StereoSide::kLeft;
+    core::CameraId side = core::CameraId::kLeft;
     std::string name;  ///< "left" or "right", also the topic prefix
     image_transport::Subscriber image_sub;
     ros::Subscriber info_sub;
@@ -56,7 +56,7 @@ class StereoRectifierNode {
     sensor_msgs::CameraInfo rect_info;  ///< header filled per image
   };
 
-  void setUpCamera(Camera& camera, core::StereoSide side);
+  void setUpCamera(Camera& camera, core::CameraId side);
   void updateSubscription(Camera& camera);
   void onCameraInfo(Camera& camera, const sensor_msgs::CameraInfoConstPtr& msg);
   void onImage(Camera& camera, const sensor_msgs::ImageConstPtr& msg);

@@ -12,12 +12,10 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "oneshot_calib/geometry/camera_id.h"
 #include "oneshot_calib/geometry/camera_model.h"
 
 namespace oneshot_calib::core {
-
-constexpr int kLeftCamera = 0;   ///< camera 00 of the rig
-constexpr int kRightCamera = 1;  ///< camera 01 of the rig
 
 /// One planar checkerboard in the scene.
 struct BoardTarget {
@@ -47,14 +45,14 @@ struct ProjectedCorner {
   bool in_image = false;  ///< in front of the camera, in the valid field and inside the image
 };
 
-/// The camera of the rig with the given index (kLeftCamera or kRightCamera);
-/// throws InvalidInputError otherwise.
-const CameraModel& rigCamera(const StereoRig& rig, int camera);
+/// The camera of the rig (CameraId::kLeft or CameraId::kRight); throws
+/// InvalidInputError for any other value.
+const CameraModel& rigCamera(const StereoRig& rig, CameraId camera);
 /// Maps left-camera coordinates to the given camera's: identity for the left camera,
 /// X_1 = R_01 X_0 + T_01 for the right.
-Eigen::Isometry3d T_cam_cam0(const StereoRig& rig, int camera);
+Eigen::Isometry3d T_cam_cam0(const StereoRig& rig, CameraId camera);
 /// Board frame -> the given camera's frame.
-Eigen::Isometry3d T_cam_board(const StereoRig& rig, const BoardTarget& board, int camera);
+Eigen::Isometry3d T_cam_board(const StereoRig& rig, const BoardTarget& board, CameraId camera);
 
 /// Exact projection of a point given in a camera's frame [m]; in_image also
 /// requires that the pixel back-projects to the same ray (a point far outside the
@@ -63,14 +61,14 @@ Eigen::Isometry3d T_cam_board(const StereoRig& rig, const BoardTarget& board, in
 ProjectedCorner projectPoint(const CameraModel& camera, const Eigen::Vector3d& X_cam_m);
 /// Every inner corner of a board projected into a camera, row-major.
 std::vector<ProjectedCorner> projectCorners(const StereoRig& rig, const BoardTarget& board,
-                                            int camera);
+                                            CameraId camera);
 
 /// Pixel bounding box of the board's full outline (margin included) in a camera,
 /// from 32 points per side. False if part of the outline is not in front of the
 /// camera or folds back through the distortion (the box is then meaningless).
-bool projectedOutlineBox(const StereoRig& rig, const BoardTarget& board, int camera,
+bool projectedOutlineBox(const StereoRig& rig, const BoardTarget& board, CameraId camera,
                          cv::Rect2d* box_px);
 /// Mean distance between neighbouring inner corners in a camera [px].
-double meanSquareSizePx(const StereoRig& rig, const BoardTarget& board, int camera);
+double meanSquareSizePx(const StereoRig& rig, const BoardTarget& board, CameraId camera);
 
 }  // namespace oneshot_calib::core

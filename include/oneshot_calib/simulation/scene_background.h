@@ -28,7 +28,7 @@ struct BackgroundOptions {
 /// The background of one camera's view at pixel resolution, CV_32FC1, grey levels
 /// before gain. The same seed gives the same wall in both views, shifted by its
 /// disparity in the right one. Throws InvalidInputError on a bad camera or options.
-cv::Mat1f renderBackground(const Scene& scene, int camera, const BackgroundOptions& options,
+cv::Mat1f renderBackground(const Scene& scene, CameraId camera, const BackgroundOptions& options,
                            std::uint64_t seed);
 
 }  // namespace oneshot_calib::core

@@ -25,13 +25,13 @@ struct RenderOptions {
   std::uint64_t seed = 1;      ///< clutter and noise (different noise in each view)
 };
 
-/// The view of camera kLeftCamera or kRightCamera, CV_8UC1 of the camera's size.
+/// The view of camera CameraId::kLeft or CameraId::kRight, CV_8UC1 of the camera's size.
 /// Each sub-sample's ray is the exact back-projection of its pixel position
 /// (CameraModel's distortion inverted to about 1e-9 px); it takes the colour of the
 /// nearest board it hits (black or white square, white margin) or the background's.
 /// Pixel values are averages of their sub-samples, then blurred, multiplied by the
 /// gain, noised, clipped to [0, 255] and rounded. Deterministic given the options.
 /// Throws InvalidInputError on a bad camera index or options.
-cv::Mat renderView(const Scene& scene, int camera, const RenderOptions& options = RenderOptions());
+cv::Mat renderView(const Scene& scene, CameraId camera, const RenderOptions& options = RenderOptions());
 
 }  // namespace oneshot_calib::core

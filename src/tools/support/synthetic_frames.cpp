@@ -17,7 +17,7 @@ std::vector<SyntheticFrame> renderStereoFrames(const ImagingCondition& condition
   const core::Scene scene = core::makeKittiLikeScene(layout);
   const core::GroundTruth truth = core::makeGroundTruth(scene, render);
   std::vector<SyntheticFrame> frames;
-  for (int camera : {core::kLeftCamera, core::kRightCamera}) {
+  for (const core::CameraId camera : core::kStereoCameras) {
     SyntheticFrame frame;
     frame.seed = seed;
     frame.camera = camera;

@@ -24,7 +24,7 @@ struct ImagingCondition {
 /// One rendered camera view and the boards it shows.
 struct SyntheticFrame {
   std::uint64_t seed = 0;
-  int camera = core::kLeftCamera;
+  core::CameraId camera = core::CameraId::kLeft;
   cv::Mat image;                   ///< CV_8UC1
   std::vector<core::Board> truth;  ///< rows, cols and exact corners_px, board-frame order
 };
