@@ -39,7 +39,7 @@ RectifiedCamera::RectifiedCamera(const CameraModel& raw, const Eigen::Matrix3d& 
   ray_from_rect_ = R_rect.inverse() * lu.inverse();
 }
 
-RectifiedCamera RectifiedCamera::fromCalibration(const KittiCalibration& calibration, CameraId side) {
+RectifiedCamera RectifiedCamera::fromCalibration(const StereoCalibration& calibration, CameraId side) {
   const StereoRectification& rect = calibration.rectification;
   if (side == CameraId::kLeft) {
     return RectifiedCamera(calibration.rig.left, rect.R_rect_00, rect.P_rect_00, rect.size_rect_px);

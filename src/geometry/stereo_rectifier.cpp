@@ -6,11 +6,11 @@
 
 namespace oneshot_calib::core {
 
-StereoRectifier::StereoRectifier(const KittiCalibration& calibration, const RectifierOptions& options)
+StereoRectifier::StereoRectifier(const StereoCalibration& calibration, const RectifierOptions& options)
     : StereoRectifier(RectifiedCamera::fromCalibration(calibration, CameraId::kLeft),
                       RectifiedCamera::fromCalibration(calibration, CameraId::kRight), options) {}
 
-StereoRectifier::StereoRectifier(const KittiCalibration& input, const KittiCalibration& target,
+StereoRectifier::StereoRectifier(const StereoCalibration& input, const StereoCalibration& target,
                                  const RectifierOptions& options)
     : left_(RectifiedCamera::fromCalibration(input, CameraId::kLeft),
             RectifiedCamera::fromCalibration(target, CameraId::kLeft), options),

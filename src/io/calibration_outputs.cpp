@@ -52,13 +52,13 @@ CalibrationOutputs makeCalibrationOutputs(const CalibrationResult& result, const
   KittiCalibration kitti;
   kitti.calib_time = options.calib_time.empty() ? kittiCalibTimeNow() : options.calib_time;
   kitti.corner_dist_m = result.square_m;
-  kitti.rig = result.rig;
+  kitti.stereo.rig = result.rig;
   RectificationOptions rectification;
   rectification.size_rect_px = options.size_rect_px;
   rectification.alpha = options.alpha;
-  kitti.rectification = computeRectification(result.rig, rectification);
-  outputs.left = cameraInfoFromKitti(kitti, CameraId::kLeft, options.left_camera_name);
-  outputs.right = cameraInfoFromKitti(kitti, CameraId::kRight, options.right_camera_name);
+  kitti.stereo.rectification = computeRectification(result.rig, rectification);
+  outputs.left = cameraInfoFromStereo(kitti.stereo, CameraId::kLeft, options.left_camera_name);
+  outputs.right = cameraInfoFromStereo(kitti.stereo, CameraId::kRight, options.right_camera_name);
   outputs.kitti = kitti;
   return outputs;
 }

@@ -123,8 +123,8 @@ CameraInfoCalibration readCameraInfoYaml(const std::string& path) {
   return info;
 }
 
-CameraInfoCalibration cameraInfoFromKitti(const KittiCalibration& calibration, CameraId side,
-                                          const std::string& camera_name) {
+CameraInfoCalibration cameraInfoFromStereo(const StereoCalibration& calibration, CameraId side,
+                                           const std::string& camera_name) {
   const bool left = side == CameraId::kLeft;
   const StereoRectification& rect = calibration.rectification;
   CameraInfoCalibration info;
@@ -148,7 +148,7 @@ CameraInfoCalibration rectifiedCameraInfo(const RectifiedCamera& camera, const s
   return info;
 }
 
-CameraInfoCalibration rectifiedCameraInfo(const KittiCalibration& calibration, CameraId side,
+CameraInfoCalibration rectifiedCameraInfo(const StereoCalibration& calibration, CameraId side,
                                           const std::string& camera_name) {
   return rectifiedCameraInfo(RectifiedCamera::fromCalibration(calibration, side), camera_name);
 }
@@ -157,12 +157,12 @@ RectifiedCamera rectifiedCamera(const CameraInfoCalibration& info) {
   return RectifiedCamera(info.model, info.R, info.P, {info.model.width_px, info.model.height_px});
 }
 
-KittiCalibration kittiFromCameraInfos(const CameraInfoCalibration& left, const CameraInfoCalibration& right) {
+StereoCalibration stereoFromCameraInfos(const CameraInfoCalibration& left, const CameraInfoCalibration& right) {
   const cv::Size size(left.model.width_px, left.model.height_px);
   if (size != cv::Size(right.model.width_px, right.model.height_px)) {
     throw InvalidInputError("camera_info pair: the left and right image sizes differ");
   }
-  KittiCalibration calibration;
+  StereoCalibration calibration;
   calibration.rig.left = left.model;
   calibration.rig.right = right.model;
   calibration.rig.R_01 = right.R.transpose() * left.R;

@@ -149,7 +149,7 @@ KittiCalibration readKittiCalibration(const std::string& path) {
   KittiCalibration calibration;
   calibration.calib_time = file.text("calib_time");
   calibration.corner_dist_m = file.numbers("corner_dist", 1)[0];
-  StereoRig& rig = calibration.rig;
+  StereoRig& rig = calibration.stereo.rig;
   rig.left = readCamera(file, "00");
   rig.right = readCamera(file, "01");
   // R_xx, T_xx map camera 00 to camera xx; KITTI's R_00, T_00 are the identity up
@@ -161,7 +161,7 @@ KittiCalibration readKittiCalibration(const std::string& path) {
   rig.R_01 = nearestRotation(R_01 * R_00.transpose());
   rig.T_01_m = T_01 - rig.R_01 * T_00;
 
-  StereoRectification& rect = calibration.rectification;
+  StereoRectification& rect = calibration.stereo.rectification;
   rect.size_rect_px = file.size("S_rect_00");
   if (file.size("S_rect_01") != rect.size_rect_px) {
     throw IoError(path + ": S_rect_00 and S_rect_01 differ");
@@ -176,8 +176,8 @@ KittiCalibration readKittiCalibration(const std::string& path) {
 void writeKittiCalibration(const std::string& path, const KittiCalibration& calibration) {
   std::FILE* out = std::fopen(path.c_str(), "w");
   if (out == nullptr) throw IoError(path + ": cannot open for writing");
-  const StereoRig& rig = calibration.rig;
-  const StereoRectification& rect = calibration.rectification;
+  const StereoRig& rig = calibration.stereo.rig;
+  const StereoRectification& rect = calibration.stereo.rectification;
   std::fprintf(out, "calib_time: %s\n", calibration.calib_time.c_str());
   writeNumbers(out, "corner_dist", &calibration.corner_dist_m, 1);
   writeCamera(out, "00", rig.left, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), rect.size_rect_px,

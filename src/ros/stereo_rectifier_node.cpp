@@ -40,7 +40,7 @@ StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle pri
 
   const std::string calibration_file = private_nh_.param<std::string>("calibration_file", "");
   if (!calibration_file.empty()) {
-    const core::KittiCalibration calibration = core::readStereoCalibration(calibration_file);
+    const core::StereoCalibration calibration = core::readStereoCalibration(calibration_file);
     setCalibration(left_, core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kLeft));
     setCalibration(right_, core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kRight));
     ROS_INFO("stereo_rectifier: calibration from %s", calibration_file.c_str());

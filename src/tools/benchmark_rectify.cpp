@@ -46,10 +46,10 @@ int run(int argc, char** argv) {
   const int iterations = std::max(1, static_cast<int>(args.number("iterations", 200)));
   const int channels = args.choice("channels", {"1", "3"}, "1") == "3" ? 3 : 1;
 
-  core::KittiCalibration calibration;
+  core::StereoCalibration calibration;
   calibration.rig = core::StereoRig::kitti_2011_09_26();
   calibration.rectification = core::computeRectification(calibration.rig);
-  core::KittiCalibration other = calibration;
+  core::StereoCalibration other = calibration;
   other.rig.left.fx += 3.0;
   other.rig.right.cx -= 2.0;
   other.rectification = core::computeRectification(other.rig);

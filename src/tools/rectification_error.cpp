@@ -20,7 +20,7 @@ const char* const kUsage =
 int run(int argc, char** argv) {
   const tools::CommandLine args(argc, argv, {"truth", "calib"});
   const core::GroundTruth truth = core::readGroundTruth(args.value("truth"));
-  const core::KittiCalibration calibration = core::readStereoCalibration(args.value("calib"));
+  const core::StereoCalibration calibration = core::readStereoCalibration(args.value("calib"));
   const core::VerticalDisparity disparity = core::measureVerticalDisparity(
       truth, core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kLeft),
       core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kRight));

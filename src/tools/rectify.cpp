@@ -50,8 +50,10 @@ int interpolationFlag(const std::string& name) {
   return cv::INTER_LINEAR;
 }
 
-void writeCalibrations(const fs::path& out, const core::KittiCalibration& calibration) {
-  core::writeKittiCalibration((out / "calib_cam_to_cam.txt").string(), calibration);
+void writeCalibrations(const fs::path& out, const core::StereoCalibration& calibration) {
+  core::KittiCalibration kitti;
+  kitti.stereo = calibration;
+  core::writeKittiCalibration((out / "calib_cam_to_cam.txt").string(), kitti);
   core::writeKittiOdometryCalibration((out / "calib.txt").string(), calibration.rectification);
   for (const core::CameraId side : core::kStereoCameras) {
     const std::string name = core::cameraName(side);
@@ -68,7 +70,7 @@ int run(int argc, char** argv) {
   if (raw_drive == (args.has("left") || args.has("right"))) {
     throw tools::UsageError("give either --left and --right, or --kitti-raw");
   }
-  core::KittiCalibration target = core::readStereoCalibration(args.value("calib"));
+  core::StereoCalibration target = core::readStereoCalibration(args.value("calib"));
   if (args.has("size") || args.has("alpha")) {
     core::RectificationOptions options;
     options.size_rect_px = args.imageSize("size", target.rectification.size_rect_px);

@@ -114,8 +114,8 @@ Arguments parseArguments(int argc, char** argv) {
 void writeTrueCalibration(const std::filesystem::path& path, const core::StereoRig& rig) {
   core::KittiCalibration calibration;
   calibration.calib_time = "synthetic scene (true rig)";
-  calibration.rig = rig;
-  calibration.rectification = core::computeRectification(rig);
+  calibration.stereo.rig = rig;
+  calibration.stereo.rectification = core::computeRectification(rig);
   core::writeKittiCalibration(path.string(), calibration);
 }
 

@@ -11,14 +11,14 @@
 namespace oneshot_calib::core {
 namespace {
 
-KittiCalibration calibrationOf(const StereoRig& rig) {
-  KittiCalibration calibration;
+StereoCalibration calibrationOf(const StereoRig& rig) {
+  StereoCalibration calibration;
   calibration.rig = rig;
   calibration.rectification = computeRectification(rig);
   return calibration;
 }
 
-VerticalDisparity measure(const GroundTruth& truth, const KittiCalibration& calibration) {
+VerticalDisparity measure(const GroundTruth& truth, const StereoCalibration& calibration) {
   return measureVerticalDisparity(truth, RectifiedCamera::fromCalibration(calibration, CameraId::kLeft),
                                   RectifiedCamera::fromCalibration(calibration, CameraId::kRight));
 }
@@ -48,7 +48,7 @@ TEST(VerticalDisparity, RejectsACalibrationOfAnotherImageSize) {
   const GroundTruth truth = makeGroundTruth(makeKittiLikeScene(), RenderOptions());
   StereoRig other = truth.scene.rig;
   other.left.width_px = other.right.width_px = 1242;
-  const KittiCalibration calibration = calibrationOf(other);
+  const StereoCalibration calibration = calibrationOf(other);
   EXPECT_THROW(measure(truth, calibration), InvalidInputError);
 }
 

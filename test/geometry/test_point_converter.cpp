@@ -16,8 +16,8 @@ bool insideSize(const Eigen::Vector2d& uv, const cv::Size& size) {
 }
 
 TEST(PointConverter, RoundTripsAreExactInsideTheImage) {
-  const KittiCalibration a = test::kittiRigCalibration();
-  const KittiCalibration b = test::perturbedKittiCalibration();
+  const StereoCalibration a = test::kittiRigCalibration();
+  const StereoCalibration b = test::perturbedKittiCalibration();
   for (const CameraId side : kStereoCameras) {
     const PointConverter converter(RectifiedCamera::fromCalibration(a, side),
                                    RectifiedCamera::fromCalibration(b, side));
@@ -50,7 +50,7 @@ TEST(PointConverter, RoundTripsAreExactWithKittisOwnFile) {
   // KITTI's printed rotations are 1e-7 off orthonormal; the round trip must not care.
   const std::string path = test::sharedKittiCalibrationPath();
   if (!std::ifstream(path)) GTEST_SKIP() << "shared data absent: " << path;
-  const KittiCalibration kitti = readKittiCalibration(path);
+  const StereoCalibration kitti = readKittiCalibration(path).stereo;
   for (const CameraId side : kStereoCameras) {
     const PointConverter converter(RectifiedCamera::fromCalibration(kitti, side));
     double worst = 0.0;
@@ -69,7 +69,7 @@ TEST(PointConverter, RoundTripsAreExactWithKittisOwnFile) {
 TEST(PointConverter, RejectsPointsBeyondTheFoldOfTheDistortion) {
   // KITTI's barrel distortion folds back beyond ~1.2 normalised radius: a raw pixel
   // far outside the image has a spurious undistorted root on the image's far side.
-  const KittiCalibration calibration = test::kittiRigCalibration();
+  const StereoCalibration calibration = test::kittiRigCalibration();
   const PointConverter converter(RectifiedCamera::fromCalibration(calibration, CameraId::kLeft));
   Eigen::Vector2d out;
   EXPECT_FALSE(converter.convert({-500.0, -500.0}, PixelSpace::kRaw, PixelSpace::kRectifiedA, &out));
@@ -78,7 +78,7 @@ TEST(PointConverter, RejectsPointsBeyondTheFoldOfTheDistortion) {
 }
 
 TEST(PointConverter, RectifiedRowsOfTrueStereoPointsAlign) {
-  const KittiCalibration calibration = test::kittiRigCalibration();
+  const StereoCalibration calibration = test::kittiRigCalibration();
   const StereoRig& rig = calibration.rig;
   const PointConverter left(RectifiedCamera::fromCalibration(calibration, CameraId::kLeft));
   const PointConverter right(RectifiedCamera::fromCalibration(calibration, CameraId::kRight));
@@ -119,7 +119,7 @@ TEST(PointConverter, RectifiedToRawAgreesWithOpenCvsMaps) {
 }
 
 TEST(PointConverter, RejectsCalibrationsOfDifferentCameras) {
-  KittiCalibration b = test::kittiRigCalibration();
+  StereoCalibration b = test::kittiRigCalibration();
   b.rig.left.width_px = 1242;
   EXPECT_THROW(PointConverter(RectifiedCamera::fromCalibration(test::kittiRigCalibration(), CameraId::kLeft),
                               RectifiedCamera::fromCalibration(b, CameraId::kLeft)),

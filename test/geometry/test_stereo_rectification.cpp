@@ -67,7 +67,7 @@ TEST(StereoRectification, RowsAlignForTheKittiRig) {
 TEST(StereoRectification, KittisOwnRectificationAlignsTheSameWay) {
   const std::string path = test::sharedKittiCalibrationPath();
   if (!std::ifstream(path)) GTEST_SKIP() << "shared data absent: " << path;
-  const KittiCalibration kitti = readKittiCalibration(path);
+  const StereoCalibration kitti = readKittiCalibration(path).stereo;
   // KITTI's 7 printed digits limit its own consistency to ~1e-5 px in v, ~5e-3 px in u.
   const AlignmentErrors kitti_errors = alignmentErrors(kitti.rig, kitti.rectification);
   EXPECT_LT(kitti_errors.row_px, 1e-4);

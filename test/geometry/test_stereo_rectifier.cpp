@@ -28,8 +28,8 @@ cv::Mat smoothRandomImage(const cv::Size& size, double blur_sigma_px, int type, 
 }
 
 /// A rig without distortion and without rotation: rectification is the identity.
-KittiCalibration identityCalibration() {
-  KittiCalibration calibration;
+StereoCalibration identityCalibration() {
+  StereoCalibration calibration;
   for (CameraModel* camera : {&calibration.rig.left, &calibration.rig.right}) {
     camera->width_px = 640;
     camera->height_px = 360;
@@ -43,7 +43,7 @@ KittiCalibration identityCalibration() {
 }
 
 TEST(StereoRectifier, ZeroDistortionAndIdentityRotationKeepTheImage) {
-  const KittiCalibration calibration = identityCalibration();
+  const StereoCalibration calibration = identityCalibration();
   const StereoRectification& rect = calibration.rectification;
   EXPECT_LT((rect.R_rect_00 - Eigen::Matrix3d::Identity()).norm(), 1e-12);
   EXPECT_LT((rect.R_rect_01 - Eigen::Matrix3d::Identity()).norm(), 1e-12);
@@ -61,7 +61,7 @@ TEST(StereoRectifier, ZeroDistortionAndIdentityRotationKeepTheImage) {
 }
 
 TEST(StereoRectifier, ShiftedPrincipalPointAndSmallerSizeCrop) {
-  KittiCalibration calibration = identityCalibration();
+  StereoCalibration calibration = identityCalibration();
   const cv::Rect crop(37, 21, 500, 300);
   StereoRectification& rect = calibration.rectification;
   rect.size_rect_px = crop.size();
@@ -71,7 +71,7 @@ TEST(StereoRectifier, ShiftedPrincipalPointAndSmallerSizeCrop) {
   }
   const cv::Mat image = smoothRandomImage({640, 360}, 1.0, CV_8UC1, 3);
   for (const int interpolation : {cv::INTER_NEAREST, cv::INTER_LINEAR, cv::INTER_CUBIC}) {
-    const StereoRectifier rectifier(calibration, {interpolation, 0.0});
+    const StereoRectifier rectifier(calibration, RectifierOptions{interpolation, 0.0});
     const cv::Mat rectified = rectifier.camera(CameraId::kRight).rectify(image);
     ASSERT_EQ(rectified.size(), crop.size());
     EXPECT_EQ(cv::norm(rectified, image(crop), cv::NORM_INF), 0.0) << "interpolation " << interpolation;
@@ -79,7 +79,7 @@ TEST(StereoRectifier, ShiftedPrincipalPointAndSmallerSizeCrop) {
 }
 
 TEST(StereoRectifier, KeepsTypeAndRejectsWrongSizes) {
-  const KittiCalibration calibration = test::kittiRigCalibration();
+  const StereoCalibration calibration = test::kittiRigCalibration();
   const StereoRectifier rectifier(calibration);
   const cv::Size raw(1392, 512);
   for (const int type : {CV_8UC1, CV_8UC3, CV_16UC1, CV_32FC1}) {
@@ -132,8 +132,8 @@ struct ReRectificationCase {
 };
 
 TEST(StereoRectifier, ReRectificationEqualsDirectRectification) {
-  const KittiCalibration a = test::kittiRigCalibration();
-  const KittiCalibration b = test::perturbedKittiCalibration();
+  const StereoCalibration a = test::kittiRigCalibration();
+  const StereoCalibration b = test::perturbedKittiCalibration();
   // The second resampling's interpolation error dominates (the maps agree to
   // 1e-4 px): bilinear needs a smoother image than Lanczos for the same RMS.
   for (const ReRectificationCase c : {ReRectificationCase{cv::INTER_LINEAR, 6.0}, {cv::INTER_LANCZOS4, 3.0}}) {
@@ -158,8 +158,8 @@ TEST(StereoRectifier, ReRectificationEqualsDirectRectification) {
 TEST(StereoRectifier, ReRectificationMapsRawCoordinatesLikeTheDirectMap) {
   // Images whose values are the raw pixel coordinates: bilinear interpolation
   // reproduces such ramps, so only the maps' geometry shows.
-  const KittiCalibration a = test::kittiRigCalibration();
-  const KittiCalibration b = test::perturbedKittiCalibration();
+  const StereoCalibration a = test::kittiRigCalibration();
+  const StereoCalibration b = test::perturbedKittiCalibration();
   const StereoRectifier raw_to_a(a), raw_to_b(b), a_to_b(a, b);
   cv::Mat ramp_u(512, 1392, CV_32FC1), ramp_v(512, 1392, CV_32FC1);
   ramp_u.forEach<float>([](float& value, const int* position) { value = static_cast<float>(position[1]); });
@@ -177,7 +177,7 @@ TEST(StereoRectifier, ReRectificationMapsRawCoordinatesLikeTheDirectMap) {
 }
 
 TEST(StereoRectifier, ReRectifyingWithTheSameCalibrationKeepsTheImage) {
-  const KittiCalibration a = test::kittiRigCalibration();
+  const StereoCalibration a = test::kittiRigCalibration();
   const cv::Mat raw = smoothRandomImage({1392, 512}, 2.0, CV_32FC1, 5);
   const cv::Mat rect_a = StereoRectifier(a).camera(CameraId::kLeft).rectify(raw);
   const cv::Mat same = StereoRectifier(a, a).camera(CameraId::kLeft).rectify(rect_a);

@@ -69,20 +69,20 @@ TEST(CalibrationOutputs, StereoFilesReadBackAsTheResult) {
   EXPECT_TRUE(std::regex_match(kitti.calib_time, std::regex(R"(\d\d-[A-Z][a-z][a-z]-\d{4} \d\d:\d\d:\d\d)")))
       << kitti.calib_time;
   expectKittiNear(kitti.corner_dist_m, result.square_m);
-  expectCameraNear(kitti.rig.left, result.rig.left, 1e-6);
-  expectCameraNear(kitti.rig.right, result.rig.right, 1e-6);
-  expectMatrixNear(kitti.rig.R_01, result.rig.R_01, 2e-6);
-  expectMatrixNear(kitti.rig.T_01_m, result.rig.T_01_m, 1e-6);
+  expectCameraNear(kitti.stereo.rig.left, result.rig.left, 1e-6);
+  expectCameraNear(kitti.stereo.rig.right, result.rig.right, 1e-6);
+  expectMatrixNear(kitti.stereo.rig.R_01, result.rig.R_01, 2e-6);
+  expectMatrixNear(kitti.stereo.rig.T_01_m, result.rig.T_01_m, 1e-6);
 
   RectificationOptions rectification;
   rectification.size_rect_px = options.size_rect_px;
   const StereoRectification expected = computeRectification(result.rig, rectification);
-  EXPECT_EQ(kitti.rectification.size_rect_px, options.size_rect_px);
-  expectMatrixNear(kitti.rectification.R_rect_00, expected.R_rect_00, 1e-6);
-  expectMatrixNear(kitti.rectification.R_rect_01, expected.R_rect_01, 1e-6);
-  expectMatrixNear(kitti.rectification.P_rect_00, expected.P_rect_00, 1e-6);
-  expectMatrixNear(kitti.rectification.P_rect_01, expected.P_rect_01, 1e-6);
-  EXPECT_NEAR(kitti.rectification.baseline_m(), result.rig.T_01_m.norm(), 1e-6);
+  EXPECT_EQ(kitti.stereo.rectification.size_rect_px, options.size_rect_px);
+  expectMatrixNear(kitti.stereo.rectification.R_rect_00, expected.R_rect_00, 1e-6);
+  expectMatrixNear(kitti.stereo.rectification.R_rect_01, expected.R_rect_01, 1e-6);
+  expectMatrixNear(kitti.stereo.rectification.P_rect_00, expected.P_rect_00, 1e-6);
+  expectMatrixNear(kitti.stereo.rectification.P_rect_01, expected.P_rect_01, 1e-6);
+  EXPECT_NEAR(kitti.stereo.rectification.baseline_m(), result.rig.T_01_m.norm(), 1e-6);
 
   const CameraInfoCalibration left = readCameraInfoYaml((dir / "left.yaml").string());
   const CameraInfoCalibration right = readCameraInfoYaml((dir / "right.yaml").string());

@@ -22,9 +22,9 @@ void expectSameInfo(const CameraInfoCalibration& a, const CameraInfoCalibration&
 }
 
 TEST(CameraInfoYaml, WriteThenReadGivesTheSameNumbers) {
-  const KittiCalibration calibration = test::kittiRigCalibration();
+  const StereoCalibration calibration = test::kittiRigCalibration();
   for (const CameraId side : kStereoCameras) {
-    const CameraInfoCalibration info = cameraInfoFromKitti(calibration, side, cameraName(side));
+    const CameraInfoCalibration info = cameraInfoFromStereo(calibration, side, cameraName(side));
     const std::string path = test::temporaryPath(std::string(cameraName(side)) + ".yaml");
     writeCameraInfoYaml(path, info);
     expectSameInfo(readCameraInfoYaml(path), info, 1e-11);
@@ -32,18 +32,18 @@ TEST(CameraInfoYaml, WriteThenReadGivesTheSameNumbers) {
   }
 }
 
-TEST(CameraInfoYaml, KittiCalibrationSurvivesTheCameraInfoPair) {
-  const KittiCalibration calibration = test::perturbedKittiCalibration();
-  const KittiCalibration back =
-      kittiFromCameraInfos(cameraInfoFromKitti(calibration, CameraId::kLeft, "left"),
-                           cameraInfoFromKitti(calibration, CameraId::kRight, "right"));
+TEST(CameraInfoYaml, StereoCalibrationSurvivesTheCameraInfoPair) {
+  const StereoCalibration calibration = test::perturbedKittiCalibration();
+  const StereoCalibration back =
+      stereoFromCameraInfos(cameraInfoFromStereo(calibration, CameraId::kLeft, "left"),
+                            cameraInfoFromStereo(calibration, CameraId::kRight, "right"));
   EXPECT_LT((back.rig.R_01 - calibration.rig.R_01).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((back.rig.T_01_m - calibration.rig.T_01_m).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_EQ(back.rectification.size_rect_px, cv::Size(1392, 512));
 }
 
 TEST(CameraInfoYaml, RectifiedCameraInfoHasNoDistortion) {
-  const KittiCalibration calibration = test::kittiRigCalibration();
+  const StereoCalibration calibration = test::kittiRigCalibration();
   const CameraInfoCalibration info = rectifiedCameraInfo(calibration, CameraId::kRight, "right");
   EXPECT_EQ(info.model.width_px, 1242);
   EXPECT_EQ(info.model.height_px, 375);

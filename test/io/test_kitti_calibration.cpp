@@ -32,19 +32,19 @@ void expectSameCamera(const CameraModel& a, const CameraModel& b, double toleran
 }
 
 TEST(KittiCalibration, WriteThenReadGivesTheWrittenNumbers) {
-  const KittiCalibration original = test::kittiRigCalibration();
+  const KittiCalibration original = test::kittiRigCalibrationFile();
   const std::string path = test::temporaryPath("calib_cam_to_cam.txt");
   writeKittiCalibration(path, original);
   const KittiCalibration read = readKittiCalibration(path);
   EXPECT_EQ(read.calib_time, original.calib_time);
   EXPECT_DOUBLE_EQ(read.corner_dist_m, original.corner_dist_m);
   // "%e" keeps 7 significant digits.
-  expectSameCamera(read.rig.left, original.rig.left, 1e-6);
-  expectSameCamera(read.rig.right, original.rig.right, 1e-6);
-  EXPECT_LT((read.rig.R_01 - original.rig.R_01).cwiseAbs().maxCoeff(), 1e-6);
-  EXPECT_LT((read.rig.T_01_m - original.rig.T_01_m).cwiseAbs().maxCoeff(), 1e-6);
-  const StereoRectification& a = read.rectification;
-  const StereoRectification& b = original.rectification;
+  expectSameCamera(read.stereo.rig.left, original.stereo.rig.left, 1e-6);
+  expectSameCamera(read.stereo.rig.right, original.stereo.rig.right, 1e-6);
+  EXPECT_LT((read.stereo.rig.R_01 - original.stereo.rig.R_01).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((read.stereo.rig.T_01_m - original.stereo.rig.T_01_m).cwiseAbs().maxCoeff(), 1e-6);
+  const StereoRectification& a = read.stereo.rectification;
+  const StereoRectification& b = original.stereo.rectification;
   EXPECT_EQ(a.size_rect_px, b.size_rect_px);
   EXPECT_LT((a.R_rect_00 - b.R_rect_00).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_LT((a.R_rect_01 - b.R_rect_01).cwiseAbs().maxCoeff(), 1e-6);
@@ -64,13 +64,13 @@ TEST(KittiCalibration, ReadsKittisOwnFileAndWritesItsFormat) {
   const KittiCalibration calibration = readKittiCalibration(kitti_path);
   EXPECT_EQ(calibration.calib_time, "09-Jan-2012 13:57:47");
   EXPECT_DOUBLE_EQ(calibration.corner_dist_m, 0.0995);
-  expectSameCamera(calibration.rig.left, StereoRig::kitti_2011_09_26().left, 1e-12);
-  expectSameCamera(calibration.rig.right, StereoRig::kitti_2011_09_26().right, 1e-12);
-  EXPECT_DOUBLE_EQ(calibration.rig.left.fx, 984.2439);
-  EXPECT_NEAR(calibration.rig.T_01_m.x(), -0.537, 1e-12);
-  EXPECT_EQ(calibration.rectification.size_rect_px, cv::Size(1242, 375));
-  EXPECT_DOUBLE_EQ(calibration.rectification.P_rect_00(0, 0), 721.5377);
-  EXPECT_NEAR(calibration.rectification.baseline_m(), 387.5744 / 721.5377, 1e-12);
+  expectSameCamera(calibration.stereo.rig.left, StereoRig::kitti_2011_09_26().left, 1e-12);
+  expectSameCamera(calibration.stereo.rig.right, StereoRig::kitti_2011_09_26().right, 1e-12);
+  EXPECT_DOUBLE_EQ(calibration.stereo.rig.left.fx, 984.2439);
+  EXPECT_NEAR(calibration.stereo.rig.T_01_m.x(), -0.537, 1e-12);
+  EXPECT_EQ(calibration.stereo.rectification.size_rect_px, cv::Size(1242, 375));
+  EXPECT_DOUBLE_EQ(calibration.stereo.rectification.P_rect_00(0, 0), 721.5377);
+  EXPECT_NEAR(calibration.stereo.rectification.baseline_m(), 387.5744 / 721.5377, 1e-12);
 
   // Our file has KITTI's lines for cameras 00 and 01 (T_00 aside: KITTI's is
   // 1e-16 round-off, ours exactly zero), in the same order.
@@ -92,7 +92,7 @@ TEST(KittiCalibration, ReadsKittisOwnFileAndWritesItsFormat) {
 
 TEST(KittiCalibration, MissingOrMalformedKeysNameFileAndKey) {
   const std::string good = test::temporaryPath("good.txt");
-  writeKittiCalibration(good, test::kittiRigCalibration());
+  writeKittiCalibration(good, test::kittiRigCalibrationFile());
   std::ostringstream text;
   for (const std::string& line : lines(good)) text << line << "\n";
   const std::string full = text.str();

@@ -39,9 +39,9 @@ TEST_F(CalibrateCli, PairAndBagGiveTheSameCalibrationCloseToTheTruth) {
   }
   const oneshot_calib::core::KittiCalibration kitti =
       oneshot_calib::core::readKittiCalibration(path("pair/calib_cam_to_cam.txt"));
-  EXPECT_NEAR(kitti.rig.left.fx, 984.2439, 4.0);
-  EXPECT_NEAR(kitti.rectification.baseline_m(), 0.5372, 0.002);
-  EXPECT_EQ(kitti.rectification.size_rect_px, cv::Size(1242, 375));
+  EXPECT_NEAR(kitti.stereo.rig.left.fx, 984.2439, 4.0);
+  EXPECT_NEAR(kitti.stereo.rectification.baseline_m(), 0.5372, 0.002);
+  EXPECT_EQ(kitti.stereo.rectification.size_rect_px, cv::Size(1242, 375));
   EXPECT_DOUBLE_EQ(kitti.corner_dist_m, 0.06);
 
   const ToolRun from_bag = run("calibrate", "--bag " + path("scene/scene.bag") + kTopics +
@@ -51,9 +51,9 @@ TEST_F(CalibrateCli, PairAndBagGiveTheSameCalibrationCloseToTheTruth) {
   // differ in the last digits between runs, so compare the numbers, not the text.
   const oneshot_calib::core::KittiCalibration from_bag_kitti =
       oneshot_calib::core::readKittiCalibration(path("bag/calib_cam_to_cam.txt"));
-  EXPECT_EQ(from_bag_kitti.rectification.size_rect_px, cv::Size(1392, 512));
-  for (const auto& [a, b] : {std::pair{&kitti.rig.left, &from_bag_kitti.rig.left},
-                             std::pair{&kitti.rig.right, &from_bag_kitti.rig.right}}) {
+  EXPECT_EQ(from_bag_kitti.stereo.rectification.size_rect_px, cv::Size(1392, 512));
+  for (const auto& [a, b] : {std::pair{&kitti.stereo.rig.left, &from_bag_kitti.stereo.rig.left},
+                             std::pair{&kitti.stereo.rig.right, &from_bag_kitti.stereo.rig.right}}) {
     EXPECT_NEAR(a->fx, b->fx, 1e-3);
     EXPECT_NEAR(a->fy, b->fy, 1e-3);
     EXPECT_NEAR(a->cx, b->cx, 1e-3);
@@ -62,7 +62,7 @@ TEST_F(CalibrateCli, PairAndBagGiveTheSameCalibrationCloseToTheTruth) {
     EXPECT_NEAR(a->k2, b->k2, 1e-6);
     EXPECT_NEAR(a->k3, b->k3, 1e-6);
   }
-  EXPECT_NEAR((kitti.rig.T_01_m - from_bag_kitti.rig.T_01_m).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((kitti.stereo.rig.T_01_m - from_bag_kitti.stereo.rig.T_01_m).norm(), 0.0, 1e-6);
 
   const ToolRun compared = run("compare_calibration",
                                "--truth " + path("scene/ground_truth.yaml") + " --report " + path("pair/report.yaml"));
@@ -88,8 +88,8 @@ TEST_F(CalibrateCli, FixedParametersKeepTheirValues) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const oneshot_calib::core::KittiCalibration kitti =
       oneshot_calib::core::readKittiCalibration(path("fixed/calib_cam_to_cam.txt"));
-  EXPECT_NEAR(kitti.rig.left.fx, 975.5, 1e-3);
-  EXPECT_NEAR(kitti.rig.T_01_m.norm(), 0.54, 1e-6);
+  EXPECT_NEAR(kitti.stereo.rig.left.fx, 975.5, 1e-3);
+  EXPECT_NEAR(kitti.stereo.rig.T_01_m.norm(), 0.54, 1e-6);
 }
 
 TEST_F(CalibrateCli, UnusableInputExitsWith2AndOneLine) {

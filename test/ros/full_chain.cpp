@@ -207,8 +207,8 @@ TEST_F(FullChainTest, RectifiedImagesAlignTheTrueCornersRows) {
   }
   const std::string kitti_path = output_dir + "/calib_cam_to_cam.txt";
   ASSERT_TRUE(std::filesystem::exists(kitti_path)) << kitti_path;
-  const core::KittiCalibration kitti = core::readKittiCalibration(kitti_path);
-  const core::KittiCalibration published = core::kittiFromCameraInfos(calibration["left"], calibration["right"]);
+  const core::StereoCalibration kitti = core::readKittiCalibration(kitti_path).stereo;
+  const core::StereoCalibration published = core::stereoFromCameraInfos(calibration["left"], calibration["right"]);
   EXPECT_LT((kitti.rig.R_01 - published.rig.R_01).cwiseAbs().maxCoeff(), 1e-6) << kitti_path;
   EXPECT_LT((kitti.rig.T_01_m - published.rig.T_01_m).cwiseAbs().maxCoeff(), 1e-6) << kitti_path;
   EXPECT_NEAR(kitti.rig.left.fx, published.rig.left.fx, 1e-6 * published.rig.left.fx) << kitti_path;

@@ -73,7 +73,7 @@ class StereoRectifierNodeTest : public testing::Test {
   ros::NodeHandle nh_;
   ros::Subscriber log_sub_;
   std::vector<std::string> errors_;  ///< ERROR messages on /rosout
-  core::KittiCalibration calibration_;
+  core::StereoCalibration calibration_;
   std::map<std::string, Received> received_;
   std::vector<ros::Subscriber> image_subs_, info_subs_;
   std::map<std::string, ros::Publisher> image_pubs_, info_pubs_;
@@ -99,7 +99,7 @@ TEST_F(StereoRectifierNodeTest, RectifiesOnceCalibratedAndSurvivesBadImages) {
 
   // The calibration arrives later, as the calibrator would latch it.
   for (const core::CameraId side : core::kStereoCameras) {
-    sensor_msgs::CameraInfo info = toMsg(core::cameraInfoFromKitti(calibration_, side, core::cameraName(side)));
+    sensor_msgs::CameraInfo info = toMsg(core::cameraInfoFromStereo(calibration_, side, core::cameraName(side)));
     info.header.frame_id = std::string(core::cameraName(side)) + "_camera";
     info_pubs_[core::cameraName(side)].publish(info);
   }

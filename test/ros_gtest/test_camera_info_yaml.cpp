@@ -15,11 +15,11 @@ namespace oneshot_calib {
 namespace {
 
 TEST(CameraInfoYamlRos, CameraCalibrationParsersReadOurFiles) {
-  core::KittiCalibration calibration;
+  core::StereoCalibration calibration;
   calibration.rig = core::StereoRig::kitti_2011_09_26();
   calibration.rectification = core::computeRectification(calibration.rig);
   for (const core::CameraId side : core::kStereoCameras) {
-    const core::CameraInfoCalibration ours = core::cameraInfoFromKitti(calibration, side, core::cameraName(side));
+    const core::CameraInfoCalibration ours = core::cameraInfoFromStereo(calibration, side, core::cameraName(side));
     const std::string path =
         testing::TempDir() + "/" + std::to_string(getpid()) + "_" + core::cameraName(side) + ".yaml";
     core::writeCameraInfoYaml(path, ours);

@@ -7,7 +7,7 @@
 #include <unistd.h>
 
 #include "oneshot_calib/io/kitti_calibration.h"
-#include "oneshot_calib/geometry/stereo_rectification.h"
+#include "oneshot_calib/geometry/stereo_calibration.h"
 
 namespace oneshot_calib::core::test {
 
@@ -21,18 +21,25 @@ inline StereoRig kittiRig() {
 }
 
 /// That rig with our own rectification at KITTI's 1242x375.
-inline KittiCalibration kittiRigCalibration() {
-  KittiCalibration calibration;
-  calibration.calib_time = "09-Jan-2012 13:57:47";
+inline StereoCalibration kittiRigCalibration() {
+  StereoCalibration calibration;
   calibration.rig = kittiRig();
   calibration.rectification = computeRectification(calibration.rig);
   return calibration;
 }
 
+/// kittiRigCalibration as the content of a calib_cam_to_cam.txt.
+inline KittiCalibration kittiRigCalibrationFile() {
+  KittiCalibration file;
+  file.calib_time = "09-Jan-2012 13:57:47";
+  file.stereo = kittiRigCalibration();
+  return file;
+}
+
 /// The same rig as another calibration would see it: other intrinsics, a slightly
 /// turned right camera, a longer baseline.
-inline KittiCalibration perturbedKittiCalibration() {
-  KittiCalibration calibration = kittiRigCalibration();
+inline StereoCalibration perturbedKittiCalibration() {
+  StereoCalibration calibration = kittiRigCalibration();
   StereoRig& rig = calibration.rig;
   rig.left.fx += 4.0;
   rig.left.cx -= 3.0;

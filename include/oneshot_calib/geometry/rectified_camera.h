@@ -10,7 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "oneshot_calib/geometry/camera_model.h"
-#include "oneshot_calib/io/kitti_calibration.h"
+#include "oneshot_calib/geometry/stereo_calibration.h"
 #include "oneshot_calib/geometry/camera_id.h"
 
 namespace oneshot_calib::core {
@@ -20,8 +20,8 @@ class RectifiedCamera {
   /// Throws InvalidInputError if P_rect's 3x3 block is singular or a size is empty.
   RectifiedCamera(const CameraModel& raw, const Eigen::Matrix3d& R_rect, const Eigen::Matrix<double, 3, 4>& P_rect,
                   const cv::Size& size_rect_px);
-  /// Camera 00 (left) or 01 (right) of a KITTI calibration.
-  static RectifiedCamera fromCalibration(const KittiCalibration& calibration, CameraId side);
+  /// Camera 00 (left) or 01 (right) of a stereo calibration.
+  static RectifiedCamera fromCalibration(const StereoCalibration& calibration, CameraId side);
 
   /// Raw distorted pixel -> rectified pixel; false if the undistortion does not
   /// converge, lands beyond the radius where the distortion folds back, or the

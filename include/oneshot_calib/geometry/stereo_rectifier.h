@@ -5,7 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "oneshot_calib/geometry/camera_rectifier.h"
-#include "oneshot_calib/io/kitti_calibration.h"
+#include "oneshot_calib/geometry/stereo_calibration.h"
 #include "oneshot_calib/geometry/camera_id.h"
 
 namespace oneshot_calib::core {
@@ -13,9 +13,9 @@ namespace oneshot_calib::core {
 class StereoRectifier {
  public:
   /// Raw pairs -> pairs rectified with `calibration` (its S_rect, R_rect, P_rect).
-  explicit StereoRectifier(const KittiCalibration& calibration, const RectifierOptions& options = {});
+  explicit StereoRectifier(const StereoCalibration& calibration, const RectifierOptions& options = {});
   /// Pairs rectified with `input` -> pairs rectified with `target`.
-  StereoRectifier(const KittiCalibration& input, const KittiCalibration& target, const RectifierOptions& options = {});
+  StereoRectifier(const StereoCalibration& input, const StereoCalibration& target, const RectifierOptions& options = {});
   /// From the two cameras' models and rectifications (e.g. two camera_info files).
   StereoRectifier(const RectifiedCamera& left, const RectifiedCamera& right, const RectifierOptions& options = {});
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "oneshot_calib/geometry/camera_model.h"
-#include "oneshot_calib/io/kitti_calibration.h"
+#include "oneshot_calib/geometry/stereo_calibration.h"
 #include "oneshot_calib/geometry/rectified_camera.h"
 #include "oneshot_calib/geometry/camera_id.h"
 
@@ -26,13 +26,13 @@ void writeCameraInfoYaml(const std::string& path, const CameraInfoCalibration& i
 /// coefficients). Throws IoError naming the file and the missing or malformed key.
 CameraInfoCalibration readCameraInfoYaml(const std::string& path);
 
-/// One camera of a KITTI calibration: raw model, R_rect_0x, P_rect_0x.
-CameraInfoCalibration cameraInfoFromKitti(const KittiCalibration& calibration, CameraId side,
-                                          const std::string& camera_name);
+/// One camera of a stereo calibration: raw model, R_rect_0x, P_rect_0x.
+CameraInfoCalibration cameraInfoFromStereo(const StereoCalibration& calibration, CameraId side,
+                                           const std::string& camera_name);
 /// The camera_info of the rectified image: S_rect, K = P_rect's 3x3 block, zero
 /// distortion, R = I, P = P_rect (as image_proc's rectified output implies).
 CameraInfoCalibration rectifiedCameraInfo(const RectifiedCamera& camera, const std::string& camera_name);
-CameraInfoCalibration rectifiedCameraInfo(const KittiCalibration& calibration, CameraId side,
+CameraInfoCalibration rectifiedCameraInfo(const StereoCalibration& calibration, CameraId side,
                                           const std::string& camera_name);
 /// The camera a camera_info describes; its rectified size is its image size (ROS).
 RectifiedCamera rectifiedCamera(const CameraInfoCalibration& info);
@@ -40,6 +40,6 @@ RectifiedCamera rectifiedCamera(const CameraInfoCalibration& info);
 /// both P project points of the left rectified frame): R_01 = R_r^T R_l,
 /// T_01 = R_r^T (K_r^-1 P_r[:,3] - K_l^-1 P_l[:,3]), rectified size = raw size.
 /// Throws InvalidInputError if the two image sizes differ.
-KittiCalibration kittiFromCameraInfos(const CameraInfoCalibration& left, const CameraInfoCalibration& right);
+StereoCalibration stereoFromCameraInfos(const CameraInfoCalibration& left, const CameraInfoCalibration& right);
 
 }  // namespace oneshot_calib::core

@@ -3,17 +3,18 @@
 /// format of KITTI's own files, so KITTI tools read ours).
 #include <string>
 
-#include "oneshot_calib/geometry/camera_model.h"
-#include "oneshot_calib/geometry/stereo_rectification.h"
+#include "oneshot_calib/geometry/stereo_calibration.h"
 
 namespace oneshot_calib::core {
 
-/// The grey stereo pair (cameras 00 and 01) of a calib_cam_to_cam.txt.
+/// The content of a calib_cam_to_cam.txt: its header and the grey stereo pair
+/// (cameras 00 and 01).
 struct KittiCalibration {
   std::string calib_time;          ///< e.g. "09-Jan-2012 13:57:47"
   double corner_dist_m = 0.0995;   ///< checkerboard square size [m]
-  StereoRig rig;                   ///< S_xx, K_xx, D_xx; R_01, T_01 (R_00 = I, T_00 = 0)
-  StereoRectification rectification;  ///< S_rect_xx, R_rect_xx, P_rect_xx
+  /// rig: S_xx, K_xx, D_xx; R_01, T_01 (R_00 = I, T_00 = 0);
+  /// rectification: S_rect_xx, R_rect_xx, P_rect_xx
+  StereoCalibration stereo;
 };
 
 /// Reads cameras 00 and 01 of a KITTI calib_cam_to_cam.txt (others are ignored).

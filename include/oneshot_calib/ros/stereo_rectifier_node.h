@@ -32,7 +32,7 @@
 #include <string>
 
 #include "oneshot_calib/geometry/camera_rectifier.h"
-#include "oneshot_calib/io/kitti_calibration.h"
+#include "oneshot_calib/geometry/stereo_calibration.h"
 #include "oneshot_calib/geometry/camera_id.h"
 
 namespace oneshot_calib {
@@ -70,7 +70,7 @@ class StereoRectifierNode {
   image_transport::TransportHints hints_;
   core::RectifierOptions options_;
   int row_lines_px_ = 0;
-  std::optional<core::KittiCalibration> input_calibration_;
+  std::optional<core::StereoCalibration> input_calibration_;
   Camera left_;
   Camera right_;
 };
