@@ -54,8 +54,8 @@ class FullChainTest : public testing::Test {
     render.supersampling = 4;
     const core::Scene scene = core::makeKittiLikeScene(core::LayoutOptions());
     truth_ = core::makeGroundTruth(scene, render);
-    raw_["left"] = core::renderView(scene, core::kLeftCamera, render);
-    raw_["right"] = core::renderView(scene, core::kRightCamera, render);
+    raw_["left"] = core::renderView(scene, core::CameraId::kLeft, render);
+    raw_["right"] = core::renderView(scene, core::CameraId::kRight, render);
     frame_ids_ = {{"left", "camera_gray_left"}, {"right", "camera_gray_right"}};
     raw_pubs_["left"] = nh_.advertise<sensor_msgs::Image>("/kitti/camera_gray_left/image_raw", 2);
     raw_pubs_["right"] = nh_.advertise<sensor_msgs::Image>("/kitti/camera_gray_right/image_raw", 2);
@@ -143,7 +143,7 @@ TEST_F(FullChainTest, RectifiedImagesAlignTheTrueCornersRows) {
   const core::VerticalDisparity disparity = core::measureVerticalDisparity(truth_, left, right);
   std::printf("full chain: %d true corners, vertical disparity after rectification: RMS %.4g px, max %.4g px\n",
               disparity.corners, disparity.rms_px, disparity.max_abs_px);
-  EXPECT_GT(disparity.corners, truth_.cornersInImage(core::kLeftCamera) / 2);
+  EXPECT_GT(disparity.corners, truth_.cornersInImage(core::CameraId::kLeft) / 2);
   EXPECT_LE(disparity.max_abs_px, 0.1);
 
   for (const std::string side : kSides) {
@@ -207,8 +207,8 @@ TEST_F(FullChainTest, RectifiedImagesAlignTheTrueCornersRows) {
   }
   const std::string kitti_path = output_dir + "/calib_cam_to_cam.txt";
   ASSERT_TRUE(std::filesystem::exists(kitti_path)) << kitti_path;
-  const core::KittiCalibration kitti = core::readKittiCalibration(kitti_path);
-  const core::KittiCalibration published = core::kittiFromCameraInfos(calibration["left"], calibration["right"]);
+  const core::StereoCalibration kitti = core::readKittiCalibration(kitti_path).stereo;
+  const core::StereoCalibration published = core::stereoFromCameraInfos(calibration["left"], calibration["right"]);
   EXPECT_LT((kitti.rig.R_01 - published.rig.R_01).cwiseAbs().maxCoeff(), 1e-6) << kitti_path;
   EXPECT_LT((kitti.rig.T_01_m - published.rig.T_01_m).cwiseAbs().maxCoeff(), 1e-6) << kitti_path;
   EXPECT_NEAR(kitti.rig.left.fx, published.rig.left.fx, 1e-6 * published.rig.left.fx) << kitti_path;
