@@ -173,7 +173,7 @@ RefinementDigest digestRefinement(const cv::Mat& image) {
 cv::Mat pinnedSceneImage() {
   LayoutOptions layout;
   layout.seed = 3;
-  return renderView(makeKittiLikeScene(layout), kLeftCamera, kittiRender(3));
+  return renderView(makeKittiLikeScene(layout), CameraId::kLeft, kittiRender(3));
 }
 
 const char* const kPinnedFile = "test/data/corner_refiner_seed3_left.txt";
