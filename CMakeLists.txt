@@ -10,7 +10,8 @@ add_compile_options(-Wall -Wextra)
 
 set(ROS_COMPONENTS
   roscpp rosbag sensor_msgs std_msgs std_srvs geometry_msgs visualization_msgs
-  image_transport cv_bridge tf2_ros camera_calibration_parsers message_generation)
+  image_transport cv_bridge tf2_ros camera_calibration_parsers message_generation
+  message_filters nodelet pluginlib dynamic_reconfigure)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d)
 find_package(Eigen3 REQUIRED)
@@ -19,12 +20,15 @@ find_package(Ceres REQUIRED)
 file(GLOB MSG_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/msg ${CMAKE_CURRENT_SOURCE_DIR}/msg/*.msg)
 add_message_files(FILES ${MSG_FILES})
 generate_messages(DEPENDENCIES std_msgs sensor_msgs geometry_msgs)
+# dynamic_reconfigure of the detector and the rectifier (oneshot_calib/<Name>Config.h).
+generate_dynamic_reconfigure_options(cfg/BoardDetector.cfg cfg/StereoRectifier.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES oneshot_calib_core oneshot_calib_ros
   CATKIN_DEPENDS roscpp sensor_msgs std_msgs geometry_msgs visualization_msgs
-                 image_transport cv_bridge tf2_ros message_runtime
+                 image_transport cv_bridge tf2_ros message_runtime message_filters nodelet
+                 dynamic_reconfigure
   DEPENDS OpenCV EIGEN3)
 
 # --- ROS-free libraries: oneshot_calib_core, oneshot_calib_sim (cmake/core_libraries.cmake)
@@ -32,11 +36,16 @@ set(ONESHOT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 include(cmake/core_libraries.cmake)
 
 # --- ROS layer: node classes and message conversions ---------------------------
+# The nodelets (src/ros/node_nodelet.cpp) are a library of their own, which only the
+# nodelet manager loads (nodelet_plugins.xml); the standalone nodes link the classes.
 file(GLOB ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
+list(REMOVE_ITEM ROS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/node_nodelet.cpp)
 add_library(oneshot_calib_ros ${ROS_SOURCES})
 target_include_directories(oneshot_calib_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(oneshot_calib_ros PUBLIC oneshot_calib_core ${catkin_LIBRARIES})
-add_dependencies(oneshot_calib_ros ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(oneshot_calib_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+add_library(oneshot_calib_nodelets src/ros/node_nodelet.cpp)
+target_link_libraries(oneshot_calib_nodelets PUBLIC oneshot_calib_ros)
 
 # --- shared code of the tools (src/tools/support), each library only what it needs --
 # oneshot_calib_tool_support: the command line and image files (core only).
@@ -80,12 +89,13 @@ foreach(src ${TOOL_SOURCES})
   endif()
 endforeach()
 
-install(TARGETS oneshot_calib_core oneshot_calib_sim oneshot_calib_ros oneshot_calib_tool_support
-                oneshot_calib_tool_bag
+install(TARGETS oneshot_calib_core oneshot_calib_sim oneshot_calib_ros oneshot_calib_nodelets
+                oneshot_calib_tool_support oneshot_calib_tool_bag
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- tests ----------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

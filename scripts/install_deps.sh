@@ -7,6 +7,8 @@ PACKAGES=(
   ros-core-dev ros-message-generation ros-message-runtime
   libcv-bridge-dev libimage-transport-dev libtf2-ros-dev libtf2-geometry-msgs-dev
   libcamera-calibration-parsers-dev librosbag-dev python3-rosbag python3-rostest
+  libmessage-filters-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
+  libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
   libceres-dev libopencv-dev libeigen3-dev libgtest-dev rosbash python3-roslaunch
 )

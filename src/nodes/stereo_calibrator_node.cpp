@@ -1,17 +1,8 @@
-// stereo_calibrator_node: see include/oneshot_calib/ros/stereo_calibrator_node.h.
-#include <ros/ros.h>
-
-#include "oneshot_calib/errors.h"
+// stereo_calibrator_node: the StereoCalibratorNode as a standalone node
+// (include/oneshot_calib/ros/stereo_calibrator_node.h; the nodelet oneshot_calib/StereoCalibrator runs the same class).
+#include "oneshot_calib/ros/node_main.h"
 #include "oneshot_calib/ros/stereo_calibrator_node.h"
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "stereo_calibrator");
-  try {
-    oneshot_calib::StereoCalibratorNode node(ros::NodeHandle(), ros::NodeHandle("~"));
-    ros::spin();
-  } catch (const oneshot_calib::core::Error& e) {
-    ROS_FATAL("stereo_calibrator: %s", e.what());
-    return 2;
-  }
-  return 0;
+  return oneshot_calib::runNode<oneshot_calib::StereoCalibratorNode>(argc, argv, "stereo_calibrator", 2);
 }

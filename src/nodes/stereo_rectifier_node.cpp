@@ -1,17 +1,8 @@
-// stereo_rectifier_node: see include/oneshot_calib/ros/stereo_rectifier_node.h.
-#include <ros/ros.h>
-
-#include "oneshot_calib/errors.h"
+// stereo_rectifier_node: the StereoRectifierNode as a standalone node
+// (include/oneshot_calib/ros/stereo_rectifier_node.h; the nodelet oneshot_calib/StereoRectifier runs the same class).
+#include "oneshot_calib/ros/node_main.h"
 #include "oneshot_calib/ros/stereo_rectifier_node.h"
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "stereo_rectifier");
-  try {
-    const oneshot_calib::StereoRectifierNode node(ros::NodeHandle(), ros::NodeHandle("~"));
-    ros::spin();
-  } catch (const oneshot_calib::core::Error& e) {
-    ROS_FATAL("stereo_rectifier: %s", e.what());
-    return 2;
-  }
-  return 0;
+  return oneshot_calib::runNode<oneshot_calib::StereoRectifierNode>(argc, argv, "stereo_rectifier", 2);
 }

@@ -24,6 +24,20 @@ sensor_msgs::CameraInfo toMsg(const core::CameraInfoCalibration& info) {
 
 core::CameraInfoCalibration fromMsg(const sensor_msgs::CameraInfo& msg) {
   if (msg.width == 0 || msg.height == 0) throw core::InvalidInputError("camera_info without an image size");
+  if (msg.binning_x > 1 || msg.binning_y > 1) {
+    throw core::InvalidInputError("camera_info binning " + std::to_string(msg.binning_x) + "x" +
+                                  std::to_string(msg.binning_y) +
+                                  " is not supported: calibrate and rectify full-resolution images");
+  }
+  const sensor_msgs::RegionOfInterest& roi = msg.roi;
+  const bool full_roi = roi.x_offset == 0 && roi.y_offset == 0 &&
+                        ((roi.width == 0 && roi.height == 0) || (roi.width == msg.width && roi.height == msg.height));
+  if (!full_roi) {
+    throw core::InvalidInputError("camera_info ROI " + std::to_string(roi.width) + "x" + std::to_string(roi.height) +
+                                  "+" + std::to_string(roi.x_offset) + "+" + std::to_string(roi.y_offset) +
+                                  " is not supported: only full " + std::to_string(msg.width) + "x" +
+                                  std::to_string(msg.height) + " images");
+  }
   const bool plumb_bob = msg.distortion_model == sensor_msgs::distortion_models::PLUMB_BOB;
   if (!(plumb_bob && msg.D.size() == 5) && !msg.D.empty()) {
     throw core::InvalidInputError("camera_info distortion '" + msg.distortion_model + "' with " +

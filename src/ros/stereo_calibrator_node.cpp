@@ -2,7 +2,10 @@
 
 #include <Eigen/Geometry>
 #include <geometry_msgs/TransformStamped.h>
-#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/SetCameraInfo.h>
+
+#include <cstdio>
+#include <utility>
 
 #include "oneshot_calib/calibration/calibration_summary.h"
 #include "oneshot_calib/errors.h"
@@ -89,46 +92,43 @@ StereoCalibratorNode::StereoCalibratorNode(const ros::NodeHandle& nh, const ros:
     : nh_(nh), pnh_(pnh) {
   options_.square_m = pnh_.param("square_size", options_.square_m);
   min_frames_ = pnh_.param("min_frames", min_frames_);
+  max_frames_ = pnh_.param("max_frames", max_frames_);
   output_options_.size_rect_px.width = pnh_.param("rect_width", output_options_.size_rect_px.width);
   output_options_.size_rect_px.height = pnh_.param("rect_height", output_options_.size_rect_px.height);
   output_dir_ = pnh_.param<std::string>("output_dir", "");
   left_frame_id_ = pnh_.param<std::string>("left_frame_id", "camera_gray_left");
   right_frame_id_ = pnh_.param<std::string>("right_frame_id", "camera_gray_right");
-  const int pair_buffer = pnh_.param("pair_buffer", static_cast<int>(pair_buffer_));
+  sync_options_.approximate = pnh_.param("approximate_sync", sync_options_.approximate);
+  sync_options_.queue_size = pnh_.param("queue_size", sync_options_.queue_size);
+  commit_to_driver_ = pnh_.param("commit_to_driver", commit_to_driver_);
   if (!(options_.square_m > 0.0)) throw core::InvalidInputError("~square_size must be positive");
   if (min_frames_ < 0) throw core::InvalidInputError("~min_frames must be >= 0");
-  if (pair_buffer < 1) throw core::InvalidInputError("~pair_buffer must be >= 1");
+  if (max_frames_ < 1) throw core::InvalidInputError("~max_frames must be >= 1");
+  if (min_frames_ > max_frames_) throw core::InvalidInputError("~min_frames must not exceed ~max_frames");
   if (output_options_.size_rect_px.width <= 0 || output_options_.size_rect_px.height <= 0) {
     throw core::InvalidInputError("~rect_width and ~rect_height must be positive");
   }
-  pair_buffer_ = static_cast<size_t>(pair_buffer);
 
   left_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("left/camera_info", 1, true);
   right_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("right/camera_info", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("board_markers", 1, true);
-  left_sub_ = nh_.subscribe<BoardDetections>("left/boards", 10,
-                                             [this](const DetectionsPtr& msg) { onBoards(msg, true); });
-  right_sub_ = nh_.subscribe<BoardDetections>("right/boards", 10,
-                                              [this](const DetectionsPtr& msg) { onBoards(msg, false); });
+  sync_ = std::make_unique<StereoSynchronizer<BoardDetections>>(
+      left_sub_, right_sub_, sync_options_,
+      [this](const DetectionsPtr& left, const DetectionsPtr& right) { onPair(left, right); },
+      [this](const DetectionsPtr& msg, bool left) { onUnpaired(msg, left); });
+  const auto queue = static_cast<uint32_t>(sync_options_.queue_size);
+  left_sub_.subscribe(nh_, "left/boards", queue);
+  right_sub_.subscribe(nh_, "right/boards", queue);
   calibrate_srv_ = pnh_.advertiseService("calibrate", &StereoCalibratorNode::onCalibrate, this);
 }
 
-void StereoCalibratorNode::onBoards(const DetectionsPtr& msg, bool left) {
-  std::map<ros::Time, DetectionsPtr>& mine = waiting_[left ? 0 : 1];
-  std::map<ros::Time, DetectionsPtr>& other = waiting_[left ? 1 : 0];
-  const auto partner = other.find(msg->header.stamp);
-  if (partner != other.end()) {
-    const DetectionsPtr other_msg = partner->second;
-    other.erase(partner);
-    addFrame(left ? msg : other_msg, left ? other_msg : msg);
-    return;
-  }
-  mine[msg->header.stamp] = msg;
-  while (mine.size() > pair_buffer_) {
-    ROS_WARN_THROTTLE(kWarnPeriodS, "stereo_calibrator: %s/boards at %.6f has no %s/boards of the same stamp; dropped",
-                      left ? "left" : "right", mine.begin()->first.toSec(), left ? "right" : "left");
-    mine.erase(mine.begin());
-  }
+void StereoCalibratorNode::onPair(const DetectionsPtr& left, const DetectionsPtr& right) {
+  guard_.run("boards", [&] { addFrame(left, right); });
+}
+
+void StereoCalibratorNode::onUnpaired(const DetectionsPtr& msg, bool left) {
+  ROS_WARN_THROTTLE(kWarnPeriodS, "stereo_calibrator: %s/boards at %.6f has no %s/boards of the same stamp; dropped",
+                    left ? "left" : "right", msg->header.stamp.toSec(), left ? "right" : "left");
 }
 
 void StereoCalibratorNode::addFrame(const DetectionsPtr& left, const DetectionsPtr& right) {
@@ -143,30 +143,64 @@ void StereoCalibratorNode::addFrame(const DetectionsPtr& left, const DetectionsP
                       e.what());
     return;
   }
-  frames_.push_back(frame);
-  last_stamp_ = left->header.stamp;
-  ROS_INFO("stereo_calibrator: frame %zu: %zu left, %zu right boards", frames_.size(), frame.left.size(),
-           frame.right.size());
-  if (min_frames_ > 0 && frames_.size() == static_cast<size_t>(min_frames_)) {
+  size_t received = 0;
+  {
+    const std::lock_guard<std::mutex> lock(frames_mutex_);
+    if (frames_.size() >= static_cast<size_t>(max_frames_)) {
+      frames_.pop_front();
+      ROS_WARN_THROTTLE(kWarnPeriodS, "stereo_calibrator: %d frames kept (~max_frames): the oldest frame dropped",
+                        max_frames_);
+    }
+    frames_.push_back(std::move(frame));
+    received = ++frames_received_;
+    last_stamp_ = left->header.stamp;
+    ROS_INFO("stereo_calibrator: frame %zu (%zu kept): %zu left, %zu right boards", received, frames_.size(),
+             frames_.back().left.size(), frames_.back().right.size());
+  }
+  if (min_frames_ > 0 && received == static_cast<size_t>(min_frames_)) {
     std::string message;
-    solve(&message);
+    requestSolve(&message);
+    ROS_INFO("stereo_calibrator: %s", message.c_str());
   }
 }
 
 bool StereoCalibratorNode::onCalibrate(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
-  response.success = solve(&response.message);
+  response.success = requestSolve(&response.message);
   return true;
 }
 
-bool StereoCalibratorNode::solve(std::string* message) {
-  if (frames_.empty()) {
+bool StereoCalibratorNode::requestSolve(std::string* message) {
+  std::vector<core::CalibrationFrame> frames;
+  ros::Time stamp;
+  {
+    const std::lock_guard<std::mutex> lock(frames_mutex_);
+    frames.assign(frames_.begin(), frames_.end());
+    stamp = last_stamp_;
+  }
+  if (frames.empty()) {
     *message = "no frame with boards from both cameras yet";
     ROS_WARN("stereo_calibrator: %s", message->c_str());
     return false;
   }
+  const size_t count = frames.size();
+  const OneSlotWorker::Submitted submitted = worker_.submit([this, frames = std::move(frames), stamp] {
+    guard_.run("solve", [&] { solve(frames, stamp); });
+  });
+  *message = "solve of " + std::to_string(count) + " frame(s) ";
+  switch (submitted) {
+    case OneSlotWorker::Submitted::kStarted: *message += "started"; break;
+    case OneSlotWorker::Submitted::kQueued: *message += "queued behind the running one"; break;
+    case OneSlotWorker::Submitted::kReplacedQueued: *message += "queued, replacing the one waiting"; break;
+  }
+  const std::lock_guard<std::mutex> lock(outcome_mutex_);
+  if (!last_outcome_.empty()) *message += "; last solve: " + last_outcome_;
+  return true;
+}
+
+void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& frames, const ros::Time& stamp) {
   core::CalibrationProblem problem;
   problem.stereo = true;
-  problem.frames = frames_;
+  problem.frames = frames;
   problem.options = options_;
   core::CalibrationResult result;
   core::CalibrationOutputs outputs;
@@ -174,38 +208,47 @@ bool StereoCalibratorNode::solve(std::string* message) {
     result = core::StereoCalibrator().calibrate(problem);
     outputs = core::makeCalibrationOutputs(result, output_options_);
   } catch (const core::Error& e) {
-    *message = std::string("calibration failed: ") + e.what();
-    ROS_ERROR("stereo_calibrator: %s", message->c_str());
-    return false;
+    const std::string outcome = std::string("calibration of ") + std::to_string(frames.size()) +
+                                " frame(s) failed: " + e.what();
+    ROS_ERROR("stereo_calibrator: %s", outcome.c_str());
+    const std::lock_guard<std::mutex> lock(outcome_mutex_);
+    last_outcome_ = outcome;
+    return;
   }
-  ROS_INFO("stereo_calibrator: %zu frame(s)\n%s", frames_.size(), core::calibrationSummary(result).c_str());
+  ROS_INFO("stereo_calibrator: %zu frame(s)\n%s", frames.size(), core::calibrationSummary(result).c_str());
   char text[128];
   std::snprintf(text, sizeof(text), "rms %.4f px (left %.4f, right %.4f), %zu frame(s)", result.rms_total_px,
-                result.rms_left_px, result.rms_right_px, frames_.size());
-  *message = text;
+                result.rms_left_px, result.rms_right_px, frames.size());
+  std::string outcome = text;
   // Files first: whoever sees the camera_info finds them written.
-  bool written = true;
   if (!output_dir_.empty()) {
     try {
       core::writeCalibrationOutputs(output_dir_, result, output_options_);
-      *message += ", written to " + output_dir_;
+      outcome += ", written to " + output_dir_;
     } catch (const core::Error& e) {
-      *message += std::string(", but ") + e.what();
+      outcome += std::string(", but ") + e.what();
       ROS_ERROR("stereo_calibrator: %s", e.what());
-      written = false;
     }
   }
-  publish(result, outputs);
-  return written;
-}
-
-void StereoCalibratorNode::publish(const core::CalibrationResult& result, const core::CalibrationOutputs& outputs) {
+  {
+    const std::lock_guard<std::mutex> lock(outcome_mutex_);
+    last_outcome_ = outcome;
+  }
   sensor_msgs::CameraInfo left = toMsg(outputs.left);
   left.header.frame_id = left_frame_id_;
-  left.header.stamp = last_stamp_;
+  left.header.stamp = stamp;
   sensor_msgs::CameraInfo right = toMsg(*outputs.right);
   right.header.frame_id = right_frame_id_;
-  right.header.stamp = last_stamp_;
+  right.header.stamp = stamp;
+  publish(result, left, right, stamp);
+  if (commit_to_driver_) {
+    commitToDriver("left", left);
+    commitToDriver("right", right);
+  }
+}
+
+void StereoCalibratorNode::publish(const core::CalibrationResult& result, const sensor_msgs::CameraInfo& left,
+                                   const sensor_msgs::CameraInfo& right, const ros::Time& stamp) {
   left_info_pub_.publish(left);
   right_info_pub_.publish(right);
 
@@ -214,7 +257,7 @@ void StereoCalibratorNode::publish(const core::CalibrationResult& result, const 
   const Eigen::Matrix3d R_10 = result.rig.R_01.transpose();
   const Eigen::Vector3d t_10 = -R_10 * result.rig.T_01_m;
   geometry_msgs::TransformStamped transform;
-  transform.header.stamp = last_stamp_;
+  transform.header.stamp = stamp;
   transform.header.frame_id = left_frame_id_;
   transform.child_frame_id = right_frame_id_;
   transform.transform.translation.x = t_10.x();
@@ -223,7 +266,22 @@ void StereoCalibratorNode::publish(const core::CalibrationResult& result, const 
   transform.transform.rotation = toQuaternion(R_10);
   tf_broadcaster_.sendTransform(transform);
 
-  markers_pub_.publish(boardMarkers(result, left_frame_id_, last_stamp_));
+  markers_pub_.publish(boardMarkers(result, left_frame_id_, stamp));
+}
+
+void StereoCalibratorNode::commitToDriver(const std::string& camera, const sensor_msgs::CameraInfo& info) {
+  ros::ServiceClient client = nh_.serviceClient<sensor_msgs::SetCameraInfo>(camera + "/set_camera_info");
+  sensor_msgs::SetCameraInfo commit;
+  commit.request.camera_info = info;
+  if (!client.call(commit)) {
+    ROS_ERROR("stereo_calibrator: could not commit the %s calibration: no service %s", camera.c_str(),
+              client.getService().c_str());
+  } else if (!commit.response.success) {
+    ROS_ERROR("stereo_calibrator: %s refused the %s calibration: %s", client.getService().c_str(), camera.c_str(),
+              commit.response.status_message.c_str());
+  } else {
+    ROS_INFO("stereo_calibrator: %s calibration committed to %s", camera.c_str(), client.getService().c_str());
+  }
 }
 
 }  // namespace oneshot_calib

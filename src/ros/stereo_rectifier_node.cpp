@@ -6,8 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "oneshot_calib/io/camera_info_yaml.h"
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/camera_info_yaml.h"
 #include "oneshot_calib/io/stereo_calibration_file.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
 
@@ -24,7 +24,8 @@ int interpolationFlag(const std::string& name) {
 
 bool sameCalibration(const sensor_msgs::CameraInfo& a, const sensor_msgs::CameraInfo& b) {
   return a.width == b.width && a.height == b.height && a.distortion_model == b.distortion_model && a.D == b.D &&
-         a.K == b.K && a.R == b.R && a.P == b.P;
+         a.K == b.K && a.R == b.R && a.P == b.P && a.binning_x == b.binning_x && a.binning_y == b.binning_y &&
+         a.roi == b.roi;
 }
 
 }  // namespace
@@ -33,12 +34,28 @@ StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle pri
     : nh_(nh), private_nh_(private_nh), transport_(nh), hints_("raw", ros::TransportHints(), private_nh) {
   options_.interpolation = interpolationFlag(private_nh_.param<std::string>("interpolation", "linear"));
   row_lines_px_ = private_nh_.param<int>("row_lines_px", 0);
+  rect_size_px_.width = private_nh_.param<int>("rect_width", rect_size_px_.width);
+  rect_size_px_.height = private_nh_.param<int>("rect_height", rect_size_px_.height);
+  sync_options_.approximate = private_nh_.param("approximate_sync", sync_options_.approximate);
+  sync_options_.queue_size = private_nh_.param("queue_size", sync_options_.queue_size);
   const std::string input_file = private_nh_.param<std::string>("input_calibration", "");
+  const std::string calibration_file = private_nh_.param<std::string>("calibration_file", "");
+  if (rect_size_px_.width < 0 || rect_size_px_.height < 0 || (rect_size_px_.width == 0) != (rect_size_px_.height == 0)) {
+    throw core::InvalidInputError("~rect_width and ~rect_height must both be positive, or both 0");
+  }
+
   if (!input_file.empty()) input_calibration_ = core::readStereoCalibration(input_file);
+  sync_ = std::make_unique<StereoSynchronizer<sensor_msgs::Image>>(
+      left_.image_sub, right_.image_sub, sync_options_,
+      [this](const sensor_msgs::ImageConstPtr& left, const sensor_msgs::ImageConstPtr& right) {
+        guard_.run("images", [&] { onPair(left, right); });
+      },
+      [](const sensor_msgs::ImageConstPtr& msg, bool left) {
+        ROS_WARN_THROTTLE(5.0, "stereo_rectifier: %s image at %.6f has no %s image of the same stamp; dropped",
+                          left ? "left" : "right", msg->header.stamp.toSec(), left ? "right" : "left");
+      });
   setUpCamera(left_, core::StereoSide::kLeft);
   setUpCamera(right_, core::StereoSide::kRight);
-
-  const std::string calibration_file = private_nh_.param<std::string>("calibration_file", "");
   if (!calibration_file.empty()) {
     const core::KittiCalibration calibration = core::readStereoCalibration(calibration_file);
     setCalibration(left_, core::RectifiedCamera::fromCalibration(calibration, core::StereoSide::kLeft));
@@ -47,37 +64,45 @@ StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle pri
   } else {
     for (Camera* camera : {&left_, &right_}) {
       camera->info_sub = nh_.subscribe<sensor_msgs::CameraInfo>(
-          camera->name + "/camera_info", 1,
-          [this, camera](const sensor_msgs::CameraInfoConstPtr& msg) { onCameraInfo(*camera, msg); });
+          camera->name + "/camera_info", 1, [this, camera](const sensor_msgs::CameraInfoConstPtr& msg) {
+            guard_.run("camera_info", [&] { onCameraInfo(*camera, msg); });
+          });
     }
   }
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<StereoRectifierConfig>>(private_nh_);
+  reconfigure_->setCallback(
+      [this](const StereoRectifierConfig& config, uint32_t level) { onReconfigure(config, level); });
 }
 
 void StereoRectifierNode::setUpCamera(Camera& camera, core::StereoSide side) {
   camera.side = side;
   camera.name = core::toString(side);
-  const auto image_status = [this, &camera](const image_transport::SingleSubscriberPublisher&) {
-    updateSubscription(camera);
-  };
-  const auto info_status = [this, &camera](const ros::SingleSubscriberPublisher&) { updateSubscription(camera); };
-  camera.image_pub = transport_.advertise(camera.name + "/image_rect", 1, image_status, image_status);
-  camera.info_pub = nh_.advertise<sensor_msgs::CameraInfo>(camera.name + "/camera_info_rect", 1, info_status,
-                                                           info_status);
+  const auto image_status = [this](const image_transport::SingleSubscriberPublisher&) { updateSubscriptions(); };
+  const auto info_status = [this](const ros::SingleSubscriberPublisher&) { updateSubscriptions(); };
+  camera.rect_pub =
+      transport_.advertiseCamera(camera.name + "/rect/image", 1, image_status, image_status, info_status, info_status);
   if (row_lines_px_ > 0) {
-    camera.lines_pub = transport_.advertise(camera.name + "/image_rect_lines", 1, image_status, image_status);
+    camera.lines_pub = transport_.advertise(camera.name + "/rect/image_lines", 1, image_status, image_status);
   }
 }
 
-void StereoRectifierNode::updateSubscription(Camera& camera) {
-  const bool wanted = camera.image_pub.getNumSubscribers() > 0 || camera.info_pub.getNumSubscribers() > 0 ||
-                      (camera.lines_pub && camera.lines_pub.getNumSubscribers() > 0);
-  if (wanted && !camera.image_sub) {
-    camera.image_sub = transport_.subscribe(
-        camera.name + "/image_raw", 2, [this, &camera](const sensor_msgs::ImageConstPtr& msg) { onImage(camera, msg); },
-        ros::VoidPtr(), hints_);
-  } else if (!wanted && camera.image_sub) {
-    camera.image_sub.shutdown();
+void StereoRectifierNode::updateSubscriptions() {
+  bool wanted = false;
+  for (const Camera* camera : {&left_, &right_}) {
+    wanted = wanted || camera->rect_pub.getNumSubscribers() > 0 ||
+             (camera->lines_pub && camera->lines_pub.getNumSubscribers() > 0);
   }
+  const std::lock_guard<std::mutex> lock(subscription_mutex_);
+  if (wanted == subscribed_) return;
+  for (Camera* camera : {&left_, &right_}) {
+    if (wanted) {
+      camera->image_sub.subscribe(transport_, camera->name + "/image_raw", static_cast<uint32_t>(sync_options_.queue_size),
+                                  hints_);
+    } else {
+      camera->image_sub.unsubscribe();
+    }
+  }
+  subscribed_ = wanted;
 }
 
 void StereoRectifierNode::onCameraInfo(Camera& camera, const sensor_msgs::CameraInfoConstPtr& msg) {
@@ -92,18 +117,52 @@ void StereoRectifierNode::onCameraInfo(Camera& camera, const sensor_msgs::Camera
   }
 }
 
-void StereoRectifierNode::setCalibration(Camera& camera, const core::RectifiedCamera& target) {
-  std::unique_ptr<core::CameraRectifier> rectifier =
+StereoRectifierNode::Calibration StereoRectifierNode::makeCalibration(const Camera& camera,
+                                                                      const core::RectifiedCamera& calibrated) const {
+  const core::RectifiedCamera target =
+      rect_size_px_.area() > 0
+          ? core::RectifiedCamera(calibrated.raw(), calibrated.R_rect(), calibrated.P_rect(), rect_size_px_)
+          : calibrated;
+  std::shared_ptr<const core::CameraRectifier> rectifier =
       input_calibration_
-          ? std::make_unique<core::CameraRectifier>(
+          ? std::make_shared<const core::CameraRectifier>(
                 core::RectifiedCamera::fromCalibration(*input_calibration_, camera.side), target, options_)
-          : std::make_unique<core::CameraRectifier>(target, options_);
-  camera.rect_info = toMsg(core::rectifiedCameraInfo(target, camera.name));
-  camera.rectifier = std::move(rectifier);
+          : std::make_shared<const core::CameraRectifier>(target, options_);
+  return {target, std::move(rectifier), toMsg(core::rectifiedCameraInfo(target, camera.name))};
 }
 
-void StereoRectifierNode::onImage(Camera& camera, const sensor_msgs::ImageConstPtr& msg) {
-  if (!camera.rectifier) {
+void StereoRectifierNode::setCalibration(Camera& camera, const core::RectifiedCamera& target) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  camera.calibration = makeCalibration(camera, target);
+}
+
+void StereoRectifierNode::onReconfigure(const StereoRectifierConfig& config, uint32_t) {
+  try {
+    const int interpolation = interpolationFlag(config.interpolation);
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (interpolation == options_.interpolation) return;
+    options_.interpolation = interpolation;
+    for (Camera* camera : {&left_, &right_}) {
+      if (camera->calibration) camera->calibration = makeCalibration(*camera, camera->calibration->target);
+    }
+    ROS_INFO("stereo_rectifier: interpolation %s", config.interpolation.c_str());
+  } catch (const std::exception& e) {
+    ROS_ERROR("stereo_rectifier: reconfiguration rejected: %s", e.what());
+  }
+}
+
+void StereoRectifierNode::onPair(const sensor_msgs::ImageConstPtr& left, const sensor_msgs::ImageConstPtr& right) {
+  rectify(left_, left);
+  rectify(right_, right);
+}
+
+void StereoRectifierNode::rectify(Camera& camera, const sensor_msgs::ImageConstPtr& msg) {
+  std::optional<Calibration> calibration;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    calibration = camera.calibration;
+  }
+  if (!calibration) {
     ROS_ERROR_THROTTLE(5.0, "stereo_rectifier: no %s calibration yet (~calibration_file unset, nothing on %s)",
                        camera.name.c_str(), nh_.resolveName(camera.name + "/camera_info").c_str());
     return;
@@ -117,7 +176,7 @@ void StereoRectifierNode::onImage(Camera& camera, const sensor_msgs::ImageConstP
   cv::Mat rectified;
   try {
     image = cv_bridge::toCvShare(msg);
-    camera.rectifier->rectify(image->image, &rectified);
+    calibration->rectifier->rectify(image->image, &rectified);
   } catch (const cv_bridge::Exception& e) {
     ROS_ERROR_THROTTLE(5.0, "stereo_rectifier: %s image: %s", camera.name.c_str(), e.what());
     return;
@@ -127,10 +186,11 @@ void StereoRectifierNode::onImage(Camera& camera, const sensor_msgs::ImageConstP
   }
   const cv_bridge::CvImageConstPtr rectified_image =
       boost::make_shared<const cv_bridge::CvImage>(msg->header, msg->encoding, rectified);
-  camera.image_pub.publish(rectified_image->toImageMsg());
-  sensor_msgs::CameraInfo info = camera.rect_info;
-  info.header = msg->header;
-  camera.info_pub.publish(info);
+  const boost::shared_ptr<sensor_msgs::CameraInfo> info =
+      boost::make_shared<sensor_msgs::CameraInfo>(calibration->rect_info);
+  info->header = msg->header;
+  camera.rect_pub.publish(sensor_msgs::ImageConstPtr(rectified_image->toImageMsg()),
+                          sensor_msgs::CameraInfoConstPtr(info));
   if (camera.lines_pub && camera.lines_pub.getNumSubscribers() > 0) publishRowLines(camera, rectified_image);
 }
 
@@ -139,7 +199,7 @@ void StereoRectifierNode::publishRowLines(Camera& camera, const cv_bridge::CvIma
   try {
     lines = cv_bridge::cvtColor(rectified, sensor_msgs::image_encodings::BGR8);
   } catch (const cv_bridge::Exception& e) {
-    ROS_ERROR_THROTTLE(5.0, "stereo_rectifier: %s image_rect_lines: %s", camera.name.c_str(), e.what());
+    ROS_ERROR_THROTTLE(5.0, "stereo_rectifier: %s rect/image_lines: %s", camera.name.c_str(), e.what());
     return;
   }
   for (int row = 0; row < lines->image.rows; row += row_lines_px_) {

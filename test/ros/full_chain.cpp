@@ -2,10 +2,12 @@
 // pair with exact ground truth, publishes it on kitti2bag's raw topics (again and
 // again, one stamp), and checks what comes out: the calibration on left/camera_info
 // and right/camera_info aligns the rows of the true corners (undistorted with the
-// raw model, rotated with R, projected with P) within 0.1 px; left/image_rect and
-// right/image_rect are the raw images rectified with that calibration;
-// camera_info_rect is its rectified camera_info; image_rect_lines carries the row
-// lines; the files in ~output_dir (if set) hold the published calibration.
+// raw model, rotated with R, projected with P) within 0.1 px; left/rect/image and
+// right/rect/image are the raw images rectified with that calibration to the
+// rectified size 1242x375; rect/camera_info is its rectified camera_info;
+// rect/image_lines carries the row lines; the files in ~output_dir (if set) hold the
+// published calibration. Detectors, calibrator and rectifier are nodelets in one
+// manager (full_chain.test).
 #include <gtest/gtest.h>
 
 #include <cv_bridge/cv_bridge.h>
@@ -34,6 +36,7 @@ namespace {
 constexpr double kStampS = 1316995200.0;
 constexpr int kRowLinesPx = 16;  ///< the launch file's row_lines_px
 const char* const kSides[] = {"left", "right"};
+const cv::Size kRectSizePx(1242, 375);  ///< the launch files' rect_width, rect_height
 
 /// The latest message of each output of one camera.
 struct Outputs {
@@ -64,11 +67,11 @@ class FullChainTest : public testing::Test {
       subs_.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(
           side + "/camera_info", 1, [&out](const sensor_msgs::CameraInfoConstPtr& m) { out.info = m; }));
       subs_.push_back(nh_.subscribe<sensor_msgs::Image>(
-          side + "/image_rect", 1, [&out](const sensor_msgs::ImageConstPtr& m) { out.image_rect = m; }));
+          side + "/rect/image", 1, [&out](const sensor_msgs::ImageConstPtr& m) { out.image_rect = m; }));
       subs_.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(
-          side + "/camera_info_rect", 1, [&out](const sensor_msgs::CameraInfoConstPtr& m) { out.info_rect = m; }));
+          side + "/rect/camera_info", 1, [&out](const sensor_msgs::CameraInfoConstPtr& m) { out.info_rect = m; }));
       subs_.push_back(nh_.subscribe<sensor_msgs::Image>(
-          side + "/image_rect_lines", 1, [&out](const sensor_msgs::ImageConstPtr& m) { out.lines = m; }));
+          side + "/rect/image_lines", 1, [&out](const sensor_msgs::ImageConstPtr& m) { out.lines = m; }));
     }
   }
 
@@ -138,8 +141,12 @@ TEST_F(FullChainTest, RectifiedImagesAlignTheTrueCornersRows) {
 
   std::map<std::string, core::CameraInfoCalibration> calibration;
   for (const std::string side : kSides) calibration[side] = fromMsg(*outputs_[side].info);
-  const core::RectifiedCamera left = core::rectifiedCamera(calibration["left"]);
-  const core::RectifiedCamera right = core::rectifiedCamera(calibration["right"]);
+  // The calibrator's P_rect is for the rectified size, in camera_info of the raw size.
+  const auto atRectSize = [&](const core::CameraInfoCalibration& info) {
+    return core::RectifiedCamera(info.model, info.R, info.P, kRectSizePx);
+  };
+  const core::RectifiedCamera left = atRectSize(calibration["left"]);
+  const core::RectifiedCamera right = atRectSize(calibration["right"]);
   const core::VerticalDisparity disparity = core::measureVerticalDisparity(truth_, left, right);
   std::printf("full chain: %d true corners, vertical disparity after rectification: RMS %.4g px, max %.4g px\n",
               disparity.corners, disparity.rms_px, disparity.max_abs_px);
@@ -153,8 +160,8 @@ TEST_F(FullChainTest, RectifiedImagesAlignTheTrueCornersRows) {
     const sensor_msgs::CameraInfo& rect = *out.info_rect;
     EXPECT_EQ(rect.header.stamp, ros::Time(kStampS)) << side;
     EXPECT_EQ(rect.header.frame_id, frame_ids_[side]) << side;
-    EXPECT_EQ(rect.width, out.info->width) << side;
-    EXPECT_EQ(rect.height, out.info->height) << side;
+    EXPECT_EQ(rect.width, static_cast<uint32_t>(kRectSizePx.width)) << side;
+    EXPECT_EQ(rect.height, static_cast<uint32_t>(kRectSizePx.height)) << side;
     for (int i = 0; i < 9; ++i) EXPECT_EQ(rect.K[i], rect.P[i / 3 * 4 + i % 3]) << side << " K[" << i << "]";
     for (const double d : rect.D) EXPECT_EQ(d, 0.0) << side;
     for (int i = 0; i < 9; ++i) EXPECT_EQ(rect.R[i], i % 4 == 0 ? 1.0 : 0.0) << side << " R[" << i << "]";
@@ -201,7 +208,7 @@ TEST_F(FullChainTest, RectifiedImagesAlignTheTrueCornersRows) {
     for (int i = 0; i < 12; ++i) EXPECT_NEAR(from_file.P[i], published.P[i], 1e-9 * std::abs(published.P[0])) << path;
     // The rectified camera_info is the one the file implies.
     const sensor_msgs::CameraInfo rect_from_file =
-        toMsg(core::rectifiedCameraInfo(core::rectifiedCamera(file), file.camera_name));
+        toMsg(core::rectifiedCameraInfo(atRectSize(file), file.camera_name));
     for (int i = 0; i < 12; ++i)
       EXPECT_NEAR(rect_from_file.P[i], outputs_[side].info_rect->P[i], 1e-9 * std::abs(published.P[0])) << path;
   }

@@ -1,7 +1,10 @@
-// rostest of kitti_calibration.launch (two board detectors + stereo_calibrator_node):
-// a rendered synthetic stereo scene published once on the kitti topics gives latched
-// camera_info close to the true rig, the static tf between the camera frames, the
-// board markers, the output files and a working ~calibrate service.
+// rostest of kitti_calibration.launch (two board detectors + the stereo calibrator,
+// nodelets in one manager): a rendered synthetic stereo scene published once on the
+// kitti topics gives latched camera_info close to the true rig, the static tf between
+// the camera frames, the board markers, the output files, the calibration committed
+// to the (fake) drivers' set_camera_info and a working ~calibrate service. A second
+// calibrator (namespace bounded, a node) pairs by approximate time and keeps at most
+// ~max_frames frames.
 #include <gtest/gtest.h>
 
 #include <cv_bridge/cv_bridge.h>
@@ -9,12 +12,14 @@
 #include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <sensor_msgs/SetCameraInfo.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <filesystem>
+#include <map>
 #include <vector>
 #include <string>
 
@@ -57,6 +62,18 @@ TEST(StereoCalibratorNode, CalibratesARenderedSceneFromTheDetectorsBoards) {
       "right/camera_info", 1, [&](const sensor_msgs::CameraInfoConstPtr& msg) { right_info = msg; });
   const ros::Subscriber markers_sub = nh.subscribe<visualization_msgs::MarkerArray>(
       "board_markers", 1, [&](const visualization_msgs::MarkerArrayConstPtr& msg) { markers = msg; });
+  // The drivers' set_camera_info (~commit_to_driver is set in the .test file).
+  std::map<std::string, sensor_msgs::CameraInfo> committed;
+  std::vector<ros::ServiceServer> drivers;
+  for (const std::string camera : {"left", "right"}) {
+    drivers.push_back(nh.advertiseService<sensor_msgs::SetCameraInfo::Request, sensor_msgs::SetCameraInfo::Response>(
+        camera + "/set_camera_info",
+        [&committed, camera](sensor_msgs::SetCameraInfo::Request& request, sensor_msgs::SetCameraInfo::Response& response) {
+          committed[camera] = request.camera_info;
+          response.success = true;
+          return true;
+        }));
+  }
   ros::Publisher left_pub = nh.advertise<sensor_msgs::Image>("/kitti/camera_gray_left/image_raw", 1);
   ros::Publisher right_pub = nh.advertise<sensor_msgs::Image>("/kitti/camera_gray_right/image_raw", 1);
   ASSERT_TRUE(spinUntil([&] { return left_pub.getNumSubscribers() > 0 && right_pub.getNumSubscribers() > 0; }, 30.0))
@@ -102,6 +119,12 @@ TEST(StereoCalibratorNode, CalibratesARenderedSceneFromTheDetectorsBoards) {
   EXPECT_GE(board_markers, static_cast<int>(scene.boards.size()));
   EXPECT_LE(board_markers, 2 * static_cast<int>(scene.boards.size()));
 
+  ASSERT_TRUE(spinUntil([&] { return committed.size() == 2; }, 20.0)) << "set_camera_info not called for both cameras";
+  EXPECT_EQ(committed["left"].K, left_info->K);
+  EXPECT_EQ(committed["left"].P, left_info->P);
+  EXPECT_EQ(committed["right"].P, right_info->P);
+  EXPECT_EQ(committed["right"].header.frame_id, "camera_gray_right");
+
   for (const char* name : {"calib_cam_to_cam.txt", "left.yaml", "right.yaml", "report.yaml"}) {
     EXPECT_TRUE(fs::is_regular_file(fs::path(output_dir) / name)) << name;
   }
@@ -111,40 +134,58 @@ TEST(StereoCalibratorNode, CalibratesARenderedSceneFromTheDetectorsBoards) {
   std_srvs::Trigger trigger;
   ASSERT_TRUE(calibrate.call(trigger));
   EXPECT_TRUE(trigger.response.success) << trigger.response.message;
+  // Answered at once: the solve is started, the message has the last solve's outcome.
+  EXPECT_NE(trigger.response.message.find("solve of 1 frame(s) started"), std::string::npos)
+      << trigger.response.message;
   EXPECT_NE(trigger.response.message.find("rms"), std::string::npos) << trigger.response.message;
   fs::remove_all(output_dir);
 }
 
 
+/// Empty boards messages (1392x512 images) on `prefix`left/boards and right/boards,
+/// and every warning on /rosout.
+class BoardsPublisher {
+ public:
+  explicit BoardsPublisher(const std::string& prefix) {
+    log_sub_ = nh_.subscribe<rosgraph_msgs::Log>("/rosout", 100, [this](const rosgraph_msgs::LogConstPtr& msg) {
+      if (msg->level == rosgraph_msgs::Log::WARN) warnings_.push_back(msg->msg);
+    });
+    left = nh_.advertise<BoardDetections>(prefix + "left/boards", 30);
+    right = nh_.advertise<BoardDetections>(prefix + "right/boards", 30);
+    detections.image_width = 1392;
+    detections.image_height = 512;
+  }
+  bool connected() const { return left.getNumSubscribers() > 0 && right.getNumSubscribers() > 0; }
+  bool warned(const std::string& text) const {
+    for (const std::string& w : warnings_)
+      if (w.find(text) != std::string::npos) return true;
+    return false;
+  }
+
+  BoardDetections detections;
+  ros::Publisher left;
+  ros::Publisher right;
+
+ private:
+  ros::NodeHandle nh_;
+  ros::Subscriber log_sub_;
+  std::vector<std::string> warnings_;
+};
+
 /// Boards messages without a partner and with malformed boards: throttled warnings on
 /// /rosout, the node keeps serving.
 TEST(StereoCalibratorNode, WarnsAboutUnpairedAndMalformedBoards) {
-  ros::NodeHandle nh;
-  std::vector<std::string> warnings;
-  const ros::Subscriber log_sub =
-      nh.subscribe<rosgraph_msgs::Log>("/rosout", 100, [&](const rosgraph_msgs::LogConstPtr& msg) {
-        if (msg->level == rosgraph_msgs::Log::WARN) warnings.push_back(msg->msg);
-      });
-  ros::Publisher left_pub = nh.advertise<BoardDetections>("left/boards", 30);
-  ros::Publisher right_pub = nh.advertise<BoardDetections>("right/boards", 20);
-  ASSERT_TRUE(spinUntil([&] { return left_pub.getNumSubscribers() > 0 && right_pub.getNumSubscribers() > 0; }, 30.0));
-    const auto contains = [&](const std::string& text) {
-    for (const std::string& w : warnings)
-      if (w.find(text) != std::string::npos) return true;
-    return false;
-  };
+  BoardsPublisher boards("");
+  ASSERT_TRUE(spinUntil([&] { return boards.connected(); }, 30.0));
 
   // Published until the warning shows: /rosout may connect to the node after its
   // first warning, and the warnings are throttled (5 s).
-  BoardDetections detections;
-  detections.image_width = 1392;
-  detections.image_height = 512;
   int stamp_s = 100;
   EXPECT_TRUE(spinUntil(
       [&] {
-        detections.header.stamp = ros::Time(++stamp_s, 0);  // never a right partner
-        left_pub.publish(detections);
-        return contains("has no right/boards of the same stamp");
+        boards.detections.header.stamp = ros::Time(++stamp_s, 0);  // never a right partner
+        boards.left.publish(boards.detections);
+        return boards.warned("has no right/boards of the same stamp");
       },
       20.0));
 
@@ -152,19 +193,46 @@ TEST(StereoCalibratorNode, WarnsAboutUnpairedAndMalformedBoards) {
   malformed.rows = 3;
   malformed.cols = 3;
   malformed.corners.resize(4);  // 9 expected
-  detections.boards.push_back(malformed);
+  boards.detections.boards.push_back(malformed);
   EXPECT_TRUE(spinUntil(
       [&] {
-        detections.header.stamp = ros::Time(++stamp_s, 0);
-        left_pub.publish(detections);
-        right_pub.publish(detections);
-        return contains("needs 9 corners");
+        boards.detections.header.stamp = ros::Time(++stamp_s, 0);
+        boards.left.publish(boards.detections);
+        boards.right.publish(boards.detections);
+        return boards.warned("needs 9 corners");
       },
       20.0));
 
-  ros::ServiceClient calibrate = nh.serviceClient<std_srvs::Trigger>("/stereo_calibrator/calibrate");
+  ros::ServiceClient calibrate = ros::NodeHandle().serviceClient<std_srvs::Trigger>("/stereo_calibrator/calibrate");
   std_srvs::Trigger trigger;
   ASSERT_TRUE(calibrate.call(trigger));
+}
+
+/// The calibrator in namespace bounded (~max_frames 2, ~min_frames 0,
+/// ~approximate_sync): boards 3 ms apart are paired, the accumulator keeps the newest
+/// two frames with a warning, ~calibrate solves with those two.
+TEST(StereoCalibratorNode, PairsCloseStampsAndKeepsAtMostMaxFrames) {
+  BoardsPublisher boards("/bounded/");
+  ASSERT_TRUE(spinUntil([&] { return boards.connected(); }, 30.0));
+  int stamp_s = 500;
+  EXPECT_TRUE(spinUntil(
+      [&] {
+        boards.detections.header.stamp = ros::Time(++stamp_s, 0);
+        boards.left.publish(boards.detections);
+        boards.detections.header.stamp += ros::Duration(0.003);
+        boards.right.publish(boards.detections);
+        return boards.warned("2 frames kept (~max_frames): the oldest frame dropped");
+      },
+      20.0))
+      << "no warning about dropped frames";
+
+  ros::ServiceClient calibrate =
+      ros::NodeHandle().serviceClient<std_srvs::Trigger>("/bounded/stereo_calibrator/calibrate");
+  ASSERT_TRUE(calibrate.waitForExistence(ros::Duration(10.0)));
+  std_srvs::Trigger trigger;
+  ASSERT_TRUE(calibrate.call(trigger));
+  EXPECT_TRUE(trigger.response.success) << trigger.response.message;
+  EXPECT_NE(trigger.response.message.find("solve of 2 frame(s)"), std::string::npos) << trigger.response.message;
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // rostest of stereo_rectifier_node: lazy, picks up a calibration that arrives
 // after the images, keeps encodings, stamps and frame ids, drops images of the
-// wrong size and keeps going, publishes the rectified camera_info.
+// wrong size and keeps going, publishes the rectified camera (rect/image and
+// rect/camera_info). A second rectifier (namespace stereo_approx) pairs images by
+// approximate time, rectifies to ~rect_width x ~rect_height and rejects binning.
 #include <gtest/gtest.h>
 
 #include <cv_bridge/cv_bridge.h>
@@ -29,7 +31,11 @@ struct Received {
 
 class StereoRectifierNodeTest : public testing::Test {
  protected:
-  void SetUp() override {
+  void SetUp() override { setUpIn(""); }
+
+  /// Subscribes to the outputs of the rectifier in namespace `ns` ("" for the test's own).
+  void setUpIn(const std::string& ns) {
+    const std::string prefix = ns.empty() ? "" : ns + "/";
     calibration_.rig = core::StereoRig::kitti_2011_09_26();
     // ROS rectifies to the raw size.
     calibration_.rectification = core::computeRectification(calibration_.rig, {cv::Size(1392, 512), 0.0});
@@ -39,14 +45,14 @@ class StereoRectifierNodeTest : public testing::Test {
     for (const char* side : {"left", "right"}) {
       Received& received = received_[side];
       image_subs_.push_back(nh_.subscribe<sensor_msgs::Image>(
-          std::string(side) + "/image_rect", 10,
+          prefix + side + "/rect/image", 10,
           [&received](const sensor_msgs::ImageConstPtr& msg) { received.images[msg->header.stamp.toSec()] = msg; }));
       info_subs_.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(
-          std::string(side) + "/camera_info_rect", 10, [&received](const sensor_msgs::CameraInfoConstPtr& msg) {
+          prefix + side + "/rect/camera_info", 10, [&received](const sensor_msgs::CameraInfoConstPtr& msg) {
             received.infos[msg->header.stamp.toSec()] = msg;
           }));
-      image_pubs_[side] = nh_.advertise<sensor_msgs::Image>(std::string(side) + "/image_raw", 10);
-      info_pubs_[side] = nh_.advertise<sensor_msgs::CameraInfo>(std::string(side) + "/camera_info", 1, true);
+      image_pubs_[side] = nh_.advertise<sensor_msgs::Image>(prefix + side + "/image_raw", 10);
+      info_pubs_[side] = nh_.advertise<sensor_msgs::CameraInfo>(prefix + side + "/camera_info", 1, true);
     }
   }
 
@@ -61,6 +67,21 @@ class StereoRectifierNodeTest : public testing::Test {
     header.stamp = ros::Time(stamp_s);
     header.frame_id = side + "_camera";
     image_pubs_[side].publish(cv_bridge::CvImage(header, encoding, image).toImageMsg());
+  }
+
+  /// The node subscribes to both raw images (it does while someone takes its outputs).
+  bool waitForRawSubscriptions() {
+    return waitFor([&] {
+      return image_pubs_["left"].getNumSubscribers() > 0 && image_pubs_["right"].getNumSubscribers() > 0;
+    });
+  }
+
+  /// A raw-size image of uniform noise.
+  static cv::Mat noise(int type, uint64_t seed) {
+    cv::Mat image(512, 1392, type);
+    cv::RNG rng(seed);
+    rng.fill(image, cv::RNG::UNIFORM, 0, 256);
+    return image;
   }
 
   bool errorContains(const std::string& a, const std::string& b) const {
@@ -81,18 +102,13 @@ class StereoRectifierNodeTest : public testing::Test {
 
 TEST_F(StereoRectifierNodeTest, RectifiesOnceCalibratedAndSurvivesBadImages) {
   // Lazy: the node subscribes to the raw images because we subscribe its outputs.
-  ASSERT_TRUE(waitFor([&] {
-    return image_pubs_["left"].getNumSubscribers() > 0 && image_pubs_["right"].getNumSubscribers() > 0;
-  })) << "the node never subscribed to the raw images";
-
-  cv::Mat left(512, 1392, CV_8UC1), right(512, 1392, CV_8UC3);
-  cv::RNG rng(4);
-  rng.fill(left, cv::RNG::UNIFORM, 0, 256);
-  rng.fill(right, cv::RNG::UNIFORM, 0, 256);
+  ASSERT_TRUE(waitForRawSubscriptions()) << "the node never subscribed to the raw images";
+  const cv::Mat left = noise(CV_8UC1, 4), right = noise(CV_8UC3, 5);
 
   // No calibration yet: nothing comes out, the node says why.
   EXPECT_TRUE(waitFor([&] {
     publishImage("left", left, "mono8", 1.0);
+    publishImage("right", right, "bgr8", 1.0);
     return errorContains("no left calibration", "left/camera_info");
   }));
   EXPECT_TRUE(received_["left"].images.empty());
@@ -113,17 +129,19 @@ TEST_F(StereoRectifierNodeTest, RectifiesOnceCalibratedAndSurvivesBadImages) {
   // Wrong size: dropped with an error naming both sizes; good images still go through.
   EXPECT_TRUE(waitFor([&] {
     publishImage("left", cv::Mat(480, 640, CV_8UC1, cv::Scalar(7)), "mono8", 3.0);
+    publishImage("right", right, "bgr8", 3.0);
     return errorContains("640x480", "1392x512");
   }));
   ASSERT_TRUE(waitFor([&] {
     publishImage("left", left, "mono8", 4.0);
+    publishImage("right", right, "bgr8", 4.0);
     return received_["left"].images.count(4.0) > 0 && received_["left"].infos.count(4.0) > 0;
   }));
   EXPECT_EQ(received_["left"].images.count(3.0), 0U);
 
   for (const core::StereoSide side : {core::StereoSide::kLeft, core::StereoSide::kRight}) {
     const std::string name = core::toString(side);
-    const double stamp = side == core::StereoSide::kLeft ? 4.0 : 2.0;
+    const double stamp = 4.0;
     ASSERT_TRUE(waitFor([&] { return received_[name].infos.count(stamp) > 0; })) << name;
     const sensor_msgs::Image& image = *received_[name].images.at(stamp);
     EXPECT_EQ(image.encoding, side == core::StereoSide::kLeft ? "mono8" : "bgr8");
@@ -152,6 +170,85 @@ TEST_F(StereoRectifierNodeTest, RectifiesOnceCalibratedAndSurvivesBadImages) {
   EXPECT_TRUE(waitFor([&] {
     return image_pubs_["left"].getNumSubscribers() == 0 && image_pubs_["right"].getNumSubscribers() == 0;
   })) << "the node kept its raw image subscriptions";
+}
+
+/// The second rectifier, in namespace stereo_approx: ~approximate_sync, ~rect_width 1242,
+/// ~rect_height 375.
+class StereoRectifierApproxTest : public StereoRectifierNodeTest {
+ protected:
+  void SetUp() override { setUpIn("/stereo_approx"); }
+
+  /// Publishes the calibration as the calibrator does: P_rect for the rectified size
+  /// inside a camera_info of the raw size; binning as given.
+  void publishCalibration(uint32_t binning) {
+    for (const core::StereoSide side : {core::StereoSide::kLeft, core::StereoSide::kRight}) {
+      sensor_msgs::CameraInfo info = toMsg(core::cameraInfoFromKitti(calibration_, side, core::toString(side)));
+      info.header.frame_id = std::string(core::toString(side)) + "_camera";
+      info.binning_x = binning;
+      info.binning_y = binning;
+      info_pubs_[core::toString(side)].publish(info);
+    }
+  }
+};
+
+TEST_F(StereoRectifierApproxTest, PairsCloseStampsRectifiesToTheRectifiedSizeAndRejectsBinning) {
+  calibration_.rectification = core::computeRectification(calibration_.rig, {cv::Size(1242, 375), 0.0});
+  ASSERT_TRUE(waitForRawSubscriptions()) << "the node never subscribed to the raw images";
+  const cv::Mat left = noise(CV_8UC1, 6), right = noise(CV_8UC1, 7);
+  // The right image 4 ms after the left one, new stamps each time (approximate time
+  // wants them in order).
+  double stamp_s = 10.0;
+  const auto publishPair = [&] {
+    stamp_s += 1.0;
+    publishImage("left", left, "mono8", stamp_s);
+    publishImage("right", right, "mono8", stamp_s + 0.004);
+  };
+
+  // Binned camera_info: rejected, naming the binning; nothing comes out.
+  publishCalibration(2);
+  EXPECT_TRUE(waitFor([&] {
+    publishPair();
+    return errorContains("binning 2x2", "not supported");
+  }));
+  EXPECT_TRUE(received_["left"].images.empty());
+
+  publishCalibration(0);
+  std::map<std::string, double> pair_stamps;  ///< of one pair the node rectified
+  ASSERT_TRUE(waitFor([&] {
+    publishPair();
+    for (const auto& [stamp, info] : received_["left"].infos) {
+      const double right_stamp = stamp + 0.004;
+      if (received_["left"].images.count(stamp) > 0 && received_["right"].images.count(right_stamp) > 0 &&
+          received_["right"].infos.count(right_stamp) > 0) {
+        pair_stamps = {{"left", stamp}, {"right", right_stamp}};
+        return true;
+      }
+    }
+    return false;
+  })) << "no pair of rectified images 4 ms apart";
+
+  for (const core::StereoSide side : {core::StereoSide::kLeft, core::StereoSide::kRight}) {
+    const std::string name = core::toString(side);
+    const sensor_msgs::Image& image = *received_[name].images.at(pair_stamps[name]);
+    EXPECT_EQ(image.width, 1242U) << name;
+    EXPECT_EQ(image.height, 375U) << name;
+    const core::CameraRectifier rectifier(core::RectifiedCamera::fromCalibration(calibration_, side));
+    const cv::Mat expected = rectifier.rectify(side == core::StereoSide::kLeft ? left : right);
+    EXPECT_EQ(cv::norm(cv_bridge::toCvCopy(image)->image, expected, cv::NORM_INF), 0.0) << name;
+
+    // The camera_info of the rectified camera: its size, no distortion, K = P's block, R = I.
+    const sensor_msgs::CameraInfo& info = *received_[name].infos.at(pair_stamps[name]);
+    EXPECT_EQ(info.header.stamp, image.header.stamp) << name;
+    EXPECT_EQ(info.width, 1242U) << name;
+    EXPECT_EQ(info.height, 375U) << name;
+    EXPECT_FALSE(info.D.empty()) << name;
+    for (const double d : info.D) EXPECT_EQ(d, 0.0) << name;
+    const Eigen::Matrix<double, 3, 4>& P =
+        side == core::StereoSide::kLeft ? calibration_.rectification.P_rect_00 : calibration_.rectification.P_rect_01;
+    for (int i = 0; i < 12; ++i) EXPECT_DOUBLE_EQ(info.P[i], P(i / 4, i % 4)) << name << " P[" << i << "]";
+    for (int i = 0; i < 9; ++i) EXPECT_DOUBLE_EQ(info.K[i], P(i / 3, i % 3)) << name << " K[" << i << "]";
+    for (int i = 0; i < 9; ++i) EXPECT_EQ(info.R[i], i % 4 == 0 ? 1.0 : 0.0) << name << " R[" << i << "]";
+  }
 }
 
 }  // namespace

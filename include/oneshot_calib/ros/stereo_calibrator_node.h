@@ -1,38 +1,59 @@
 #pragma once
-/// stereo_calibrator_node: stereo calibration from the detectors' boards.
+/// stereo_calibrator_node (nodelet: oneshot_calib/StereoCalibrator): stereo
+/// calibration from the detectors' boards.
 ///
-/// Subscribes  left/boards, right/boards   (oneshot_calib/BoardDetections), paired by
-///                                         exact header stamp; each side keeps the last
-///                                         ~pair_buffer messages waiting for a partner
+/// Subscribes  left/boards, right/boards   (oneshot_calib/BoardDetections), paired with
+///                                         message_filters: exact header stamp by default,
+///                                         closest stamps with ~approximate_sync
 /// Publishes   left/camera_info, right/camera_info  (sensor_msgs/CameraInfo, latched:
 ///                                         K, D of the raw camera, R = R_rect, P = P_rect)
 ///             board_markers               (visualization_msgs/MarkerArray, latched: each
 ///                                         board's estimated pose, in the left frame)
 ///             /tf_static                  right camera frame in the left camera frame
-/// Services    ~calibrate                  (std_srvs/Trigger) solves with every frame so far
+/// Services    ~calibrate                  (std_srvs/Trigger) starts a solve with every
+///                                         frame so far and answers at once: the message
+///                                         says whether it started or was queued, and the
+///                                         outcome of the last finished solve
+/// Calls       left/set_camera_info, right/set_camera_info  (sensor_msgs/SetCameraInfo,
+///                                         only with ~commit_to_driver) after each solve
 /// Parameters  ~square_size      0.0995    checkerboard square [m]
-///             ~min_frames       1         solve by itself once this many frames are in
+///             ~min_frames       1         solve by itself once this many frames came in
 ///                                         (0: only on ~calibrate)
+///             ~max_frames       100       frames kept; beyond, the oldest is dropped
+///                                         (throttled warning)
 ///             ~rect_width, ~rect_height   1242, 375: rectified size [px]
 ///             ~output_dir       ""        when set, calib_cam_to_cam.txt, left.yaml,
 ///                                         right.yaml and report.yaml are written there
 ///             ~left_frame_id    camera_gray_left
 ///             ~right_frame_id   camera_gray_right
-///             ~pair_buffer      10        messages per side waiting for a partner
-/// Malformed or unpaired messages: a throttled warning; the node keeps running.
-#include <map>
+///             ~approximate_sync false     pair by closest stamps instead of equal ones
+///             ~queue_size       10        messages per side waiting for a partner
+///             ~commit_to_driver false     send each camera's new camera_info to its
+///                                         driver's set_camera_info service
+/// Solves run in a worker thread with a one-slot queue (a request made while one runs
+/// waits, replacing any request already waiting): callbacks and ~calibrate never
+/// block on a solve. Malformed or unpaired messages: a throttled warning; any other
+/// failure in a callback: a throttled error; the node keeps running.
+#include <deque>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
+#include <message_filters/subscriber.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "oneshot_calib/BoardDetections.h"
-#include "oneshot_calib/io/calibration_outputs.h"
 #include "oneshot_calib/calibration/calibration_problem.h"
 #include "oneshot_calib/calibration/calibration_result.h"
+#include "oneshot_calib/io/calibration_outputs.h"
+#include "oneshot_calib/ros/callback_guard.h"
+#include "oneshot_calib/ros/one_slot_worker.h"
+#include "oneshot_calib/ros/stereo_synchronizer.h"
 
 namespace oneshot_calib {
 
@@ -43,42 +64,56 @@ visualization_msgs::MarkerArray boardMarkers(const core::CalibrationResult& resu
 
 class StereoCalibratorNode {
  public:
-  /// nh: namespace of the topics; pnh: private namespace of parameters and service.
-  /// Throws core::InvalidInputError for unusable parameters.
+  /// nh: namespace of the topics and driver services; pnh: private namespace of
+  /// parameters and service. Throws core::InvalidInputError for unusable parameters.
   StereoCalibratorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
 
  private:
   using DetectionsPtr = oneshot_calib::BoardDetectionsConstPtr;
 
-  void onBoards(const DetectionsPtr& msg, bool left);
+  void onPair(const DetectionsPtr& left, const DetectionsPtr& right);
+  void onUnpaired(const DetectionsPtr& msg, bool left);
   void addFrame(const DetectionsPtr& left, const DetectionsPtr& right);
   bool onCalibrate(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
-  /// Solves with all frames, writes the files (if ~output_dir is set), then publishes;
-  /// false if the calibration or the writing failed, the outcome as one line.
-  bool solve(std::string* message);
-  void publish(const core::CalibrationResult& result, const core::CalibrationOutputs& outputs);
+  /// Hands a solve with the frames so far to the worker; false if there is no frame.
+  /// What happened as one line.
+  bool requestSolve(std::string* message);
+  /// In the worker: solves, writes the files (if ~output_dir is set), publishes,
+  /// commits to the drivers (if ~commit_to_driver); the outcome in last_outcome_.
+  void solve(const std::vector<core::CalibrationFrame>& frames, const ros::Time& stamp);
+  void publish(const core::CalibrationResult& result, const sensor_msgs::CameraInfo& left,
+               const sensor_msgs::CameraInfo& right, const ros::Time& stamp);
+  void commitToDriver(const std::string& camera, const sensor_msgs::CameraInfo& info);
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   core::CalibrationOptions options_;
   core::CalibrationOutputOptions output_options_;
   int min_frames_ = 1;
-  size_t pair_buffer_ = 10;
+  int max_frames_ = 100;
   std::string output_dir_;
   std::string left_frame_id_;
   std::string right_frame_id_;
+  StereoSyncOptions sync_options_;
+  bool commit_to_driver_ = false;
 
-  std::map<ros::Time, DetectionsPtr> waiting_[2];  ///< [0] left, [1] right
-  std::vector<core::CalibrationFrame> frames_;
+  CallbackGuard guard_{"stereo_calibrator"};
+  std::mutex frames_mutex_;  ///< guards frames_, frames_received_, last_stamp_
+  std::deque<core::CalibrationFrame> frames_;
+  size_t frames_received_ = 0;
   ros::Time last_stamp_;
+  std::mutex outcome_mutex_;
+  std::string last_outcome_;  ///< of the last finished solve
 
-  ros::Subscriber left_sub_;
-  ros::Subscriber right_sub_;
+  message_filters::Subscriber<BoardDetections> left_sub_;
+  message_filters::Subscriber<BoardDetections> right_sub_;
+  std::unique_ptr<StereoSynchronizer<BoardDetections>> sync_;
   ros::Publisher left_info_pub_;
   ros::Publisher right_info_pub_;
   ros::Publisher markers_pub_;
   ros::ServiceServer calibrate_srv_;
   tf2_ros::StaticTransformBroadcaster tf_broadcaster_;
+  OneSlotWorker worker_;  ///< last: joined before the members its tasks use go
 };
 
 }  // namespace oneshot_calib

@@ -1,0 +1,24 @@
+#pragma once
+/// The main of a standalone node (src/nodes): ros::init, the node class on the
+/// global and private NodeHandles, ros::spin. A node that cannot start logs
+/// ROS_FATAL with the reason and main returns failure_exit_code.
+#include <exception>
+
+#include <ros/ros.h>
+
+namespace oneshot_calib {
+
+template <typename Node>
+int runNode(int argc, char** argv, const char* name, int failure_exit_code) {
+  ros::init(argc, argv, name);
+  try {
+    Node node(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s: %s", name, e.what());
+    return failure_exit_code;
+  }
+  return 0;
+}
+
+}  // namespace oneshot_calib
