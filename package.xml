@@ -26,7 +26,6 @@
   <depend>image_transport</depend>
   <depend>cv_bridge</depend>
   <depend>tf2_ros</depend>
-  <depend>camera_calibration_parsers</depend>
   <depend>message_filters</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
@@ -35,7 +34,12 @@
   <depend>eigen</depend>
   <depend>libceres-dev</depend>
 
+  <!-- the rviz demo (launch/demo.launch, rviz/oneshot_calib.rviz) -->
+  <exec_depend>rviz</exec_depend>
+
   <test_depend>rostest</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>camera_calibration_parsers</test_depend>
   <test_depend>gtest</test_depend>
 
   <export>
