@@ -14,6 +14,7 @@
 
 #include "support/drawn_checkerboard.h"
 #include "oneshot_calib/BoardDetections.h"
+#include "reconfigure.h"
 
 namespace enc = sensor_msgs::image_encodings;
 using oneshot_calib::BoardDetections;
@@ -162,6 +163,22 @@ TEST_F(BoardDetectorNodeTest, DropsBadImagesWithAWarningAndKeepsAnswering) {
     }
     return false;
   }, 5.0)) << "no warning naming the unsupported encoding";
+}
+
+/// dynamic_reconfigure: a smallest board larger than the drawn one leaves it out; the
+/// default brings it back.
+TEST_F(BoardDetectorNodeTest, ReconfigurationReplacesTheDetectorOptions) {
+  using oneshot_calib::testing_support::intParameter;
+  using oneshot_calib::testing_support::reconfigure;
+  ASSERT_TRUE(reconfigure("/board_detector", intParameter("min_rows", kCols + 1)));
+  const ros::Time stamp(5000, 0);
+  image_pub_.publish(boardImage(enc::MONO8, stamp));
+  const auto answer = answerTo(stamp);
+  ASSERT_TRUE(answer) << "no detections after the reconfiguration";
+  EXPECT_TRUE(answer->boards.empty()) << "min_rows " << kCols + 1 << " still finds the " << kRows << "x" << kCols
+                                      << " board";
+  ASSERT_TRUE(reconfigure("/board_detector", intParameter("min_rows", 3)));
+  expectBoardFound(enc::MONO8, ros::Time(5001, 0));
 }
 
 TEST_F(BoardDetectorNodeTest, PublishesTheAnnotatedImageWhileSubscribed) {

@@ -18,6 +18,7 @@
 #include "oneshot_calib/geometry/camera_rectifier.h"
 #include "oneshot_calib/geometry/stereo_rectification.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
+#include "reconfigure.h"
 #include "spin_until.h"
 
 namespace oneshot_calib {
@@ -170,6 +171,29 @@ TEST_F(StereoRectifierNodeTest, RectifiesOnceCalibratedAndSurvivesBadImages) {
   EXPECT_TRUE(waitFor([&] {
     return image_pubs_["left"].getNumSubscribers() == 0 && image_pubs_["right"].getNumSubscribers() == 0;
   })) << "the node kept its raw image subscriptions";
+}
+
+/// dynamic_reconfigure: interpolation nearest rebuilds the maps; the next pair comes
+/// out as the core rectifier with nearest neighbours gives it.
+TEST_F(StereoRectifierNodeTest, ReconfiguredInterpolationRebuildsTheMaps) {
+  ASSERT_TRUE(waitForRawSubscriptions());
+  for (const core::StereoSide side : {core::StereoSide::kLeft, core::StereoSide::kRight}) {
+    info_pubs_[core::toString(side)].publish(toMsg(core::cameraInfoFromKitti(calibration_, side, core::toString(side))));
+  }
+  ASSERT_TRUE(testing_support::reconfigure("/stereo/rectifier",
+                                           testing_support::stringParameter("interpolation", "nearest")));
+  const cv::Mat left = noise(CV_8UC1, 8), right = noise(CV_8UC1, 9);
+  ASSERT_TRUE(waitFor([&] {
+    publishImage("left", left, "mono8", 30.0);
+    publishImage("right", right, "mono8", 30.0);
+    return received_["left"].images.count(30.0) > 0;
+  }));
+  core::RectifierOptions nearest;
+  nearest.interpolation = cv::INTER_NEAREST;
+  const core::RectifiedCamera camera = core::RectifiedCamera::fromCalibration(calibration_, core::StereoSide::kLeft);
+  const cv::Mat rectified = cv_bridge::toCvCopy(received_["left"].images.at(30.0))->image;
+  EXPECT_EQ(cv::norm(rectified, core::CameraRectifier(camera, nearest).rectify(left), cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(rectified, core::CameraRectifier(camera).rectify(left), cv::NORM_INF), 0.0);
 }
 
 /// The second rectifier, in namespace stereo_approx: ~approximate_sync, ~rect_width 1242,
