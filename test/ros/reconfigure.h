@@ -17,21 +17,24 @@ inline bool reconfigure(const std::string& node, const dynamic_reconfigure::Conf
   return client.call(call);
 }
 
-inline dynamic_reconfigure::Config intParameter(const std::string& name, int value) {
-  dynamic_reconfigure::Config config;
-  dynamic_reconfigure::IntParameter parameter;
+/// A parameter message (dynamic_reconfigure::IntParameter, StrParameter, ...).
+template <typename Parameter, typename Value>
+Parameter named(const std::string& name, const Value& value) {
+  Parameter parameter;
   parameter.name = name;
   parameter.value = value;
-  config.ints.push_back(parameter);
+  return parameter;
+}
+
+inline dynamic_reconfigure::Config intParameter(const std::string& name, int value) {
+  dynamic_reconfigure::Config config;
+  config.ints.push_back(named<dynamic_reconfigure::IntParameter>(name, value));
   return config;
 }
 
 inline dynamic_reconfigure::Config stringParameter(const std::string& name, const std::string& value) {
   dynamic_reconfigure::Config config;
-  dynamic_reconfigure::StrParameter parameter;
-  parameter.name = name;
-  parameter.value = value;
-  config.strs.push_back(parameter);
+  config.strs.push_back(named<dynamic_reconfigure::StrParameter>(name, value));
   return config;
 }
 
