@@ -11,8 +11,11 @@ namespace oneshot_calib {
 template <typename Node>
 int runNode(int argc, char** argv, const char* name, int failure_exit_code) {
   ros::init(argc, argv, name);
+  // Outlives the node: when the last NodeHandle goes, roscpp shuts down, rosconsole
+  // with it, and the ROS_FATAL below would print nothing.
+  const ros::NodeHandle nh;
   try {
-    Node node(ros::NodeHandle(), ros::NodeHandle("~"));
+    Node node(nh, ros::NodeHandle("~"));
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("%s: %s", name, e.what());

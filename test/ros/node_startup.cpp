@@ -1,0 +1,47 @@
+// A node whose construction fails logs ROS_FATAL naming the reason and exits with a
+// non-zero code (its documented one), rather than spinning uselessly.
+#include <gtest/gtest.h>
+
+#include <ros/ros.h>
+
+#include <string>
+
+#include "tool_run.h"
+
+namespace oneshot_calib {
+namespace {
+
+using NodeStartupTest = testing_support::ToolTest;
+
+TEST_F(NodeStartupTest, UnusableParametersEndTheNodeWithAFatalMessage) {
+  struct Case {
+    const char* node;
+    const char* args;
+    int exit_code;
+    const char* reason;
+  };
+  // A name each: the parameters stay on the parameter server after the node ends.
+  const Case cases[] = {
+      {"board_detector_node", "__name:=bad_detector _gaussian_sigma_px:=-1.0", 1, "gaussian_sigma_px"},
+      {"stereo_calibrator_node", "__name:=bad_calibrator _square_size:=-1.0", 2, "~square_size must be positive"},
+      {"stereo_calibrator_node", "__name:=bad_calibrator_queue _queue_size:=0", 2, "~queue_size must be >= 1"},
+      {"stereo_rectifier_node", "__name:=bad_rectifier _interpolation:=bogus", 2, "~interpolation must be"},
+      {"stereo_rectifier_node", "__name:=bad_rectifier_size _rect_width:=1242", 2, "~rect_width and ~rect_height"},
+  };
+  for (const Case& c : cases) {
+    const testing_support::ToolRun run = this->run(c.node, c.args);
+    const std::string output = run.out + run.err;  // rosconsole's stream depends on its configuration
+    EXPECT_EQ(run.exit_code, c.exit_code) << c.node << " " << c.args << "\n" << output;
+    EXPECT_NE(output.find("FATAL"), std::string::npos) << c.node << " " << c.args << "\n" << output;
+    EXPECT_NE(output.find(c.reason), std::string::npos) << c.node << " " << c.args << "\n" << output;
+  }
+}
+
+}  // namespace
+}  // namespace oneshot_calib
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "node_startup_test");
+  return RUN_ALL_TESTS();
+}
