@@ -76,8 +76,8 @@ bool bestPose(const Board& board, double square_m, const IntrinsicBlock& intrins
 
 int reseedBoardPoses(const std::vector<CalibrationTarget>& targets, double square_m,
                      CalibrationParameters* parameters) {
-  const Eigen::Matrix3d R_01 = parameters->R_01();
-  const Eigen::Vector3d T_01 = parameters->T_01_m();
+  const Eigen::Matrix3d R_right_left = parameters->R_right_left();
+  const Eigen::Vector3d t_right_left_m = parameters->t_right_left_m();
   int replaced = 0;
   for (size_t i = 0; i < targets.size(); ++i) {
     const CalibrationTarget& target = targets[i];
@@ -87,9 +87,9 @@ int reseedBoardPoses(const std::vector<CalibrationTarget>& targets, double squar
       if (!bestPose(target.left, square_m, parameters->left, &pose)) continue;
       block = poseBlock(pose.R, pose.t);
     } else if (target.seenRight()) {
-      CameraPose right{R_01 * pose.R, R_01 * pose.t + T_01};
+      CameraPose right{R_right_left * pose.R, R_right_left * pose.t + t_right_left_m};
       if (!bestPose(target.right, square_m, parameters->right, &right)) continue;
-      block = poseBlock(R_01.transpose() * right.R, R_01.transpose() * (right.t - T_01));
+      block = poseBlock(R_right_left.transpose() * right.R, R_right_left.transpose() * (right.t - t_right_left_m));
     } else {
       continue;
     }

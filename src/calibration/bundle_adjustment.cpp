@@ -66,8 +66,8 @@ BundleAdjustment::BundleAdjustment(const std::vector<CalibrationTarget>& targets
         const Eigen::Vector2d observed(target.right.corners_px[k].x, target.right.corners_px[k].y);
         problem_->AddResidualBlock(
             RightReprojectionError::Create(observed, cornerWhitening(target.right, k, weight_by_covariances), X_b),
-            loss, parameters->right.data(), pose, parameters->rotation_01.data(), parameters->direction_01.data(),
-            parameters->baseline_m.data());
+            loss, parameters->right.data(), pose, parameters->rotation_right_left.data(),
+            parameters->direction_right_left.data(), parameters->baseline_m.data());
         loss_owner.release();
       }
     }
@@ -92,8 +92,8 @@ void BundleAdjustment::configureParameterBlocks() {
   configure_intrinsics(parameters_->left.data(), options_.fixed.left);
   if (!stereo_) return;
   configure_intrinsics(parameters_->right.data(), options_.fixed.right);
-  double* rotation = parameters_->rotation_01.data();
-  double* direction = parameters_->direction_01.data();
+  double* rotation = parameters_->rotation_right_left.data();
+  double* direction = parameters_->direction_right_left.data();
   double* baseline = parameters_->baseline_m.data();
   if (!problem_->HasParameterBlock(rotation)) return;
   problem_->SetManifold(direction, new ceres::SphereManifold<3>());
@@ -130,8 +130,8 @@ BundleAdjustment::SolveSummary BundleAdjustment::solve() {
 Eigen::MatrixXd BundleAdjustment::blockCovariance() const {
   std::vector<const double*> blocks = {parameters_->left.data()};
   if (stereo_)
-    blocks.insert(blocks.end(), {parameters_->right.data(), parameters_->rotation_01.data(),
-                                 parameters_->direction_01.data(), parameters_->baseline_m.data()});
+    blocks.insert(blocks.end(), {parameters_->right.data(), parameters_->rotation_right_left.data(),
+                                 parameters_->direction_right_left.data(), parameters_->baseline_m.data()});
   int size = 0;
   for (const double* block : blocks) {
     if (!problem_->HasParameterBlock(block))

@@ -36,10 +36,10 @@ void validateOptions(const CalibrationOptions& options) {
       if (value && !std::isfinite(*value)) throw InvalidInputError("a fixed intrinsic value is not finite");
   if (options.fixed.baseline_m) requireFinitePositive(*options.fixed.baseline_m, "the fixed baseline");
   if (options.fixed.right_pose) {
-    const Eigen::Matrix3d& R = options.fixed.right_pose->R_01;
+    const Eigen::Matrix3d& R = options.fixed.right_pose->R_right_left;
     if (!R.allFinite() || (R * R.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-6 || R.determinant() < 0.0)
-      throw InvalidInputError("the fixed R_01 is not a rotation matrix");
-    requireFinitePositive(options.fixed.right_pose->T_01_m.norm(), "the fixed |T_01|");
+      throw InvalidInputError("the fixed R_right_left is not a rotation matrix");
+    requireFinitePositive(options.fixed.right_pose->t_right_left_m.norm(), "the fixed |t_right_left|");
   }
 }
 
@@ -153,8 +153,8 @@ void checkTargetCounts(const std::vector<CalibrationTarget>& targets, const Cali
 
 void checkBoardGeometry(const std::vector<CalibrationTarget>& targets, const CalibrationParameters& parameters,
                         const CalibrationProblem& problem) {
-  const Eigen::Matrix3d R_01 = parameters.R_01();
-  const Eigen::Vector3d T_01 = parameters.T_01_m();
+  const Eigen::Matrix3d R_right_left = parameters.R_right_left();
+  const Eigen::Vector3d t_right_left_m = parameters.t_right_left_m();
   std::vector<BoardPlane> left, right;
   for (size_t i = 0; i < targets.size(); ++i) {
     const Eigen::Matrix3d R = poseRotation(parameters.board_poses[i]);
@@ -162,7 +162,8 @@ void checkBoardGeometry(const std::vector<CalibrationTarget>& targets, const Cal
     const Eigen::Vector3d centre = R * Eigen::Vector3d(half * (targets[i].cols - 1), half * (targets[i].rows - 1), 0.0) +
                                    poseTranslation(parameters.board_poses[i]);
     if (targets[i].seenLeft()) left.push_back({R.col(2), centre});
-    if (problem.stereo && targets[i].seenRight()) right.push_back({R_01 * R.col(2), R_01 * centre + T_01});
+    if (problem.stereo && targets[i].seenRight())
+      right.push_back({R_right_left * R.col(2), R_right_left * centre + t_right_left_m});
   }
   checkCameraGeometry(left, problem.options.fixed.left, problem.options, cameraName(CameraId::kLeft));
   if (problem.stereo) checkCameraGeometry(right, problem.options.fixed.right, problem.options, cameraName(CameraId::kRight));

@@ -16,14 +16,14 @@ double sumSquaredDistances(const CalibrationTarget& target, const PoseBlock& pos
   const bool right = camera == CameraId::kRight;
   const Board& board = right ? target.right : target.left;
   const IntrinsicBlock& intrinsics = right ? parameters.right : parameters.left;
-  const Eigen::Matrix3d R_01 = parameters.R_01();
-  const Eigen::Vector3d T_01 = parameters.T_01_m();
+  const Eigen::Matrix3d R_right_left = parameters.R_right_left();
+  const Eigen::Vector3d t_right_left_m = parameters.t_right_left_m();
   const std::vector<cv::Point3d> points = boardPoints(target.rows, target.cols, square_m);
   double sum = 0.0;
   for (size_t k = 0; k < points.size(); ++k) {
     Eigen::Vector3d X;
     boardToLeftCamera(pose.data(), Eigen::Vector3d(points[k].x, points[k].y, points[k].z), X.data());
-    if (right) X = R_01 * X + T_01;
+    if (right) X = R_right_left * X + t_right_left_m;
     double uv[2];
     if (!projectWithIntrinsics(intrinsics.data(), X.data(), uv)) return INFINITY;
     sum += std::pow(uv[0] - board.corners_px[k].x, 2) + std::pow(uv[1] - board.corners_px[k].y, 2);

@@ -35,10 +35,10 @@ CameraModel cameraFromBlock(const IntrinsicBlock& block, const cv::Size& size_px
   return camera;
 }
 
-Eigen::Matrix3d CalibrationParameters::R_01() const { return angleAxisToMatrix(rotation_01.data()); }
+Eigen::Matrix3d CalibrationParameters::R_right_left() const { return angleAxisToMatrix(rotation_right_left.data()); }
 
-Eigen::Vector3d CalibrationParameters::T_01_m() const {
-  return baseline_m[0] * Eigen::Vector3d(direction_01[0], direction_01[1], direction_01[2]);
+Eigen::Vector3d CalibrationParameters::t_right_left_m() const {
+  return baseline_m[0] * Eigen::Vector3d(direction_right_left[0], direction_right_left[1], direction_right_left[2]);
 }
 
 void CalibrationParameters::setRightPose(const Eigen::Matrix3d& R, const Eigen::Vector3d& T_m) {
@@ -46,8 +46,8 @@ void CalibrationParameters::setRightPose(const Eigen::Matrix3d& R, const Eigen::
   const double length = T_m.norm();
   const Eigen::Vector3d direction = length > 0.0 ? Eigen::Vector3d(T_m / length) : Eigen::Vector3d(-1.0, 0.0, 0.0);
   for (int i = 0; i < 3; ++i) {
-    rotation_01[i] = angle_axis[i];
-    direction_01[i] = direction[i];
+    rotation_right_left[i] = angle_axis[i];
+    direction_right_left[i] = direction[i];
   }
   baseline_m[0] = length;
 }
@@ -56,8 +56,8 @@ StereoRig CalibrationParameters::rig(const cv::Size& left_size_px, const cv::Siz
   StereoRig rig;
   rig.left = cameraFromBlock(left, left_size_px);
   rig.right = cameraFromBlock(right, right_size_px);
-  rig.R_01 = R_01();
-  rig.T_01_m = T_01_m();
+  rig.R_right_left = R_right_left();
+  rig.t_right_left_m = t_right_left_m();
   return rig;
 }
 
@@ -91,10 +91,10 @@ Eigen::VectorXd reportedValues(const CalibrationParameters& parameters, bool ste
   for (int i = 0; i < kNumIntrinsics; ++i) values[i] = parameters.left[i];
   if (!stereo) return values;
   for (int i = 0; i < kNumIntrinsics; ++i) values[kNumIntrinsics + i] = parameters.right[i];
-  const Eigen::Vector3d T = parameters.T_01_m();
+  const Eigen::Vector3d T = parameters.t_right_left_m();
   for (int i = 0; i < 3; ++i) {
     values[2 * kNumIntrinsics + i] = T[i];
-    values[2 * kNumIntrinsics + 3 + i] = parameters.rotation_01[i];
+    values[2 * kNumIntrinsics + 3 + i] = parameters.rotation_right_left[i];
   }
   return values;
 }

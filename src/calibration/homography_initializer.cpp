@@ -40,7 +40,7 @@ double median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
-/// The right pose R_01, T_01 closest to all the boards' estimates: the rotation whose
+/// The right pose R_right_left, t_right_left closest to all the boards' estimates: the rotation whose
 /// summed angle to the others is smallest, the component-wise median translation.
 RigidPose robustRightPose(const std::vector<RigidPose>& estimates) {
   if (estimates.empty())
@@ -152,12 +152,12 @@ CalibrationParameters HomographyInitializer::initialize(const std::vector<Calibr
       if (!targets[i].seenRight()) continue;
       right_poses[i] = boardPose(targets[i].right, parameters.right, options_.square_m);
       if (!targets[i].seenLeft()) continue;
-      const Eigen::Matrix3d R_01 = right_poses[i].R * left_poses[i].R.transpose();
-      estimates.push_back({R_01, right_poses[i].t - R_01 * left_poses[i].t});
+      const Eigen::Matrix3d R_right_left = right_poses[i].R * left_poses[i].R.transpose();
+      estimates.push_back({R_right_left, right_poses[i].t - R_right_left * left_poses[i].t});
     }
     RigidPose right_pose;
     if (options_.fixed.right_pose) {
-      right_pose = {options_.fixed.right_pose->R_01, options_.fixed.right_pose->T_01_m};
+      right_pose = {options_.fixed.right_pose->R_right_left, options_.fixed.right_pose->t_right_left_m};
     } else {
       right_pose = robustRightPose(estimates);
       if (options_.fixed.baseline_m) right_pose.t *= *options_.fixed.baseline_m / right_pose.t.norm();

@@ -8,8 +8,8 @@ namespace {
 
 constexpr int kTranslationRow = 2 * kNumIntrinsics;      // tx, ty, tz
 constexpr int kRotationRow = 2 * kNumIntrinsics + 3;     // rx, ry, rz
-constexpr int kRotationBlock = 2 * kNumIntrinsics;       // ambient rotation_01
-constexpr int kDirectionBlock = 2 * kNumIntrinsics + 3;  // ambient direction_01
+constexpr int kRotationBlock = 2 * kNumIntrinsics;       // ambient rotation_right_left
+constexpr int kDirectionBlock = 2 * kNumIntrinsics + 3;  // ambient direction_right_left
 constexpr int kBaselineBlock = 2 * kNumIntrinsics + 6;   // ambient baseline
 
 /// Whether reported parameter i is held fixed.
@@ -69,9 +69,9 @@ Eigen::MatrixXd reportedParameterJacobian(const CalibrationParameters& parameter
   const int intrinsics = stereo ? 2 * kNumIntrinsics : kNumIntrinsics;
   J.topLeftCorner(intrinsics, intrinsics).setIdentity();
   if (!stereo) return J;
-  // T_01 = baseline * direction; R_01's rotation vector is the block itself.
+  // t_right_left = baseline * direction; R_right_left's rotation vector is the block itself.
   J.block<3, 3>(kTranslationRow, kDirectionBlock) = parameters.baseline_m[0] * Eigen::Matrix3d::Identity();
-  for (int i = 0; i < 3; ++i) J(kTranslationRow + i, kBaselineBlock) = parameters.direction_01[i];
+  for (int i = 0; i < 3; ++i) J(kTranslationRow + i, kBaselineBlock) = parameters.direction_right_left[i];
   J.block<3, 3>(kRotationRow, kRotationBlock).setIdentity();
   return J;
 }

@@ -109,8 +109,8 @@ CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem)
   result.rig = parameters.rig(left_size, right_size);
   if (!problem.stereo) {
     result.rig.right = CameraModel();
-    result.rig.R_01.setIdentity();
-    result.rig.T_01_m.setZero();
+    result.rig.R_right_left.setIdentity();
+    result.rig.t_right_left_m.setZero();
   }
   result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -152,7 +152,7 @@ void writeGroundTruth(const std::string& path, const GroundTruth& truth) {
     fs << "rig" << "{";
     writeCamera(fs, "left", truth.scene.rig.left);
     writeCamera(fs, "right", truth.scene.rig.right);
-    fs << "R_01" << toMat(truth.scene.rig.R_01) << "T_01_m" << toMat(truth.scene.rig.T_01_m) << "}";
+    fs << "R_01" << toMat(truth.scene.rig.R_right_left) << "T_01_m" << toMat(truth.scene.rig.t_right_left_m) << "}";
     fs << "render" << "{"
        << "supersampling" << o.supersampling << "blur_sigma_px" << o.blur_sigma_px << "noise_sigma"
        << o.noise_sigma << "gain" << o.gain << "black_level" << o.black_level << "white_level"
@@ -188,8 +188,8 @@ GroundTruth readGroundTruth(const std::string& path) {
   const cv::FileNode rig = r.child(root, "rig");
   truth.scene.rig.left = r.camera(r.child(rig, "left"));
   truth.scene.rig.right = r.camera(r.child(rig, "right"));
-  cv::cv2eigen(r.matrix(rig, "R_01", 3, 3, CV_64F), truth.scene.rig.R_01);
-  cv::cv2eigen(r.matrix(rig, "T_01_m", 3, 1, CV_64F), truth.scene.rig.T_01_m);
+  cv::cv2eigen(r.matrix(rig, "R_01", 3, 3, CV_64F), truth.scene.rig.R_right_left);
+  cv::cv2eigen(r.matrix(rig, "T_01_m", 3, 1, CV_64F), truth.scene.rig.t_right_left_m);
   truth.render = readRender(r, r.child(root, "render"));
 
   const cv::FileNode boards = r.child(root, "boards");

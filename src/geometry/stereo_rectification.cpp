@@ -14,14 +14,15 @@ StereoRectification computeRectification(const StereoRig& rig, const Rectificati
     throw InvalidInputError("rectification: both cameras need the same, non-empty image size");
   }
   if (options.size_rect_px.area() <= 0) throw InvalidInputError("rectification: empty rectified size");
-  if (!(rig.T_01_m.x() < 0.0) || std::abs(rig.T_01_m.x()) < std::abs(rig.T_01_m.y())) {
-    throw InvalidInputError("rectification: camera 01 must sit to the right of camera 00 (T_01 x < 0, horizontal rig)");
+  if (!(rig.t_right_left_m.x() < 0.0) || std::abs(rig.t_right_left_m.x()) < std::abs(rig.t_right_left_m.y())) {
+    throw InvalidInputError(
+        "rectification: camera 01 must sit to the right of camera 00 (t_right_left x < 0, horizontal rig)");
   }
-  cv::Mat R_01, T_01, R_rect_00, R_rect_01, P_rect_00, P_rect_01, Q;
-  cv::eigen2cv(rig.R_01, R_01);
-  cv::eigen2cv(rig.T_01_m, T_01);
-  cv::stereoRectify(rig.left.K(), rig.left.D(), rig.right.K(), rig.right.D(), raw_size, R_01, T_01, R_rect_00,
-                    R_rect_01, P_rect_00, P_rect_01, Q, cv::CALIB_ZERO_DISPARITY, options.alpha,
+  cv::Mat R_right_left, t_right_left_m, R_rect_00, R_rect_01, P_rect_00, P_rect_01, Q;
+  cv::eigen2cv(rig.R_right_left, R_right_left);
+  cv::eigen2cv(rig.t_right_left_m, t_right_left_m);
+  cv::stereoRectify(rig.left.K(), rig.left.D(), rig.right.K(), rig.right.D(), raw_size, R_right_left, t_right_left_m,
+                    R_rect_00, R_rect_01, P_rect_00, P_rect_01, Q, cv::CALIB_ZERO_DISPARITY, options.alpha,
                     options.size_rect_px);
   StereoRectification rectification;
   rectification.size_rect_px = options.size_rect_px;

@@ -165,8 +165,9 @@ StereoCalibration stereoFromCameraInfos(const CameraInfoCalibration& left, const
   StereoCalibration calibration;
   calibration.rig.left = left.model;
   calibration.rig.right = right.model;
-  calibration.rig.R_01 = right.R.transpose() * left.R;
-  calibration.rig.T_01_m = right.R.transpose() * (offsetInRectifiedFrame(right.P) - offsetInRectifiedFrame(left.P));
+  calibration.rig.R_right_left = right.R.transpose() * left.R;
+  calibration.rig.t_right_left_m =
+      right.R.transpose() * (offsetInRectifiedFrame(right.P) - offsetInRectifiedFrame(left.P));
   StereoRectification& rect = calibration.rectification;
   rect.size_rect_px = size;
   rect.R_rect_00 = left.R;

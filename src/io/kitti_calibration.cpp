@@ -152,14 +152,15 @@ KittiCalibration readKittiCalibration(const std::string& path) {
   StereoRig& rig = calibration.stereo.rig;
   rig.left = readCamera(file, "00");
   rig.right = readCamera(file, "01");
-  // R_xx, T_xx map camera 00 to camera xx; KITTI's R_00, T_00 are the identity up
-  // to rounding, composing keeps a file with another reference frame consistent.
+  // R_xx, T_xx map camera 00 to camera xx (R_01, T_01 are our R_right_left,
+  // t_right_left_m); KITTI's R_00, T_00 are the identity up to rounding, composing
+  // keeps a file with another reference frame consistent.
   const Eigen::Matrix3d R_00 = file.matrix<3, 3>("R_00");
   const Eigen::Vector3d T_00 = file.matrix<3, 1>("T_00");
   const Eigen::Matrix3d R_01 = file.matrix<3, 3>("R_01");
   const Eigen::Vector3d T_01 = file.matrix<3, 1>("T_01");
-  rig.R_01 = nearestRotation(R_01 * R_00.transpose());
-  rig.T_01_m = T_01 - rig.R_01 * T_00;
+  rig.R_right_left = nearestRotation(R_01 * R_00.transpose());
+  rig.t_right_left_m = T_01 - rig.R_right_left * T_00;
 
   StereoRectification& rect = calibration.stereo.rectification;
   rect.size_rect_px = file.size("S_rect_00");
@@ -182,7 +183,8 @@ void writeKittiCalibration(const std::string& path, const KittiCalibration& cali
   writeNumbers(out, "corner_dist", &calibration.corner_dist_m, 1);
   writeCamera(out, "00", rig.left, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), rect.size_rect_px,
               rect.R_rect_00, rect.P_rect_00);
-  writeCamera(out, "01", rig.right, rig.R_01, rig.T_01_m, rect.size_rect_px, rect.R_rect_01, rect.P_rect_01);
+  writeCamera(out, "01", rig.right, rig.R_right_left, rig.t_right_left_m, rect.size_rect_px, rect.R_rect_01,
+              rect.P_rect_01);
   const bool failed = std::ferror(out) != 0;
   if (std::fclose(out) != 0 || failed) throw IoError(path + ": write failed");
 }

@@ -209,18 +209,18 @@ void StereoCalibratorNode::publish(const core::CalibrationResult& result, const 
   left_info_pub_.publish(left);
   right_info_pub_.publish(right);
 
-  // X_1 = R_01 X_0 + T_01: the right camera's pose in the left frame is the inverse,
-  // X_0 = R_01^T X_1 - R_01^T T_01.
-  const Eigen::Matrix3d R_10 = result.rig.R_01.transpose();
-  const Eigen::Vector3d t_10 = -R_10 * result.rig.T_01_m;
+  // X_right = R_right_left X_left + t_right_left: the right camera's pose in the left frame is
+  // the inverse, X_left = R_right_left^T X_right - R_right_left^T t_right_left.
+  const Eigen::Matrix3d R_left_right = result.rig.R_right_left.transpose();
+  const Eigen::Vector3d t_left_right_m = -R_left_right * result.rig.t_right_left_m;
   geometry_msgs::TransformStamped transform;
   transform.header.stamp = last_stamp_;
   transform.header.frame_id = left_frame_id_;
   transform.child_frame_id = right_frame_id_;
-  transform.transform.translation.x = t_10.x();
-  transform.transform.translation.y = t_10.y();
-  transform.transform.translation.z = t_10.z();
-  transform.transform.rotation = toQuaternion(R_10);
+  transform.transform.translation.x = t_left_right_m.x();
+  transform.transform.translation.y = t_left_right_m.y();
+  transform.transform.translation.z = t_left_right_m.z();
+  transform.transform.rotation = toQuaternion(R_left_right);
   tf_broadcaster_.sendTransform(transform);
 
   markers_pub_.publish(boardMarkers(result, left_frame_id_, last_stamp_));

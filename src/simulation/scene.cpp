@@ -52,8 +52,8 @@ Eigen::Isometry3d T_cam_cam0(const StereoRig& rig, CameraId camera) {
   rigCamera(rig, camera);  // validates the index
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   if (camera == CameraId::kRight) {
-    T.linear() = rig.R_01;
-    T.translation() = rig.T_01_m;
+    T.linear() = rig.R_right_left;
+    T.translation() = rig.t_right_left_m;
   }
   return T;
 }

@@ -88,7 +88,7 @@ cv::Mat1f renderBackground(const Scene& scene, CameraId camera, const Background
   if (!(options.distance_m > 0.0) || options.rectangles < 0 || options.lines < 0 ||
       options.ceiling_bars < 0 || options.checker_strips < 0)
     throw InvalidInputError("BackgroundOptions: need distance_m > 0 and non-negative counts");
-  const double disparity_px = rig.right.fx * std::abs(rig.T_01_m.x()) / options.distance_m;
+  const double disparity_px = rig.right.fx * std::abs(rig.t_right_left_m.x()) / options.distance_m;
   const int pad = static_cast<int>(std::ceil(disparity_px)) + 1;
   const int width = std::max(rig.left.width_px, rig.right.width_px) + 2 * pad;
   const int height = std::max(rig.left.height_px, rig.right.height_px);

@@ -29,7 +29,7 @@ void validate(const RenderOptions& o) {
 /// maps to the camera by X = A (x, y, 0) + origin, where A need not be exactly a
 /// rotation (KITTI's 7-digit R_01 is orthonormal to about 1e-7 only): the plane's
 /// normal is a0 x a1 and board coordinates come from the dual basis of (a0, a1), so
-/// the render agrees exactly with X_1 = R_01 X_0 + T_01.
+/// the render agrees exactly with X_right = R_right_left X_left + t_right_left.
 struct BoardRaster {
   Eigen::Vector3d origin;          ///< board origin in the camera frame [m]
   Eigen::Vector3d normal;          ///< a0 x a1

@@ -133,8 +133,8 @@ SolverRun runOpenCv(const CalibrationFrame& frame, double square_m) {
     model.setD(cv::Matx<double, 1, 5>(D[camera].ptr<double>()));
   }
   for (int r = 0; r < 3; ++r) {
-    rig.T_01_m[r] = T.at<double>(r);
-    for (int c = 0; c < 3; ++c) rig.R_01(r, c) = R.at<double>(r, c);
+    rig.t_right_left_m[r] = T.at<double>(r);
+    for (int c = 0; c < 3; ++c) rig.R_right_left(r, c) = R.at<double>(r, c);
   }
   run.values = synthetic::reportedTruth(rig);
   return run;
@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
       options.square_m = args.square_m;
       const synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(options);
       const Eigen::VectorXd truth = synthetic::reportedTruth(scene.rig);
-      const double true_baseline = scene.rig.T_01_m.norm();
+      const double true_baseline = scene.rig.t_right_left_m.norm();
       const SolverRun ours = runOurs(synthetic::makeProblem(scene));
       const SolverRun opencv = runOpenCv(scene.frame, args.square_m);
       for (const SolverRun* run : {&ours, &opencv}) {

@@ -100,8 +100,8 @@ MethodRun runOpenCv(const OpenCvInput& input, const cv::Size& size_px) {
       model.setD(cv::Matx<double, 1, 5>(D[camera].ptr<double>()));
     }
     for (int r = 0; r < 3; ++r) {
-      run.rig.T_01_m[r] = T.at<double>(r);
-      for (int c = 0; c < 3; ++c) run.rig.R_01(r, c) = R.at<double>(r, c);
+      run.rig.t_right_left_m[r] = T.at<double>(r);
+      for (int c = 0; c < 3; ++c) run.rig.R_right_left(r, c) = R.at<double>(r, c);
     }
     run.ok = true;
   } catch (const cv::Exception& e) {
@@ -252,7 +252,7 @@ Errors evaluate(const MethodRun& run, const core::GroundTruth& truth) {
   e.values[3] = run.rig.right.fx - rig.right.fx;
   e.values[4] = run.rig.right.cx - rig.right.cx;
   e.values[5] = run.rig.right.cy - rig.right.cy;
-  e.values[6] = 1e3 * (run.rig.T_01_m.norm() - rig.T_01_m.norm());
+  e.values[6] = 1e3 * (run.rig.t_right_left_m.norm() - rig.t_right_left_m.norm());
   e.values[7] = run.rms_px;
   const core::StereoRectification rect = core::computeRectification(run.rig);
   const core::RectifiedCamera left(run.rig.left, rect.R_rect_00, rect.P_rect_00, rect.size_rect_px);

@@ -22,7 +22,7 @@ Eigen::VectorXd truthValues(const core::StereoRig& rig, bool stereo) {
   core::CalibrationParameters parameters;
   parameters.left = core::intrinsicBlock(rig.left);
   parameters.right = core::intrinsicBlock(rig.right);
-  parameters.setRightPose(rig.R_01, rig.T_01_m);
+  parameters.setRightPose(rig.R_right_left, rig.t_right_left_m);
   return core::reportedValues(parameters, stereo);
 }
 
@@ -57,8 +57,8 @@ int run(int argc, char** argv) {
     if (groups[i] == "extrinsics" && names[i][0] == 't') T_estimated[names[i][1] - 'x'] = value;
   }
   if (stereo) {
-    std::printf("%-14s %14.7g %11s %14.7g %12.4g\n", "baseline_m", T_estimated.norm(), "", rig.T_01_m.norm(),
-                T_estimated.norm() - rig.T_01_m.norm());
+    std::printf("%-14s %14.7g %11s %14.7g %12.4g\n", "baseline_m", T_estimated.norm(), "", rig.t_right_left_m.norm(),
+                T_estimated.norm() - rig.t_right_left_m.norm());
   }
   std::printf("rms_px: left %.4f", static_cast<double>(report["rms_px"]["left"]));
   if (stereo) std::printf(", right %.4f", static_cast<double>(report["rms_px"]["right"]));

@@ -77,7 +77,7 @@ TEST(CalibrationDegenerate, NoBoardSeenByBothCameras) {
   CalibrationProblem problem = synthetic::makeProblem(scene);
   expectError<CalibrationError>(problem, "no board is seen by both cameras");
   // With the right pose given, each camera calibrates from its own boards.
-  problem.options.fixed.right_pose = FixedRightPose{scene.rig.R_01, scene.rig.T_01_m};
+  problem.options.fixed.right_pose = FixedRightPose{scene.rig.R_right_left, scene.rig.t_right_left_m};
   EXPECT_NO_THROW(StereoCalibrator().calibrate(problem));
 }
 

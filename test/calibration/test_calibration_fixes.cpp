@@ -44,13 +44,13 @@ TEST(CalibrationFixes, FixedBaselineKeepsTheLengthAndFreesTheDirection) {
   CalibrationProblem problem = noisyProblem();
   problem.options.fixed.baseline_m = 0.54;
   const CalibrationResult result = StereoCalibrator().calibrate(problem);
-  EXPECT_NEAR(result.rig.T_01_m.norm(), 0.54, 1e-12);
-  const Eigen::Vector3d truth = StereoRig::kitti_2011_09_26().T_01_m;
-  EXPECT_GT(result.rig.T_01_m.normalized().dot(truth.normalized()), std::cos(0.01));
-  // The sigma of T_01 lies across the direction only.
+  EXPECT_NEAR(result.rig.t_right_left_m.norm(), 0.54, 1e-12);
+  const Eigen::Vector3d truth = StereoRig::kitti_2011_09_26().t_right_left_m;
+  EXPECT_GT(result.rig.t_right_left_m.normalized().dot(truth.normalized()), std::cos(0.01));
+  // The sigma of t_right_left lies across the direction only.
   const int tx = result.parameterIndex("extrinsics.tx");
   const Eigen::Matrix3d cov_T = result.covariance.block<3, 3>(tx, tx);
-  const Eigen::Vector3d d = result.rig.T_01_m.normalized();
+  const Eigen::Vector3d d = result.rig.t_right_left_m.normalized();
   EXPECT_LT(d.dot(cov_T * d), 1e-6 * cov_T.trace());
   EXPECT_GT(result.parameter("extrinsics.ty").sigma, 0.0);
 }
@@ -58,12 +58,12 @@ TEST(CalibrationFixes, FixedBaselineKeepsTheLengthAndFreesTheDirection) {
 TEST(CalibrationFixes, FixedRightPoseKeepsItExactly) {
   CalibrationProblem problem = noisyProblem();
   FixedRightPose pose;
-  pose.R_01 = Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.0, 1.0, 0.2).normalized()).toRotationMatrix();
-  pose.T_01_m = Eigen::Vector3d(-0.5, 0.0, 0.01);
+  pose.R_right_left = Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.0, 1.0, 0.2).normalized()).toRotationMatrix();
+  pose.t_right_left_m = Eigen::Vector3d(-0.5, 0.0, 0.01);
   problem.options.fixed.right_pose = pose;
   const CalibrationResult result = StereoCalibrator().calibrate(problem);
-  EXPECT_NEAR((result.rig.R_01 - pose.R_01).norm(), 0.0, 1e-14);
-  EXPECT_NEAR((result.rig.T_01_m - pose.T_01_m).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((result.rig.R_right_left - pose.R_right_left).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((result.rig.t_right_left_m - pose.t_right_left_m).norm(), 0.0, 1e-14);
   for (const char* name : {"tx", "ty", "tz", "rx", "ry", "rz"}) {
     EXPECT_TRUE(result.parameter(std::string("extrinsics.") + name).fixed);
     EXPECT_EQ(result.parameter(std::string("extrinsics.") + name).sigma, 0.0);

@@ -71,8 +71,8 @@ TEST(GroundTruth, WriteReadRoundTripIsExact) {
 
   expectSameCamera(read.scene.rig.left, truth.scene.rig.left);
   expectSameCamera(read.scene.rig.right, truth.scene.rig.right);
-  EXPECT_TRUE(read.scene.rig.R_01 == truth.scene.rig.R_01);
-  EXPECT_TRUE(read.scene.rig.T_01_m == truth.scene.rig.T_01_m);
+  EXPECT_TRUE(read.scene.rig.R_right_left == truth.scene.rig.R_right_left);
+  EXPECT_TRUE(read.scene.rig.t_right_left_m == truth.scene.rig.t_right_left_m);
   EXPECT_EQ(read.render.seed, render.seed);
   EXPECT_EQ(read.render.gain, render.gain);
   EXPECT_EQ(read.render.supersampling, render.supersampling);

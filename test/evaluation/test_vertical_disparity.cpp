@@ -36,7 +36,8 @@ TEST(VerticalDisparity, RightCameraTurnedAboutTheBaselineShiftsTheRows) {
   StereoRig believed = truth.scene.rig;
   // 0.01 deg about the x axis moves the right image's rows by about fy * 1.75e-4 = 0.17 px.
   const double angle_rad = 0.01 * M_PI / 180.0;
-  believed.R_01 = Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitX()).toRotationMatrix() * believed.R_01;
+  believed.R_right_left =
+      Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitX()).toRotationMatrix() * believed.R_right_left;
   const VerticalDisparity disparity = measure(truth, calibrationOf(believed));
   const double expected_px = believed.left.fy * angle_rad;
   EXPECT_NEAR(std::abs(disparity.mean_px), expected_px, 0.3 * expected_px);

@@ -90,7 +90,9 @@ TEST(PointConverter, RectifiedRowsOfTrueStereoPointsAlign) {
     const double z = depth(rng);
     const Eigen::Vector3d X_0(lateral(rng) * z, 0.3 * lateral(rng) * z, z);
     Eigen::Vector2d raw_left, raw_right, rect_left, rect_right;
-    if (!rig.left.project(X_0, &raw_left) || !rig.right.project(rig.R_01 * X_0 + rig.T_01_m, &raw_right)) continue;
+    if (!rig.left.project(X_0, &raw_left) ||
+        !rig.right.project(rig.R_right_left * X_0 + rig.t_right_left_m, &raw_right))
+      continue;
     if (!rig.left.inImage(raw_left) || !rig.right.inImage(raw_right)) continue;
     ASSERT_TRUE(left.convert(raw_left, PixelSpace::kRaw, PixelSpace::kRectifiedA, &rect_left));
     ASSERT_TRUE(right.convert(raw_right, PixelSpace::kRaw, PixelSpace::kRectifiedA, &rect_right));

@@ -32,7 +32,7 @@ AlignmentErrors alignmentErrors(const StereoRig& rig, const StereoRectification&
   for (int i = 0; i < 200; ++i) {
     const double z = depth(rng);
     const Eigen::Vector3d X_0(lateral(rng) * z, 0.3 * lateral(rng) * z, z);
-    const Eigen::Vector3d X_1 = rig.R_01 * X_0 + rig.T_01_m;
+    const Eigen::Vector3d X_1 = rig.R_right_left * X_0 + rig.t_right_left_m;
     const Eigen::Vector3d left = K_left * (rect.R_rect_00 * X_0);
     const Eigen::Vector3d right = K_right * (rect.R_rect_01 * X_1);
     const Eigen::Vector3d right_devkit = rect.P_rect_01 * (rect.R_rect_00 * X_0).homogeneous();
@@ -49,7 +49,7 @@ TEST(StereoRectification, RowsAlignForTheKittiRig) {
   const AlignmentErrors errors = alignmentErrors(rig, rect);
   EXPECT_LT(errors.row_px, 1e-9);
   EXPECT_LT(errors.devkit_px, 1e-9);
-  EXPECT_NEAR(rect.baseline_m(), rig.T_01_m.norm(), 1e-9);
+  EXPECT_NEAR(rect.baseline_m(), rig.t_right_left_m.norm(), 1e-9);
   EXPECT_DOUBLE_EQ(rect.P_rect_00(0, 0), rect.P_rect_01(0, 0));
   EXPECT_DOUBLE_EQ(rect.P_rect_00(1, 2), rect.P_rect_01(1, 2));
   EXPECT_DOUBLE_EQ(rect.P_rect_00(0, 2), rect.P_rect_01(0, 2));
@@ -72,7 +72,7 @@ TEST(StereoRectification, KittisOwnRectificationAlignsTheSameWay) {
   const AlignmentErrors kitti_errors = alignmentErrors(kitti.rig, kitti.rectification);
   EXPECT_LT(kitti_errors.row_px, 1e-4);
   EXPECT_LT(kitti_errors.devkit_px, 1e-2);
-  EXPECT_LT((kitti.rig.R_01 - test::kittiRig().R_01).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((kitti.rig.R_right_left - test::kittiRig().R_right_left).cwiseAbs().maxCoeff(), 1e-15);
   const StereoRectification ours = computeRectification(kitti.rig);
   const AlignmentErrors our_errors = alignmentErrors(kitti.rig, ours);
   EXPECT_LT(our_errors.row_px, 1e-9);
@@ -91,7 +91,7 @@ TEST(StereoRectification, RejectsUnusableRigs) {
   rig.right.width_px = 1000;
   EXPECT_THROW(computeRectification(rig), InvalidInputError);
   rig = StereoRig::kitti_2011_09_26();
-  rig.T_01_m = -rig.T_01_m;
+  rig.t_right_left_m = -rig.t_right_left_m;
   EXPECT_THROW(computeRectification(rig), InvalidInputError);
   rig = StereoRig::kitti_2011_09_26();
   EXPECT_THROW(computeRectification(rig, {cv::Size(0, 375), 0.0}), InvalidInputError);

@@ -37,7 +37,7 @@ StereoCalibration identityCalibration() {
     camera->cx = 319.5;
     camera->cy = 179.5;
   }
-  calibration.rig.T_01_m = {-0.5, 0.0, 0.0};
+  calibration.rig.t_right_left_m = {-0.5, 0.0, 0.0};
   calibration.rectification = computeRectification(calibration.rig, {cv::Size(640, 360), 0.0});
   return calibration;
 }

@@ -71,8 +71,8 @@ TEST(CalibrationOutputs, StereoFilesReadBackAsTheResult) {
   expectKittiNear(kitti.corner_dist_m, result.square_m);
   expectCameraNear(kitti.stereo.rig.left, result.rig.left, 1e-6);
   expectCameraNear(kitti.stereo.rig.right, result.rig.right, 1e-6);
-  expectMatrixNear(kitti.stereo.rig.R_01, result.rig.R_01, 2e-6);
-  expectMatrixNear(kitti.stereo.rig.T_01_m, result.rig.T_01_m, 1e-6);
+  expectMatrixNear(kitti.stereo.rig.R_right_left, result.rig.R_right_left, 2e-6);
+  expectMatrixNear(kitti.stereo.rig.t_right_left_m, result.rig.t_right_left_m, 1e-6);
 
   RectificationOptions rectification;
   rectification.size_rect_px = options.size_rect_px;
@@ -82,7 +82,7 @@ TEST(CalibrationOutputs, StereoFilesReadBackAsTheResult) {
   expectMatrixNear(kitti.stereo.rectification.R_rect_01, expected.R_rect_01, 1e-6);
   expectMatrixNear(kitti.stereo.rectification.P_rect_00, expected.P_rect_00, 1e-6);
   expectMatrixNear(kitti.stereo.rectification.P_rect_01, expected.P_rect_01, 1e-6);
-  EXPECT_NEAR(kitti.stereo.rectification.baseline_m(), result.rig.T_01_m.norm(), 1e-6);
+  EXPECT_NEAR(kitti.stereo.rectification.baseline_m(), result.rig.t_right_left_m.norm(), 1e-6);
 
   const CameraInfoCalibration left = readCameraInfoYaml((dir / "left.yaml").string());
   const CameraInfoCalibration right = readCameraInfoYaml((dir / "right.yaml").string());

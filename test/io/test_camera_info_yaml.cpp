@@ -37,8 +37,8 @@ TEST(CameraInfoYaml, StereoCalibrationSurvivesTheCameraInfoPair) {
   const StereoCalibration back =
       stereoFromCameraInfos(cameraInfoFromStereo(calibration, CameraId::kLeft, "left"),
                             cameraInfoFromStereo(calibration, CameraId::kRight, "right"));
-  EXPECT_LT((back.rig.R_01 - calibration.rig.R_01).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_LT((back.rig.T_01_m - calibration.rig.T_01_m).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((back.rig.R_right_left - calibration.rig.R_right_left).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((back.rig.t_right_left_m - calibration.rig.t_right_left_m).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_EQ(back.rectification.size_rect_px, cv::Size(1392, 512));
 }
 

@@ -41,8 +41,8 @@ TEST(KittiCalibration, WriteThenReadGivesTheWrittenNumbers) {
   // "%e" keeps 7 significant digits.
   expectSameCamera(read.stereo.rig.left, original.stereo.rig.left, 1e-6);
   expectSameCamera(read.stereo.rig.right, original.stereo.rig.right, 1e-6);
-  EXPECT_LT((read.stereo.rig.R_01 - original.stereo.rig.R_01).cwiseAbs().maxCoeff(), 1e-6);
-  EXPECT_LT((read.stereo.rig.T_01_m - original.stereo.rig.T_01_m).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((read.stereo.rig.R_right_left - original.stereo.rig.R_right_left).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((read.stereo.rig.t_right_left_m - original.stereo.rig.t_right_left_m).cwiseAbs().maxCoeff(), 1e-6);
   const StereoRectification& a = read.stereo.rectification;
   const StereoRectification& b = original.stereo.rectification;
   EXPECT_EQ(a.size_rect_px, b.size_rect_px);
@@ -67,7 +67,7 @@ TEST(KittiCalibration, ReadsKittisOwnFileAndWritesItsFormat) {
   expectSameCamera(calibration.stereo.rig.left, StereoRig::kitti_2011_09_26().left, 1e-12);
   expectSameCamera(calibration.stereo.rig.right, StereoRig::kitti_2011_09_26().right, 1e-12);
   EXPECT_DOUBLE_EQ(calibration.stereo.rig.left.fx, 984.2439);
-  EXPECT_NEAR(calibration.stereo.rig.T_01_m.x(), -0.537, 1e-12);
+  EXPECT_NEAR(calibration.stereo.rig.t_right_left_m.x(), -0.537, 1e-12);
   EXPECT_EQ(calibration.stereo.rectification.size_rect_px, cv::Size(1242, 375));
   EXPECT_DOUBLE_EQ(calibration.stereo.rectification.P_rect_00(0, 0), 721.5377);
   EXPECT_NEAR(calibration.stereo.rectification.baseline_m(), 387.5744 / 721.5377, 1e-12);

@@ -62,7 +62,7 @@ TEST_F(CalibrateCli, PairAndBagGiveTheSameCalibrationCloseToTheTruth) {
     EXPECT_NEAR(a->k2, b->k2, 1e-6);
     EXPECT_NEAR(a->k3, b->k3, 1e-6);
   }
-  EXPECT_NEAR((kitti.stereo.rig.T_01_m - from_bag_kitti.stereo.rig.T_01_m).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((kitti.stereo.rig.t_right_left_m - from_bag_kitti.stereo.rig.t_right_left_m).norm(), 0.0, 1e-6);
 
   const ToolRun compared = run("compare_calibration",
                                "--truth " + path("scene/ground_truth.yaml") + " --report " + path("pair/report.yaml"));
@@ -89,7 +89,7 @@ TEST_F(CalibrateCli, FixedParametersKeepTheirValues) {
   const oneshot_calib::core::KittiCalibration kitti =
       oneshot_calib::core::readKittiCalibration(path("fixed/calib_cam_to_cam.txt"));
   EXPECT_NEAR(kitti.stereo.rig.left.fx, 975.5, 1e-3);
-  EXPECT_NEAR(kitti.stereo.rig.T_01_m.norm(), 0.54, 1e-6);
+  EXPECT_NEAR(kitti.stereo.rig.t_right_left_m.norm(), 0.54, 1e-6);
 }
 
 TEST_F(CalibrateCli, UnusableInputExitsWith2AndOneLine) {

@@ -209,8 +209,8 @@ TEST_F(FullChainTest, RectifiedImagesAlignTheTrueCornersRows) {
   ASSERT_TRUE(std::filesystem::exists(kitti_path)) << kitti_path;
   const core::StereoCalibration kitti = core::readKittiCalibration(kitti_path).stereo;
   const core::StereoCalibration published = core::stereoFromCameraInfos(calibration["left"], calibration["right"]);
-  EXPECT_LT((kitti.rig.R_01 - published.rig.R_01).cwiseAbs().maxCoeff(), 1e-6) << kitti_path;
-  EXPECT_LT((kitti.rig.T_01_m - published.rig.T_01_m).cwiseAbs().maxCoeff(), 1e-6) << kitti_path;
+  EXPECT_LT((kitti.rig.R_right_left - published.rig.R_right_left).cwiseAbs().maxCoeff(), 1e-6) << kitti_path;
+  EXPECT_LT((kitti.rig.t_right_left_m - published.rig.t_right_left_m).cwiseAbs().maxCoeff(), 1e-6) << kitti_path;
   EXPECT_NEAR(kitti.rig.left.fx, published.rig.left.fx, 1e-6 * published.rig.left.fx) << kitti_path;
   EXPECT_NEAR(kitti.rig.right.k1, published.rig.right.k1, 1e-6) << kitti_path;
   std::filesystem::remove_all(output_dir);

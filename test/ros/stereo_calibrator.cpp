@@ -75,7 +75,7 @@ TEST(StereoCalibratorNode, CalibratesARenderedSceneFromTheDetectorsBoards) {
   EXPECT_NEAR(left_info->K[2], scene.rig.left.cx, 8.0);
   EXPECT_NEAR(left_info->K[5], scene.rig.left.cy, 8.0);
   const double baseline_m = -right_info->P[3] / right_info->P[0];
-  EXPECT_NEAR(baseline_m, scene.rig.T_01_m.norm(), 0.01);
+  EXPECT_NEAR(baseline_m, scene.rig.t_right_left_m.norm(), 0.01);
   EXPECT_EQ(right_info->P[7], 0.0);
 
   tf2_ros::Buffer buffer;
@@ -86,7 +86,7 @@ TEST(StereoCalibratorNode, CalibratesARenderedSceneFromTheDetectorsBoards) {
   const geometry_msgs::TransformStamped right_in_left =
       buffer.lookupTransform("camera_gray_left", "camera_gray_right", ros::Time(0));
   // The right camera sits at +baseline on the left camera's x axis.
-  EXPECT_NEAR(right_in_left.transform.translation.x, scene.rig.T_01_m.norm(), 0.01);
+  EXPECT_NEAR(right_in_left.transform.translation.x, scene.rig.t_right_left_m.norm(), 0.01);
   EXPECT_NEAR(right_in_left.transform.translation.y, 0.0, 0.02);
 
   // One marker per board placement: a board the matcher leaves unpaired has a pose

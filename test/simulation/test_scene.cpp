@@ -51,7 +51,7 @@ TEST(Scene, RightCameraUsesKittiConvention) {
   const StereoRig rig = StereoRig::kitti_2011_09_26();
   const Eigen::Vector3d X0(0.3, -0.2, 5.0);
   EXPECT_TRUE((T_cam_cam0(rig, CameraId::kLeft) * X0).isApprox(X0));
-  EXPECT_TRUE((T_cam_cam0(rig, CameraId::kRight) * X0).isApprox(rig.R_01 * X0 + rig.T_01_m, 1e-15));
+  EXPECT_TRUE((T_cam_cam0(rig, CameraId::kRight) * X0).isApprox(rig.R_right_left * X0 + rig.t_right_left_m, 1e-15));
   EXPECT_THROW(T_cam_cam0(rig, static_cast<CameraId>(2)), InvalidInputError);
   EXPECT_THROW(rigCamera(rig, static_cast<CameraId>(-1)), InvalidInputError);
 }

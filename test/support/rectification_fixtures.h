@@ -11,12 +11,12 @@
 
 namespace oneshot_calib::core::test {
 
-/// KITTI's 2011_09_26 grey rig, R_01 made exactly orthonormal (the printed digits
+/// KITTI's 2011_09_26 grey rig, R_right_left made exactly orthonormal (the printed digits
 /// leave it ~1e-7 off).
 inline StereoRig kittiRig() {
   StereoRig rig = StereoRig::kitti_2011_09_26();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(rig.R_01, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  rig.R_01 = svd.matrixU() * svd.matrixV().transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(rig.R_right_left, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  rig.R_right_left = svd.matrixU() * svd.matrixV().transpose();
   return rig;
 }
 
@@ -47,8 +47,9 @@ inline StereoCalibration perturbedKittiCalibration() {
   rig.right.fy -= 2.0;
   rig.right.cy += 2.5;
   rig.right.p2 += 5e-4;
-  rig.R_01 = Eigen::AngleAxisd(0.004, Eigen::Vector3d(0.2, 1.0, -0.3).normalized()).toRotationMatrix() * rig.R_01;
-  rig.T_01_m.x() -= 0.004;
+  rig.R_right_left =
+      Eigen::AngleAxisd(0.004, Eigen::Vector3d(0.2, 1.0, -0.3).normalized()).toRotationMatrix() * rig.R_right_left;
+  rig.t_right_left_m.x() -= 0.004;
   calibration.rectification = computeRectification(rig);
   return calibration;
 }

@@ -15,7 +15,7 @@
 namespace oneshot_calib::core {
 
 /// Returns the number of poses replaced. Targets seen by the left camera use it;
-/// targets seen only by the right camera are reseeded through R_01, T_01.
+/// targets seen only by the right camera are reseeded through R_right_left, t_right_left.
 int reseedBoardPoses(const std::vector<CalibrationTarget>& targets, double square_m,
                      CalibrationParameters* parameters);
 

@@ -1,7 +1,7 @@
 #pragma once
 /// The Ceres problem of the calibration: one residual per corner and camera
 /// (reprojection_error.h), parameter blocks per camera intrinsics (9), the right
-/// pose (angle-axis of R_01, unit direction of T_01 on a sphere manifold, baseline
+/// pose (angle-axis of R_right_left, unit direction of t_right_left on a sphere manifold, baseline
 /// length) and one 6-DoF pose per board placement. Fixed intrinsics are held by a
 /// SubsetManifold, a fixed baseline or right pose by constant blocks.
 #include <memory>
@@ -43,7 +43,7 @@ class BundleAdjustment {
   SolveSummary solve();
 
   /// Covariance (unscaled, ambient coordinates) of the blocks left intrinsics (9),
-  /// and in stereo mode right intrinsics (9), rotation_01 (3), direction_01 (3),
+  /// and in stereo mode right intrinsics (9), rotation_right_left (3), direction_right_left (3),
   /// baseline (1). Throws CalibrationError when the Jacobian is rank-deficient.
   Eigen::MatrixXd blockCovariance() const;
 

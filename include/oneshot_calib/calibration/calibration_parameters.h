@@ -24,14 +24,14 @@ CameraModel cameraFromBlock(const IntrinsicBlock& block, const cv::Size& size_px
 struct CalibrationParameters {
   IntrinsicBlock left{};
   IntrinsicBlock right{};
-  std::array<double, 3> rotation_01{};   ///< R_01 as angle-axis [rad]
-  std::array<double, 3> direction_01{};  ///< T_01 / |T_01| (unit vector)
-  std::array<double, 1> baseline_m{};    ///< |T_01| [m]
+  std::array<double, 3> rotation_right_left{};   ///< R_right_left as angle-axis [rad]
+  std::array<double, 3> direction_right_left{};  ///< t_right_left / |t_right_left| (unit vector)
+  std::array<double, 1> baseline_m{};            ///< |t_right_left| [m]
   std::vector<PoseBlock> board_poses;    ///< one per CalibrationTarget
 
-  Eigen::Matrix3d R_01() const;
-  Eigen::Vector3d T_01_m() const;
-  void setRightPose(const Eigen::Matrix3d& R_01, const Eigen::Vector3d& T_01_m);
+  Eigen::Matrix3d R_right_left() const;
+  Eigen::Vector3d t_right_left_m() const;
+  void setRightPose(const Eigen::Matrix3d& R_right_left, const Eigen::Vector3d& t_right_left_m);
   /// The rig with these parameters and the given image sizes.
   StereoRig rig(const cv::Size& left_size_px, const cv::Size& right_size_px) const;
 };
@@ -42,8 +42,8 @@ Eigen::Vector3d poseTranslation(const PoseBlock& pose);
 PoseBlock poseBlock(const Eigen::Matrix3d& R_0b, const Eigen::Vector3d& t_0b_m);
 
 /// The parameters reported with a sigma: 9 intrinsics of the left camera, in stereo
-/// mode 9 of the right and the extrinsics tx, ty, tz [m] (T_01) and rx, ry, rz [rad]
-/// (R_01 as rotation vector).
+/// mode 9 of the right and the extrinsics tx, ty, tz [m] (t_right_left) and rx, ry, rz [rad]
+/// (R_right_left as rotation vector).
 inline int reportedParameterCount(bool stereo) { return stereo ? 2 * kNumIntrinsics + 6 : kNumIntrinsics; }
 /// Group of each reported parameter: "left", "right" or "extrinsics".
 std::vector<std::string> reportedParameterGroups(bool stereo);

@@ -2,9 +2,10 @@
 /// Input of a stereo (or mono) calibration: frames of detected boards and options.
 ///
 /// Model (docs/calibration.md): per camera fx, fy, cx, cy, k1, k2, p1, p2, k3
-/// (camera_model.h); the right camera's pose X_1 = R_01 X_0 + T_01 with T_01 written
-/// as baseline_m * direction; one pose per physical board placement mapping board
-/// points (col * square_m, row * square_m, 0) into the left camera frame.
+/// (camera_model.h); the right camera's pose X_right = R_right_left X_left +
+/// t_right_left with t_right_left written as baseline_m * direction; one pose per
+/// physical board placement mapping board points (col * square_m, row * square_m, 0)
+/// into the left camera frame.
 #include <array>
 #include <optional>
 #include <string>
@@ -38,15 +39,15 @@ struct CameraFixes {
 
 /// The right camera's pose, held fixed as a whole.
 struct FixedRightPose {
-  Eigen::Matrix3d R_01 = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d T_01_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_right_left = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d t_right_left_m = Eigen::Vector3d::Zero();
 };
 
 /// Parameters held fixed during the solve (e.g. by the grid-search refinement).
 struct FixedParameters {
   CameraFixes left;
   CameraFixes right;
-  /// The baseline |T_01| held at this value [m]; the direction of T_01 stays free.
+  /// The baseline |t_right_left| held at this value [m]; the direction of t_right_left stays free.
   std::optional<double> baseline_m;
   /// The whole right pose held at this value (takes precedence over baseline_m).
   std::optional<FixedRightPose> right_pose;

@@ -1,6 +1,6 @@
 #pragma once
 /// Uncertainty of the reported parameters from the covariance of the parameter
-/// blocks: propagation to tx, ty, tz (T_01 = baseline * direction), scaling by the
+/// blocks: propagation to tx, ty, tz (t_right_left = baseline * direction), scaling by the
 /// residual variance, correlations and the weakly-constrained flags.
 #include <vector>
 

@@ -86,21 +86,21 @@ class LeftReprojectionError : public CornerObservation {
 };
 
 /// A corner in the right camera. Parameters: right intrinsics (9), board pose (6),
-/// R_01 as angle-axis (3), direction of T_01 (3, unit), baseline |T_01| (1):
-/// X_1 = R_01 X_0 + baseline * direction.
+/// R_right_left as angle-axis (3), direction of t_right_left (3, unit), baseline
+/// |t_right_left| (1): X_right = R_right_left X_left + baseline * direction.
 class RightReprojectionError : public CornerObservation {
  public:
   using CornerObservation::CornerObservation;
 
   template <typename T>
-  bool operator()(const T* intrinsics, const T* pose, const T* rotation_01, const T* direction_01,
+  bool operator()(const T* intrinsics, const T* pose, const T* rotation_right_left, const T* direction_right_left,
                   const T* baseline, T* residuals) const {
-    T X_0[3];
-    boardToLeftCamera(pose, X_board_m_, X_0);
-    T X_1[3];
-    ceres::AngleAxisRotatePoint(rotation_01, X_0, X_1);
-    for (int i = 0; i < 3; ++i) X_1[i] += baseline[0] * direction_01[i];
-    return whitenedResidual(intrinsics, X_1, residuals);
+    T X_left[3];
+    boardToLeftCamera(pose, X_board_m_, X_left);
+    T X_right[3];
+    ceres::AngleAxisRotatePoint(rotation_right_left, X_left, X_right);
+    for (int i = 0; i < 3; ++i) X_right[i] += baseline[0] * direction_right_left[i];
+    return whitenedResidual(intrinsics, X_right, residuals);
   }
 
   static ceres::CostFunction* Create(const Eigen::Vector2d& observed_px, const Eigen::Matrix2d& whitening,

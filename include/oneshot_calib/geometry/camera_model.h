@@ -42,13 +42,14 @@ struct CameraModel {
   bool inImage(const Eigen::Vector2d& uv_px, double margin_px = 0.0) const;
 };
 
-/// A stereo rig in KITTI's convention: a point X_0 in the left (00) camera frame
-/// is X_1 = R_01 X_0 + T_01 in the right (01) camera frame.
+/// A stereo rig: a point X_left in the left (KITTI 00) camera frame is
+/// X_right = R_right_left X_left + t_right_left_m in the right (01) camera frame
+/// (docs/conventions.md; KITTI's R_01, T_01, converted in kitti_calibration.cpp).
 struct StereoRig {
   CameraModel left;   ///< camera 00
   CameraModel right;  ///< camera 01
-  Eigen::Matrix3d R_01 = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d T_01_m = Eigen::Vector3d::Zero();  ///< [m]
+  Eigen::Matrix3d R_right_left = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d t_right_left_m = Eigen::Vector3d::Zero();  ///< [m]
 
   /// The grey cameras 00/01 of KITTI's 2011_09_26 calib_cam_to_cam.txt (built in,
   /// so a fresh machine needs no data files).

@@ -37,8 +37,8 @@ CameraInfoCalibration rectifiedCameraInfo(const StereoCalibration& calibration, 
 /// The camera a camera_info describes; its rectified size is its image size (ROS).
 RectifiedCamera rectifiedCamera(const CameraInfoCalibration& info);
 /// The stereo calibration of a left and right camera_info pair (ROS convention:
-/// both P project points of the left rectified frame): R_01 = R_r^T R_l,
-/// T_01 = R_r^T (K_r^-1 P_r[:,3] - K_l^-1 P_l[:,3]), rectified size = raw size.
+/// both P project points of the left rectified frame): R_right_left = R_r^T R_l,
+/// t_right_left = R_r^T (K_r^-1 P_r[:,3] - K_l^-1 P_l[:,3]), rectified size = raw size.
 /// Throws InvalidInputError if the two image sizes differ.
 StereoCalibration stereoFromCameraInfos(const CameraInfoCalibration& left, const CameraInfoCalibration& right);
 

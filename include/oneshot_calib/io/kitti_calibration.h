@@ -12,7 +12,7 @@ namespace oneshot_calib::core {
 struct KittiCalibration {
   std::string calib_time;          ///< e.g. "09-Jan-2012 13:57:47"
   double corner_dist_m = 0.0995;   ///< checkerboard square size [m]
-  /// rig: S_xx, K_xx, D_xx; R_01, T_01 (R_00 = I, T_00 = 0);
+  /// rig: S_xx, K_xx, D_xx; R_01, T_01 (R_00 = I, T_00 = 0) as R_right_left, t_right_left_m;
   /// rectification: S_rect_xx, R_rect_xx, P_rect_xx
   StereoCalibration stereo;
 };

@@ -49,7 +49,7 @@ struct ProjectedCorner {
 /// InvalidInputError for any other value.
 const CameraModel& rigCamera(const StereoRig& rig, CameraId camera);
 /// Maps left-camera coordinates to the given camera's: identity for the left camera,
-/// X_1 = R_01 X_0 + T_01 for the right.
+/// X_right = R_right_left X_left + t_right_left for the right.
 Eigen::Isometry3d T_cam_cam0(const StereoRig& rig, CameraId camera);
 /// Board frame -> the given camera's frame.
 Eigen::Isometry3d T_cam_board(const StereoRig& rig, const BoardTarget& board, CameraId camera);

@@ -21,7 +21,7 @@ struct BackgroundOptions {
   int ceiling_bars = 3;      ///< bright (245) bars near the top, like KITTI's lamps
   int checker_strips = 6;    ///< 2 x k squares (k in 2..5), 6 to 20 px squares
   /// Depth of the flat background [m]: the right view sees it shifted by the
-  /// disparity fx_right * |T_01.x| / distance_m (rotation and cy ignored).
+  /// disparity fx_right * |t_right_left.x| / distance_m (rotation and cy ignored).
   double distance_m = 12.0;
 };
 

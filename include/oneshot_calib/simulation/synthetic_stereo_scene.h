@@ -1,7 +1,7 @@
 #pragma once
 /// Synthetic board corners for calibration tests and benchmarks: planar boards in a
 /// KITTI-like layout projected through a stereo rig (CameraModel::project,
-/// X_1 = R_01 X_0 + T_01), with seeded Gaussian corner noise; no image is rendered
+/// X_right = R_right_left X_left + t_right_left), with seeded Gaussian corner noise; no image is rendered
 /// (scene_renderer.h renders images). Header-only.
 #include <algorithm>
 #include <cmath>
@@ -137,7 +137,8 @@ inline SyntheticScene renderScene(const core::StereoRig& rig, const std::vector<
     scene.left_of_board.push_back(left ? static_cast<int>(scene.frame.left.size()) : -1);
     if (left) scene.frame.left.push_back(b);
     const bool right = options.stereo &&
-                       projectBoard(board, rig.right, rig.R_01, rig.T_01_m, options.square_m, options.margin_px, &b);
+                       projectBoard(board, rig.right, rig.R_right_left, rig.t_right_left_m, options.square_m,
+                                    options.margin_px, &b);
     scene.right_of_board.push_back(right ? static_cast<int>(scene.frame.right.size()) : -1);
     if (right) scene.frame.right.push_back(b);
   }
@@ -171,7 +172,8 @@ inline std::vector<SyntheticBoard> placeBoards(const core::StereoRig& rig, const
       if (projectBoard(candidate, rig.left, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), options.square_m,
                        options.margin_px, &b) &&
           (!options.stereo ||
-           projectBoard(candidate, rig.right, rig.R_01, rig.T_01_m, options.square_m, options.margin_px, &b))) {
+           projectBoard(candidate, rig.right, rig.R_right_left, rig.t_right_left_m, options.square_m,
+                        options.margin_px, &b))) {
         board = candidate;
         break;
       }
@@ -211,7 +213,7 @@ inline Eigen::VectorXd reportedTruth(const core::StereoRig& rig, bool stereo = t
   core::CalibrationParameters parameters;
   parameters.left = core::intrinsicBlock(rig.left);
   parameters.right = core::intrinsicBlock(rig.right);
-  parameters.setRightPose(rig.R_01, rig.T_01_m);
+  parameters.setRightPose(rig.R_right_left, rig.t_right_left_m);
   return core::reportedValues(parameters, stereo);
 }
 
