@@ -3,6 +3,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/structured_text.h"
 
 namespace oneshot_calib::core {
 namespace {
@@ -173,12 +174,7 @@ void writeGroundTruth(const std::string& path, const GroundTruth& truth) {
 
 GroundTruth readGroundTruth(const std::string& path) {
   const Reader r(path);
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path, cv::FileStorage::READ)) r.fail("cannot be opened");
-  } catch (const cv::Exception& e) {
-    r.fail(std::string("cannot be parsed: ") + e.what());
-  }
+  const cv::FileStorage fs = openStructuredFile(path, StructuredFormat::kYaml);
   const cv::FileNode root = fs.root();
   if (static_cast<std::string>(r.child(root, "format")) != kFormat ||
       r.integer(root, "version") != kVersion)

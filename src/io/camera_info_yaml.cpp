@@ -1,13 +1,14 @@
 #include "oneshot_calib/io/camera_info_yaml.h"
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <opencv2/core/eigen.hpp>
 #include <vector>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/calibration_validation.h"
+#include "oneshot_calib/io/structured_text.h"
 
 namespace oneshot_calib::core {
 namespace {
@@ -26,21 +27,11 @@ void writeEigen(std::FILE* out, const char* key, const Eigen::Matrix<double, Row
 
 class YamlReader {
  public:
-  explicit YamlReader(const std::string& path) : path_(path) {
-    std::ifstream in(path);
-    if (!in) throw IoError(path + ": cannot open");
-    std::ostringstream text;
-    text << in.rdbuf();
-    // cv::FileStorage wants a YAML directive; camera_calibration_parsers writes none.
-    std::string contents = text.str();
-    if (contents.rfind("%YAML", 0) != 0) contents = "%YAML:1.0\n" + contents;
-    try {
-      storage_.open(contents, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-    } catch (const cv::Exception& e) {
-      throw IoError(path + ": not a YAML file (" + e.err + ")");
-    }
-    if (!storage_.isOpened()) throw IoError(path + ": not a YAML file");
-  }
+  /// camera_calibration_parsers writes no %YAML directive; openStructuredFile adds one.
+  explicit YamlReader(const std::string& path)
+      : path_(path), storage_(openStructuredFile(path, StructuredFormat::kYaml)) {}
+
+  std::string where(const std::string& key) const { return path_ + ": key " + key; }
 
   cv::FileNode node(const std::string& key) const {
     cv::FileNode n = storage_[key];
@@ -74,6 +65,7 @@ class YamlReader {
     for (const cv::FileNode& value : data) {
       if (!value.isReal() && !value.isInt()) throw IoError(path_ + ": key " + key + " has a non-number");
       values.push_back(static_cast<double>(value));
+      if (!std::isfinite(values.back())) throw IoError(path_ + ": key " + key + " has a number that is not finite");
     }
     return values;
   }
@@ -82,6 +74,29 @@ class YamlReader {
   std::string path_;
   cv::FileStorage storage_;
 };
+
+/// The camera_info of an opened file, every number checked.
+CameraInfoCalibration cameraInfo(const YamlReader& yaml, const std::string& path) {
+  CameraInfoCalibration info;
+  info.model.width_px = yaml.integer("image_width");
+  info.model.height_px = yaml.integer("image_height");
+  checkImageSize(info.model.width_px, info.model.height_px, yaml.where("image_width/image_height"));
+  info.camera_name = yaml.text("camera_name");
+  const std::vector<double> K = yaml.matrix("camera_matrix", 3, 3);
+  info.model.setK(cv::Matx33d(K.data()));
+  checkCameraMatrix(info.model, yaml.where("camera_matrix"));
+  if (yaml.text("distortion_model") != "plumb_bob") throw IoError(path + ": key distortion_model must be plumb_bob");
+  const std::vector<double> D = yaml.matrix("distortion_coefficients", 1, 5);
+  info.model.setD(cv::Matx<double, 1, 5>(D.data()));
+  checkDistortion(info.model, yaml.where("distortion_coefficients"));
+  const std::vector<double> R = yaml.matrix("rectification_matrix", 3, 3);
+  const std::vector<double> P = yaml.matrix("projection_matrix", 3, 4);
+  info.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data());
+  info.P = Eigen::Map<const Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>(P.data());
+  checkRotation(info.R, yaml.where("rectification_matrix"));
+  checkProjection(info.P, yaml.where("projection_matrix"));
+  return info;
+}
 
 Eigen::Vector3d offsetInRectifiedFrame(const Eigen::Matrix<double, 3, 4>& P) {
   return P.leftCols<3>().fullPivLu().solve(P.col(3));
@@ -105,22 +120,7 @@ void writeCameraInfoYaml(const std::string& path, const CameraInfoCalibration& i
 
 CameraInfoCalibration readCameraInfoYaml(const std::string& path) {
   const YamlReader yaml(path);
-  CameraInfoCalibration info;
-  info.model.width_px = yaml.integer("image_width");
-  info.model.height_px = yaml.integer("image_height");
-  if (info.model.width_px <= 0 || info.model.height_px <= 0) throw IoError(path + ": image size not positive");
-  info.camera_name = yaml.text("camera_name");
-  const std::vector<double> K = yaml.matrix("camera_matrix", 3, 3);
-  info.model.setK(cv::Matx33d(K.data()));
-  if (!(info.model.fx > 0.0 && info.model.fy > 0.0)) throw IoError(path + ": key camera_matrix: focal not positive");
-  if (yaml.text("distortion_model") != "plumb_bob") throw IoError(path + ": key distortion_model must be plumb_bob");
-  const std::vector<double> D = yaml.matrix("distortion_coefficients", 1, 5);
-  info.model.setD(cv::Matx<double, 1, 5>(D.data()));
-  const std::vector<double> R = yaml.matrix("rectification_matrix", 3, 3);
-  const std::vector<double> P = yaml.matrix("projection_matrix", 3, 4);
-  info.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data());
-  info.P = Eigen::Map<const Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>(P.data());
-  return info;
+  return readNodes(path, [&] { return cameraInfo(yaml, path); });
 }
 
 CameraInfoCalibration cameraInfoFromStereo(const StereoCalibration& calibration, CameraId side,

@@ -1,12 +1,14 @@
 #include "oneshot_calib/io/detection_json.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/board_validation.h"
+#include "oneshot_calib/io/calibration_validation.h"
+#include "oneshot_calib/io/structured_text.h"
 
 namespace oneshot_calib::core {
 namespace {
@@ -41,18 +43,8 @@ std::string number(double value, const char* format) {
   return buf;
 }
 
-void checkCounts(const Board& board) {
-  const size_t n = static_cast<size_t>(std::max(board.rows, 0)) * static_cast<size_t>(std::max(board.cols, 0));
-  if (board.corners_px.size() != n || board.covariances_px2.size() != n) {
-    throw InvalidInputError("board " + std::to_string(board.id) + ": " + std::to_string(board.rows) + "x" +
-                            std::to_string(board.cols) + " needs " + std::to_string(n) + " corners and covariances, has " +
-                            std::to_string(board.corners_px.size()) + " and " +
-                            std::to_string(board.covariances_px2.size()));
-  }
-}
-
 void appendBoard(std::ostringstream& out, const Board& board) {
-  checkCounts(board);
+  checkBoardCounts(board);
   out << "{\"id\": " << board.id << ", \"rows\": " << board.rows << ", \"cols\": " << board.cols
       << ",\n   \"corners\": [";
   for (size_t i = 0; i < board.corners_px.size(); ++i) {
@@ -73,7 +65,13 @@ cv::FileNode required(const cv::FileNode& node, const char* what) {
   return node;
 }
 
-/// The numbers of a [a, b, ...] array of exactly `count` entries.
+/// A whole number in int's range.
+int integer(const cv::FileNode& node, const char* what) {
+  if (!required(node, what).isInt()) throw InvalidInputError(std::string("detections JSON: \"") + what + "\" must be an integer");
+  return static_cast<int>(node);
+}
+
+/// The finite numbers of a [a, b, ...] array of exactly `count` entries.
 std::vector<double> numbers(const cv::FileNode& node, size_t count, const std::string& what) {
   if (!node.isSeq() || node.size() != count) {
     throw InvalidInputError("detections JSON: " + what + " must be an array of " + std::to_string(count) + " numbers");
@@ -82,6 +80,7 @@ std::vector<double> numbers(const cv::FileNode& node, size_t count, const std::s
   for (const cv::FileNode& v : node) {
     if (!v.isReal() && !v.isInt()) throw InvalidInputError("detections JSON: " + what + " holds a non-number");
     values.push_back(static_cast<double>(v));
+    if (!std::isfinite(values.back())) throw InvalidInputError("detections JSON: " + what + " is not finite");
   }
   return values;
 }
@@ -89,9 +88,9 @@ std::vector<double> numbers(const cv::FileNode& node, size_t count, const std::s
 Board parseBoard(const cv::FileNode& node, size_t index) {
   const std::string where = "board " + std::to_string(index);
   Board board;
-  board.id = static_cast<int>(required(node["id"], "id"));
-  board.rows = static_cast<int>(required(node["rows"], "rows"));
-  board.cols = static_cast<int>(required(node["cols"], "cols"));
+  board.id = integer(node["id"], "id");
+  board.rows = integer(node["rows"], "rows");
+  board.cols = integer(node["cols"], "cols");
   const cv::FileNode corners = required(node["corners"], "corners");
   const cv::FileNode covariances = required(node["covariances"], "covariances");
   if (!corners.isSeq() || !covariances.isSeq()) {
@@ -105,8 +104,29 @@ Board parseBoard(const cv::FileNode& node, size_t index) {
     const std::vector<double> s = numbers(c, 3, where + " covariance");
     board.covariances_px2.emplace_back(s[0], s[1], s[2]);
   }
-  checkCounts(board);
+  try {
+    checkBoard(board);
+  } catch (const InvalidInputError& e) {
+    throw InvalidInputError("detections JSON: " + where + " (" + e.what() + ")");
+  }
   return board;
+}
+
+/// Throws InvalidInputError for a bad field, IoError for bad text or an image size.
+ImageDetections parseDetections(const std::string& json) {
+  const cv::FileStorage fs = openStructuredText(json, StructuredFormat::kJson, "detections JSON");
+  ImageDetections detections;
+  const cv::FileNode image = required(fs["image"], "image");
+  if (!image.isString()) throw InvalidInputError("detections JSON: \"image\" must be a string");
+  detections.image = static_cast<std::string>(image);
+  detections.width_px = integer(fs["width"], "width");
+  detections.height_px = integer(fs["height"], "height");
+  checkImageSize(detections.width_px, detections.height_px, "detections JSON: width and height");
+  detections.detect_ms = static_cast<double>(required(fs["detect_ms"], "detect_ms"));
+  const cv::FileNode boards = required(fs["boards"], "boards");
+  if (!boards.isSeq()) throw InvalidInputError("detections JSON: \"boards\" must be an array");
+  for (const cv::FileNode& b : boards) detections.boards.push_back(parseBoard(b, detections.boards.size()));
+  return detections;
 }
 
 }  // namespace
@@ -125,24 +145,11 @@ std::string toJson(const ImageDetections& detections) {
 }
 
 ImageDetections detectionsFromJson(const std::string& json) {
-  cv::FileStorage fs;
   try {
-    fs.open(json, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_JSON);
-  } catch (const cv::Exception& e) {
-    throw InvalidInputError("detections JSON: cannot parse: " + e.msg);
+    return readNodes("detections JSON", [&] { return parseDetections(json); });
+  } catch (const IoError& e) {
+    throw InvalidInputError(e.what());
   }
-  if (!fs.isOpened()) throw InvalidInputError("detections JSON: cannot parse");
-  ImageDetections detections;
-  const cv::FileNode image = required(fs["image"], "image");
-  if (!image.isString()) throw InvalidInputError("detections JSON: \"image\" must be a string");
-  detections.image = static_cast<std::string>(image);
-  detections.width_px = static_cast<int>(required(fs["width"], "width"));
-  detections.height_px = static_cast<int>(required(fs["height"], "height"));
-  detections.detect_ms = static_cast<double>(required(fs["detect_ms"], "detect_ms"));
-  const cv::FileNode boards = required(fs["boards"], "boards");
-  if (!boards.isSeq()) throw InvalidInputError("detections JSON: \"boards\" must be an array");
-  for (const cv::FileNode& b : boards) detections.boards.push_back(parseBoard(b, detections.boards.size()));
-  return detections;
 }
 
 void writeDetectionsJson(const std::string& path, const ImageDetections& detections) {

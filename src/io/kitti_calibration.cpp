@@ -4,12 +4,14 @@
 #include <opencv2/core/eigen.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <vector>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/calibration_validation.h"
 
 namespace oneshot_calib::core {
 namespace {
@@ -42,14 +44,10 @@ class KeyValueFile {
     std::vector<double> result;
     std::string token;
     while (in >> token) {
-      size_t used = 0;
-      double value = 0.0;
-      try {
-        value = std::stod(token, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != token.size() || !std::isfinite(value)) {
+      // strtod, not stod: a subnormal number (which our writer may write) is a number.
+      char* end = nullptr;
+      const double value = std::strtod(token.c_str(), &end);
+      if (end != token.c_str() + token.size() || !std::isfinite(value)) {
         throw IoError(path_ + ": key " + key + ": '" + token + "' is not a number");
       }
       result.push_back(value);
@@ -71,11 +69,24 @@ class KeyValueFile {
 
   cv::Size size(const std::string& key) const {
     const std::vector<double> v = numbers(key, 2);
-    if (v[0] < 1 || v[1] < 1 || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1])) {
-      throw IoError(path_ + ": key " + key + " is not an image size");
-    }
+    checkImageSize(v[0], v[1], where(key));
     return {static_cast<int>(v[0]), static_cast<int>(v[1])};
   }
+
+  /// A rotation matrix (orthonormal within the file's 7 digits, a little more).
+  Eigen::Matrix3d rotation(const std::string& key) const {
+    const Eigen::Matrix3d R = matrix<3, 3>(key);
+    checkRotation(R, where(key));
+    return R;
+  }
+
+  Eigen::Matrix<double, 3, 4> projection(const std::string& key) const {
+    const Eigen::Matrix<double, 3, 4> P = matrix<3, 4>(key);
+    checkProjection(P, where(key));
+    return P;
+  }
+
+  std::string where(const std::string& key) const { return path_ + ": key " + key; }
 
   const std::string& path() const { return path_; }
 
@@ -99,6 +110,7 @@ CameraModel readCamera(const KeyValueFile& file, const std::string& id) {
   camera.cy = K(1, 2);
   const std::vector<double> D = file.numbers("D_" + id, 5);
   camera.setD({D[0], D[1], D[2], D[3], D[4]});
+  checkDistortion(camera, file.where("D_" + id));
   return camera;
 }
 
@@ -155,9 +167,9 @@ KittiCalibration readKittiCalibration(const std::string& path) {
   // R_xx, T_xx map camera 00 to camera xx (R_01, T_01 are our R_right_left,
   // t_right_left_m); KITTI's R_00, T_00 are the identity up to rounding, composing
   // keeps a file with another reference frame consistent.
-  const Eigen::Matrix3d R_00 = file.matrix<3, 3>("R_00");
+  const Eigen::Matrix3d R_00 = file.rotation("R_00");
   const Eigen::Vector3d T_00 = file.matrix<3, 1>("T_00");
-  const Eigen::Matrix3d R_01 = file.matrix<3, 3>("R_01");
+  const Eigen::Matrix3d R_01 = file.rotation("R_01");
   const Eigen::Vector3d T_01 = file.matrix<3, 1>("T_01");
   rig.R_right_left = nearestRotation(R_01 * R_00.transpose());
   rig.t_right_left_m = T_01 - rig.R_right_left * T_00;
@@ -167,10 +179,10 @@ KittiCalibration readKittiCalibration(const std::string& path) {
   if (file.size("S_rect_01") != rect.size_rect_px) {
     throw IoError(path + ": S_rect_00 and S_rect_01 differ");
   }
-  rect.R_rect_00 = file.matrix<3, 3>("R_rect_00");
-  rect.R_rect_01 = file.matrix<3, 3>("R_rect_01");
-  rect.P_rect_00 = file.matrix<3, 4>("P_rect_00");
-  rect.P_rect_01 = file.matrix<3, 4>("P_rect_01");
+  rect.R_rect_00 = file.rotation("R_rect_00");
+  rect.R_rect_01 = file.rotation("R_rect_01");
+  rect.P_rect_00 = file.projection("P_rect_00");
+  rect.P_rect_01 = file.projection("P_rect_01");
   return calibration;
 }
 

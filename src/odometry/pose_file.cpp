@@ -1,6 +1,5 @@
 #include "oneshot_calib/odometry/pose_file.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,10 +17,10 @@ Eigen::Matrix4d parsePoseLine(const std::string& line, const std::string& where)
   const char* cursor = line.c_str();
   for (int i = 0; i < 12; ++i) {
     char* end = nullptr;
-    errno = 0;
     const double value = std::strtod(cursor, &end);
     if (end == cursor) throw IoError(where + ": expected 12 numbers, found " + std::to_string(i));
-    if (!std::isfinite(value) || errno == ERANGE) throw IoError(where + ": number " + std::to_string(i + 1) + " is not finite");
+    // Overflow gives inf; an underflow (a subnormal, which "%e" may write) is a number.
+    if (!std::isfinite(value)) throw IoError(where + ": number " + std::to_string(i + 1) + " is not finite");
     pose(i / 4, i % 4) = value;
     cursor = end;
   }

@@ -10,6 +10,7 @@
 #include "oneshot_calib/calibration/calibration_parameters.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/evaluation/ground_truth.h"
+#include "oneshot_calib/io/structured_text.h"
 #include "support/command_line.h"
 
 using namespace oneshot_calib;
@@ -30,13 +31,8 @@ int run(int argc, char** argv) {
   const tools::CommandLine args(argc, argv, {"truth", "report"});
   const core::StereoRig rig = core::readGroundTruth(args.value("truth")).scene.rig;
   const std::string report_path = args.value("report");
-  cv::FileStorage report;
-  try {
-    report.open(report_path, cv::FileStorage::READ);
-  } catch (const cv::Exception&) {
-    throw core::IoError(report_path + ": cannot parse");
-  }
-  if (!report.isOpened() || report["parameters"].empty())
+  const cv::FileStorage report = core::openStructuredFile(report_path, core::StructuredFormat::kYaml);
+  if (report["parameters"].empty())
     throw core::IoError(report_path + ": not a calibration report");
   const bool stereo = !report["parameters"]["right"].empty();
   const std::vector<std::string> groups = core::reportedParameterGroups(stereo);

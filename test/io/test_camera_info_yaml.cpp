@@ -96,5 +96,85 @@ TEST(CameraInfoYaml, MissingOrMalformedKeysNameFileAndKey) {
   std::remove(path.c_str());
 }
 
+TEST(CameraInfoYaml, RejectsNonFiniteOrImpossibleNumbersAndAbsurdSizesNamingTheKey) {
+  const std::string path = test::temporaryPath("invalid.yaml");
+  const auto matrix = [](const std::string& key, int rows, int cols, const std::string& data) {
+    return key + ":\n  rows: " + std::to_string(rows) + "\n  cols: " + std::to_string(cols) + "\n  data: [" + data + "]\n";
+  };
+  const std::string K = matrix("camera_matrix", 3, 3, "500, 0, 320, 0, 500, 240, 0, 0, 1");
+  const std::string D = "distortion_model: plumb_bob\n" + matrix("distortion_coefficients", 1, 5, "-0.1, 0.01, 0, 0, 0");
+  const std::string R = matrix("rectification_matrix", 3, 3, "1, 0, 0, 0, 1, 0, 0, 0, 1");
+  const std::string P = matrix("projection_matrix", 3, 4, "480, 0, 321, 0, 0, 480, 241, 0, 0, 0, 1, 0");
+  const std::string head = "image_width: 640\nimage_height: 480\ncamera_name: left\n";
+  std::ofstream(path) << head + K + D + R + P;
+  EXPECT_NO_THROW(readCameraInfoYaml(path));
+  const auto expectError = [&](const std::string& contents, const std::string& key, const std::string& fragment) {
+    std::ofstream(path) << contents;
+    try {
+      readCameraInfoYaml(path);
+      ADD_FAILURE() << "accepted " << fragment << " in " << key;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(path + ": key " + key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  const std::string tail = K + D + R + P;
+  expectError("image_width: 65535\nimage_height: 65535\ncamera_name: left\n" + tail, "image_width", "pixels");
+  expectError("image_width: 0\nimage_height: 480\ncamera_name: left\n" + tail, "image_width", "not an image size");
+  expectError(head + matrix("camera_matrix", 3, 3, ".nan, 0, 320, 0, 500, 240, 0, 0, 1") + D + R + P, "camera_matrix",
+              "not finite");
+  expectError(head + matrix("camera_matrix", 3, 3, "-980, 0, 320, 0, 500, 240, 0, 0, 1") + D + R + P, "camera_matrix",
+              "focal length not positive");
+  expectError(head + K + "distortion_model: plumb_bob\n" + matrix("distortion_coefficients", 1, 5, "1e30, 0, 0, 0, 0") +
+                  R + P,
+              "distortion_coefficients", "distortion coefficient");
+  expectError(head + K + "distortion_model: plumb_bob\n" + matrix("distortion_coefficients", 1, 5, "0, .inf, 0, 0, 0") +
+                  R + P,
+              "distortion_coefficients", "not finite");
+  expectError(head + K + D + matrix("rectification_matrix", 3, 3, "0, 0, 0, 0, 0, 0, 0, 0, 0") + P,
+              "rectification_matrix", "not a rotation");
+  expectError(head + K + D + R + matrix("projection_matrix", 3, 4, "0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0"),
+              "projection_matrix", "focal length not positive");
+  std::remove(path.c_str());
+}
+
+TEST(CameraInfoYaml, DeeplyNestedYamlIsRejectedBeforeTheParser) {
+  // Without the guard, cv::FileStorage overflows the stack on this (issue 12).
+  const std::string path = test::temporaryPath("deep.yaml");
+  std::ofstream(path) << "image_width: " << std::string(100000, '[') << "\n";
+  try {
+    readCameraInfoYaml(path);
+    FAIL() << "accepted";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":1: nested deeper than 64 levels"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+TEST(CameraInfoYaml, ParserErrorsOtherThanCvExceptionBecomeIoError) {
+  // Found by fuzz_camera_info_yaml: an empty key ("  :") made cv::FileStorage throw
+  // std::length_error, which escaped the reader.
+  const std::string path = "test/data/fuzz_camera_info_length_error.yaml";
+  try {
+    readCameraInfoYaml(path);
+    FAIL() << "accepted";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": not a YAML file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CameraInfoYaml, AKeyOfAListIsAnIoErrorNotACvException) {
+  // cv::FileNode::operator[] asserts (cv::Exception) on a node that is not a map.
+  const std::string path = test::temporaryPath("list.yaml");
+  std::ofstream(path) << "image_width: 640\nimage_height: 480\ncamera_name: left\ncamera_matrix: [1, 2]\n";
+  try {
+    readCameraInfoYaml(path);
+    FAIL() << "accepted";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": unexpected structure"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
 }  // namespace
 }  // namespace oneshot_calib::core

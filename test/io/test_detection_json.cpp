@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -133,4 +134,63 @@ TEST(DetectionJson, FilesRoundTripAndErrorsNameTheFile) {
   std::remove(path.c_str());
   EXPECT_THROW(core::readDetectionsJson(path), core::IoError);
   EXPECT_THROW(core::writeDetectionsJson("/nonexistent-dir/x.json", makeDetections()), core::IoError);
+}
+
+TEST(DetectionJson, RejectsNonFiniteCornersNonPositiveCovariancesAndAbsurdSizes) {
+  const std::string good = core::toJson(makeDetections());
+  EXPECT_NO_THROW(core::detectionsFromJson(good));
+  const auto expectRejected = [&](const std::string& from, const std::string& to, const std::string& fragment) {
+    std::string json = good;
+    const size_t at = json.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    json.replace(at, from.size(), to);
+    try {
+      core::detectionsFromJson(json);
+      ADD_FAILURE() << "accepted " << to;
+    } catch (const core::InvalidInputError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  expectRejected("[100.000000, 20.500000]", "[1e999, 20.5]", "corner");
+  expectRejected("[100.000000, 20.500000]", "[100.0, -1e999]", "corner");
+  expectRejected("[0.00015, -2.25e-05, 0.0003]", "[0.0001, 0.0002, 0.0001]", "not positive definite");
+  expectRejected("[0.00015, -2.25e-05, 0.0003]", "[0, 0, 0]", "not positive definite");
+  expectRejected("[0.00015, -2.25e-05, 0.0003]", "[-1, 0, -1]", "not positive definite");
+  expectRejected("\"width\": 1392", "\"width\": 0", "image size");
+  expectRejected("\"width\": 1392", "\"width\": 1e10", "integer");
+  expectRejected("\"height\": 512", "\"height\": 2000000", "pixels");
+  expectRejected("\"rows\": 3", "\"rows\": 3.5", "integer");
+  expectRejected("\"id\": 0", "\"id\": 1e300", "integer");
+  std::string empty_board = good;
+  const size_t board = empty_board.find("{\"id\": 0");
+  const size_t board_end = empty_board.find("]}", board) + 2;
+  empty_board.replace(board, board_end - board,
+                      "{\"id\": 0, \"rows\": 0, \"cols\": 0, \"corners\": [], \"covariances\": []}");
+  EXPECT_THROW(core::detectionsFromJson(empty_board), core::InvalidInputError);
+}
+
+TEST(DetectionJson, DeeplyNestedJsonIsRejectedBeforeTheParser) {
+  // Without the guard, cv::FileStorage recurses once per level and overflows the stack.
+  const std::string deep = "{\"image\": " + std::string(200000, '[') + std::string(200000, ']') + "}";
+  try {
+    core::detectionsFromJson(deep);
+    FAIL() << "accepted";
+  } catch (const core::InvalidInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nested deeper than"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DetectionJson, NodesOfTheWrongKindAreInvalidInputNotACvException) {
+  // Found by fuzz_detection_json: a board that is a list, not an object, made
+  // cv::FileNode::operator[] throw cv::Exception out of the parser.
+  std::ifstream file("test/data/fuzz_detections_not_a_map.json");
+  ASSERT_TRUE(file.good());
+  const std::string json((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  try {
+    core::detectionsFromJson(json);
+    FAIL() << "accepted";
+  } catch (const core::InvalidInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("detections JSON: unexpected structure"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(core::detectionsFromJson("[1, 2, 3]"), core::InvalidInputError);
 }

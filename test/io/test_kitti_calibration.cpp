@@ -9,6 +9,7 @@
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/io/kitti_odometry_calibration.h"
+#include "oneshot_calib/io/stereo_calibration_file.h"
 #include "support/rectification_fixtures.h"
 
 namespace oneshot_calib::core {
@@ -124,6 +125,54 @@ TEST(KittiCalibration, MissingOrMalformedKeysNameFileAndKey) {
     EXPECT_NE(std::string(e.what()).find("does_not_exist.txt"), std::string::npos);
   }
   std::remove(good.c_str());
+}
+
+/// The project's own file for the KITTI rig with the line of `key` replaced by `line`.
+std::string withLine(const std::string& key, const std::string& line) {
+  const std::string good = test::temporaryPath("good_for_edit.txt");
+  writeKittiCalibration(good, test::kittiRigCalibrationFile());
+  std::ostringstream text;
+  for (const std::string& l : lines(good)) text << (l.rfind(key + ":", 0) == 0 ? line : l) << "\n";
+  std::remove(good.c_str());
+  return text.str();
+}
+
+TEST(KittiCalibration, RejectsImpossibleCamerasRotationsAndSizesNamingTheKey) {
+  const std::string path = test::temporaryPath("invalid.txt");
+  const auto expectError = [&](const std::string& key, const std::string& line, const std::string& fragment) {
+    writeText(path, withLine(key, line));
+    try {
+      readKittiCalibration(path);
+      ADD_FAILURE() << "accepted " << line;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(path + ": key " + key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+    // convert_points, rectify and the nodes read through readStereoCalibration.
+    EXPECT_THROW(readStereoCalibration(path), IoError) << line;
+  };
+  expectError("S_00", "S_00: 1e10 512", "pixels");
+  expectError("S_00", "S_00: 70000 70000", "pixels");
+  expectError("S_rect_00", "S_rect_00: 1242.5 375", "not an image size");
+  expectError("K_00", "K_00: -980 0 690 0 975 250 0 0 1", "pinhole");
+  expectError("K_01", "K_01: nan 0 690 0 975 250 0 0 1", "not a number");
+  expectError("K_01", "K_01: 1e400 0 690 0 975 250 0 0 1", "not a number");
+  expectError("D_00", "D_00: 1e30 0 0 0 0", "distortion");
+  expectError("D_01", "D_01: 0 0 0 0 inf", "not a number");
+  expectError("R_rect_00", "R_rect_00: 0 0 0 0 0 0 0 0 0", "not a rotation");
+  expectError("R_rect_01", "R_rect_01: 1 0 0 0 1 0 0 0 -1", "not a rotation");
+  expectError("R_01", "R_01: 2 0 0 0 2 0 0 0 2", "not a rotation");
+  expectError("P_rect_00", "P_rect_00: 0 0 0 0 0 0 0 0 0 0 0 0", "focal length not positive");
+  std::remove(path.c_str());
+}
+
+TEST(KittiCalibration, ReadsBackSubnormalNumbersItsWriterWrites) {
+  KittiCalibration calibration = test::kittiRigCalibrationFile();
+  calibration.stereo.rig.left.p2 = 5e-320;
+  const std::string path = test::temporaryPath("subnormal.txt");
+  writeKittiCalibration(path, calibration);
+  EXPECT_NEAR(readKittiCalibration(path).stereo.rig.left.p2, 5e-320, 1e-322);
+  std::remove(path.c_str());
 }
 
 TEST(KittiOdometryCalibration, WritesP0AndP1As12Numbers) {

@@ -163,6 +163,17 @@ TEST_F(PoseFiles, RoundTrip) {
   }
 }
 
+TEST_F(PoseFiles, SubnormalAndOverflowingNumbers) {
+  // Its own "%e" output of a subnormal number is read back; 1e999 is not finite.
+  PoseSequence poses(1, Eigen::Matrix4d::Identity());
+  poses[0](0, 3) = 5e-320;
+  const std::string path = (dir_ / "tiny.txt").string();
+  writePoseFile(path, poses);
+  EXPECT_NEAR(readPoseFile(path)[0](0, 3), 5e-320, 1e-322);
+  std::ofstream(path) << "1 0 0 1e999 0 1 0 0 0 0 1 0\n";
+  EXPECT_THROW(readPoseFile(path), IoError);
+}
+
 TEST_F(PoseFiles, BadLinesAreErrorsNamingFileAndLine) {
   const std::string identity = "1 0 0 0 0 1 0 0 0 0 1 0";
   const std::vector<std::pair<std::string, std::string>> cases = {
