@@ -3,13 +3,12 @@
 // without an image become "nan nan", so lines stay paired; "nan nan" stays so).
 // See docs/rectification.md.
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
-#include <sstream>
+#include <optional>
 #include <string>
 
-#include "oneshot_calib/errors.h"
 #include "oneshot_calib/geometry/point_converter.h"
+#include "oneshot_calib/io/point_line.h"
 #include "oneshot_calib/io/stereo_calibration_file.h"
 #include "support/command_line.h"
 
@@ -21,13 +20,6 @@ const char* const kUsage =
     "convert_points --calib A [--to-calib B] --camera left|right --from raw|rect --to raw|rect < points\n"
     "  A, B: calib_cam_to_cam.txt or LEFT.yaml,RIGHT.yaml; input 'rect' is A's rectified image,\n"
     "  output 'rect' is B's with --to-calib, else A's";
-
-/// A number, "nan" included (our own output for points without an image).
-bool parseNumber(const std::string& text, double* value) {
-  char* end = nullptr;
-  *value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
-}
 
 int run(int argc, char** argv) {
   const tools::CommandLine args(argc, argv, {"calib", "to-calib", "camera", "from", "to"});
@@ -46,15 +38,10 @@ int run(int argc, char** argv) {
 
   std::string line;
   for (int number = 1; std::getline(std::cin, line); ++number) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    std::istringstream in(line);
-    std::string u_text, v_text, rest;
-    double u = 0.0, v = 0.0;
-    if (!(in >> u_text >> v_text) || (in >> rest) || !parseNumber(u_text, &u) || !parseNumber(v_text, &v)) {
-      throw core::InvalidInputError("stdin line " + std::to_string(number) + ": expected 'u v', got '" + line + "'");
-    }
+    const std::optional<Eigen::Vector2d> point = core::parsePointLine(line, number);
+    if (!point) continue;
     Eigen::Vector2d converted;
-    if (converter.convert({u, v}, from, to, &converted)) {
+    if (converter.convert(*point, from, to, &converted)) {
       std::printf("%.6f %.6f\n", converted.x(), converted.y());
     } else {
       std::printf("nan nan\n");
