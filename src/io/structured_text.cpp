@@ -78,12 +78,19 @@ void checkStructuredText(const std::string& text, StructuredFormat format, const
   FlowDepth flow(format);
   std::vector<size_t> indents;
   int block = 0;
+  const auto where = [&](size_t i) {
+    return source + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<long>(i), '\n'));
+  };
   for (size_t i = 0; i < text.size(); ++i) {
+    // Neither YAML nor JSON allows raw control characters (OpenCV's YAML parser can
+    // loop for ever on some, its JSON parser takes them into strings it cannot write back).
+    const unsigned char ch = static_cast<unsigned char>(text[i]);
+    if ((ch < 0x20 && ch != '\t' && ch != '\n' && ch != '\r') || ch == 0x7f) {
+      throw IoError(where(i) + ": control character " + std::to_string(ch));
+    }
     if (format == StructuredFormat::kYaml && (i == 0 || text[i - 1] == '\n')) block = blockDepth(text, i, &indents);
     if (block + flow.feed(text[i]) > limits.max_depth) {
-      const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(i), '\n');
-      throw IoError(source + ":" + std::to_string(line) + ": nested deeper than " + std::to_string(limits.max_depth) +
-                    " levels");
+      throw IoError(where(i) + ": nested deeper than " + std::to_string(limits.max_depth) + " levels");
     }
   }
 }

@@ -163,6 +163,18 @@ TEST(CameraInfoYaml, ParserErrorsOtherThanCvExceptionBecomeIoError) {
   }
 }
 
+TEST(CameraInfoYaml, ControlCharactersAreRejectedBeforeTheParser) {
+  // Found by fuzz_camera_info_yaml: this file (a vertical tab among other bytes) kept
+  // cv::FileStorage's YAML parser busy without end.
+  const std::string path = "test/data/fuzz_camera_info_parser_hang.yaml";
+  try {
+    readCameraInfoYaml(path);
+    FAIL() << "accepted";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":2: control character 11"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CameraInfoYaml, AKeyOfAListIsAnIoErrorNotACvException) {
   // cv::FileNode::operator[] asserts (cv::Exception) on a node that is not a map.
   const std::string path = test::temporaryPath("list.yaml");

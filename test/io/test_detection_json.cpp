@@ -194,3 +194,17 @@ TEST(DetectionJson, NodesOfTheWrongKindAreInvalidInputNotACvException) {
   }
   EXPECT_THROW(core::detectionsFromJson("[1, 2, 3]"), core::InvalidInputError);
 }
+
+TEST(DetectionJson, RawControlCharactersAreRejected) {
+  // Found by fuzz_detection_json: a raw \x01 in "image" was accepted, and toJson's
+  // "\u0001" for it was then rejected: the reader accepted what it cannot write back.
+  std::ifstream file("test/data/fuzz_detections_control_character.json");
+  ASSERT_TRUE(file.good());
+  const std::string json((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  try {
+    core::detectionsFromJson(json);
+    FAIL() << "accepted";
+  } catch (const core::InvalidInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("detections JSON:1: control character 1"), std::string::npos) << e.what();
+  }
+}

@@ -19,7 +19,8 @@ struct StructuredTextLimits {
   int max_depth = 64;                 ///< nesting of [ ] { } and of YAML block indentation
 };
 
-/// Throws IoError "`source`: ..." when `text` is larger or nested deeper than `limits`.
+/// Throws IoError "`source`: ..." when `text` is larger or nested deeper than `limits`
+/// or holds a control character other than tab, newline and carriage return.
 /// Depth counts flow brackets outside quoted strings and comments, plus, for YAML, the
 /// open block indentation levels and "- " sequence entries that start a line.
 void checkStructuredText(const std::string& text, StructuredFormat format, const std::string& source,
