@@ -34,7 +34,11 @@ class PointBuckets {
 
  private:
   int cellOf(double v) const { return static_cast<int>(std::floor(v / cell_)); }
-  static long long key(int x, int y) { return (static_cast<long long>(x) << 32) ^ static_cast<unsigned int>(y); }
+  static long long key(int x, int y) {
+    // Shifted as unsigned: cells left of or above the image have negative indices.
+    return static_cast<long long>((static_cast<unsigned long long>(static_cast<unsigned int>(x)) << 32) ^
+                                  static_cast<unsigned int>(y));
+  }
   double cell_;
   std::unordered_map<long long, std::vector<int>> buckets_;
 };

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (test/fuzz/fuzz_<name>.cpp: the core with clang,
+# AddressSanitizer and UndefinedBehaviorSanitizer, no catkin) in build_fuzz/ and runs
+# each for SECONDS_PER_TARGET on a copy of its seed corpus test/fuzz/corpus/<name>/.
+# Prints executions and findings per target; crash, leak and timeout inputs are kept
+# in build_fuzz/findings/<name>/. Exits 1 when any target found something.
+# Usage: scripts/fuzz.sh [SECONDS_PER_TARGET (default 600)] [TARGET...]
+set -euo pipefail
+export PATH=/usr/bin:$PATH
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+SECONDS_PER_TARGET="${1:-600}"
+shift || true
+BUILD="$ROOT/build_fuzz"
+
+if ! command -v clang++-14 > /dev/null || ! compgen -G "/usr/lib/llvm-14/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a" > /dev/null; then
+  if [ "$(id -u)" = 0 ]; then apt-get install -y clang-14 libclang-rt-14-dev; else sudo apt-get install -y clang-14 libclang-rt-14-dev; fi
+fi
+LAUNCHER=()
+command -v ccache > /dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+mkdir -p "$BUILD"
+CC=clang-14 CXX=clang++-14 cmake -S "$ROOT/test/fuzz" -B "$BUILD" "${LAUNCHER[@]}" > "$BUILD/configure.log" 2>&1 ||
+  { cat "$BUILD/configure.log"; exit 1; }
+TARGETS=("$@")
+if [ ${#TARGETS[@]} -eq 0 ]; then
+  for source in "$ROOT"/test/fuzz/fuzz_*.cpp; do TARGETS+=("$(basename "$source" .cpp)"); done
+fi
+nice -n 10 cmake --build "$BUILD" -j2 --target "${TARGETS[@]}"
+
+# Inputs go through files (the readers take paths): tmpfs keeps writes and fsyncs cheap.
+[ -w /dev/shm ] && export TMPDIR=/dev/shm
+status=0
+printf '%-24s %12s %8s %s\n' target executions findings log
+for target in "${TARGETS[@]}"; do
+  name="${target#fuzz_}"
+  corpus="$BUILD/corpus/$name" findings="$BUILD/findings/$name" log="$BUILD/$target.log"
+  mkdir -p "$corpus" "$findings"
+  cp -n "$ROOT/test/fuzz/corpus/$name"/* "$corpus"/ 2> /dev/null || true
+  # Each input at most 10 s (a hang is a finding), 2 GB of memory; one process.
+  nice -n 10 "$BUILD/$target" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" > "$log" 2>&1 || true
+  executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  found=$(find "$findings" -type f | wc -l)
+  printf '%-24s %12s %8s %s\n' "$target" "${executions:-?}" "$found" "$log"
+  if [ "$found" -gt 0 ] || [ -z "$executions" ]; then status=1; fi
+done
+exit $status
