@@ -22,9 +22,15 @@ CC=clang-14 CXX=clang++-14 cmake -S "$ROOT/test/fuzz" -B "$BUILD" "${LAUNCHER[@]
   { cat "$BUILD/configure.log"; exit 1; }
 TARGETS=("$@")
 if [ ${#TARGETS[@]} -eq 0 ]; then
-  for source in "$ROOT"/test/fuzz/fuzz_*.cpp; do TARGETS+=("$(basename "$source" .cpp)"); done
+  nice -n 10 cmake --build "$BUILD" -j2 --target fuzz_all
+  # Every target the build defines (fuzz_board_conversion only with the message headers).
+  for source in "$ROOT"/test/fuzz/fuzz_*.cpp; do
+    target="$(basename "$source" .cpp)"
+    if [ -x "$BUILD/$target" ]; then TARGETS+=("$target"); else echo "fuzz: $target not built, skipped"; fi
+  done
+else
+  nice -n 10 cmake --build "$BUILD" -j2 --target "${TARGETS[@]}"
 fi
-nice -n 10 cmake --build "$BUILD" -j2 --target "${TARGETS[@]}"
 
 # Inputs go through files (the readers take paths): tmpfs keeps writes and fsyncs cheap.
 [ -w /dev/shm ] && export TMPDIR=/dev/shm

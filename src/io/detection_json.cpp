@@ -1,5 +1,6 @@
 #include "oneshot_calib/io/detection_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -119,6 +120,12 @@ ImageDetections parseDetections(const std::string& json) {
   const cv::FileNode image = required(fs["image"], "image");
   if (!image.isString()) throw InvalidInputError("detections JSON: \"image\" must be a string");
   detections.image = static_cast<std::string>(image);
+  // An escape such as \f gives a control character toJson could only write as \u00XX,
+  // which cv::FileStorage does not read: such a name is rejected here.
+  const auto control = [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f; };
+  if (std::any_of(detections.image.begin(), detections.image.end(), control)) {
+    throw InvalidInputError("detections JSON: \"image\" holds a control character");
+  }
   detections.width_px = integer(fs["width"], "width");
   detections.height_px = integer(fs["height"], "height");
   checkImageSize(detections.width_px, detections.height_px, "detections JSON: width and height");

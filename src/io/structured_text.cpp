@@ -49,13 +49,16 @@ class FlowDepth {
 };
 
 /// YAML block nesting at the start of a line: the open indentation levels below the top
-/// one, plus one per "- " that begins an entry on that line. `indents` is the stack of
-/// open levels.
+/// one, plus one per "- " that begins an entry on that line; -1 for a line indented less
+/// than the first. `indents` is the stack of open levels.
 int blockDepth(const std::string& text, size_t line_start, std::vector<size_t>* indents) {
   size_t i = line_start;
   while (i < text.size() && text[i] == ' ') ++i;
   if (i >= text.size() || text[i] == '\n' || text[i] == '#') return std::max(0, static_cast<int>(indents->size()) - 1);
   const size_t indent = i - line_start;
+  // Less indented than the document's first line: invalid YAML, and a case that can
+  // keep OpenCV's parser busy without end (" w:9\ncaM-\no").
+  if (!indents->empty() && indent < indents->front()) return -1;
   while (!indents->empty() && indents->back() > indent) indents->pop_back();
   if (indents->empty() || indents->back() < indent) indents->push_back(indent);
   int dashes = 0;
@@ -88,7 +91,10 @@ void checkStructuredText(const std::string& text, StructuredFormat format, const
     if ((ch < 0x20 && ch != '\t' && ch != '\n' && ch != '\r') || ch == 0x7f) {
       throw IoError(where(i) + ": control character " + std::to_string(ch));
     }
-    if (format == StructuredFormat::kYaml && (i == 0 || text[i - 1] == '\n')) block = blockDepth(text, i, &indents);
+    if (format == StructuredFormat::kYaml && (i == 0 || text[i - 1] == '\n')) {
+      block = blockDepth(text, i, &indents);
+      if (block < 0) throw IoError(where(i) + ": indented less than the first line");
+    }
     if (block + flow.feed(text[i]) > limits.max_depth) {
       throw IoError(where(i) + ": nested deeper than " + std::to_string(limits.max_depth) + " levels");
     }

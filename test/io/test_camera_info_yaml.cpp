@@ -21,6 +21,16 @@ void expectSameInfo(const CameraInfoCalibration& a, const CameraInfoCalibration&
   EXPECT_LT((a.P - b.P).cwiseAbs().maxCoeff(), tolerance * 1e3);
 }
 
+/// readCameraInfoYaml(path) throws IoError with `fragment` in the message.
+void expectRejected(const std::string& path, const std::string& fragment) {
+  try {
+    readCameraInfoYaml(path);
+    ADD_FAILURE() << "accepted " << path;
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
 TEST(CameraInfoYaml, WriteThenReadGivesTheSameNumbers) {
   const StereoCalibration calibration = test::kittiRigCalibration();
   for (const CameraId side : kStereoCameras) {
@@ -142,12 +152,7 @@ TEST(CameraInfoYaml, DeeplyNestedYamlIsRejectedBeforeTheParser) {
   // Without the guard, cv::FileStorage overflows the stack on this (issue 12).
   const std::string path = test::temporaryPath("deep.yaml");
   std::ofstream(path) << "image_width: " << std::string(100000, '[') << "\n";
-  try {
-    readCameraInfoYaml(path);
-    FAIL() << "accepted";
-  } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":1: nested deeper than 64 levels"), std::string::npos) << e.what();
-  }
+  expectRejected(path, path + ":1: nested deeper than 64 levels");
   std::remove(path.c_str());
 }
 
@@ -155,36 +160,33 @@ TEST(CameraInfoYaml, ParserErrorsOtherThanCvExceptionBecomeIoError) {
   // Found by fuzz_camera_info_yaml: an empty key ("  :") made cv::FileStorage throw
   // std::length_error, which escaped the reader.
   const std::string path = "test/data/fuzz_camera_info_length_error.yaml";
-  try {
-    readCameraInfoYaml(path);
-    FAIL() << "accepted";
-  } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ": not a YAML file"), std::string::npos) << e.what();
-  }
+  expectRejected(path, path + ": not a YAML file");
 }
 
 TEST(CameraInfoYaml, ControlCharactersAreRejectedBeforeTheParser) {
   // Found by fuzz_camera_info_yaml: this file (a vertical tab among other bytes) kept
   // cv::FileStorage's YAML parser busy without end.
   const std::string path = "test/data/fuzz_camera_info_parser_hang.yaml";
-  try {
-    readCameraInfoYaml(path);
-    FAIL() << "accepted";
-  } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":2: control character 11"), std::string::npos) << e.what();
-  }
+  // Its line 2 is also indented less than line 1: either check stops it.
+  expectRejected(path, path + ":2: ");
+  const std::string vertical_tab = test::temporaryPath("vt.yaml");
+  std::ofstream(vertical_tab) << "image_width: 640\nimage_height: 480\x0b\n";
+  expectRejected(vertical_tab, vertical_tab + ":2: control character 11");
+  std::remove(vertical_tab.c_str());
+}
+
+TEST(CameraInfoYaml, ALineIndentedLessThanTheFirstIsRejectedBeforeTheParser) {
+  // Found by fuzz_camera_info_yaml: another endless loop of cv::FileStorage's YAML parser
+  // (reduced, " w:9\ncaM-\no": a first line indented more than the next).
+  const std::string path = "test/data/fuzz_camera_info_parser_hang_indent.yaml";
+  expectRejected(path, path + ":2: indented less than the first line");
 }
 
 TEST(CameraInfoYaml, AKeyOfAListIsAnIoErrorNotACvException) {
   // cv::FileNode::operator[] asserts (cv::Exception) on a node that is not a map.
   const std::string path = test::temporaryPath("list.yaml");
   std::ofstream(path) << "image_width: 640\nimage_height: 480\ncamera_name: left\ncamera_matrix: [1, 2]\n";
-  try {
-    readCameraInfoYaml(path);
-    FAIL() << "accepted";
-  } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ": unexpected structure"), std::string::npos) << e.what();
-  }
+  expectRejected(path, path + ": unexpected structure");
   std::remove(path.c_str());
 }
 

@@ -38,6 +38,19 @@ core::ImageDetections makeDetections() {
   return d;
 }
 
+/// The detections text of a file of test/data/ is rejected with `fragment` in the message.
+void expectFileRejected(const std::string& path, const std::string& fragment) {
+  std::ifstream file(path);
+  ASSERT_TRUE(file.good()) << path;
+  const std::string json((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  try {
+    core::detectionsFromJson(json);
+    ADD_FAILURE() << "accepted " << path;
+  } catch (const core::InvalidInputError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 
 TEST(DetectionJson, HasTheDocumentedLayout) {
@@ -183,28 +196,21 @@ TEST(DetectionJson, DeeplyNestedJsonIsRejectedBeforeTheParser) {
 TEST(DetectionJson, NodesOfTheWrongKindAreInvalidInputNotACvException) {
   // Found by fuzz_detection_json: a board that is a list, not an object, made
   // cv::FileNode::operator[] throw cv::Exception out of the parser.
-  std::ifstream file("test/data/fuzz_detections_not_a_map.json");
-  ASSERT_TRUE(file.good());
-  const std::string json((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  try {
-    core::detectionsFromJson(json);
-    FAIL() << "accepted";
-  } catch (const core::InvalidInputError& e) {
-    EXPECT_NE(std::string(e.what()).find("detections JSON: unexpected structure"), std::string::npos) << e.what();
-  }
+  expectFileRejected("test/data/fuzz_detections_not_a_map.json", "detections JSON: unexpected structure");
   EXPECT_THROW(core::detectionsFromJson("[1, 2, 3]"), core::InvalidInputError);
 }
 
 TEST(DetectionJson, RawControlCharactersAreRejected) {
   // Found by fuzz_detection_json: a raw \x01 in "image" was accepted, and toJson's
   // "\u0001" for it was then rejected: the reader accepted what it cannot write back.
-  std::ifstream file("test/data/fuzz_detections_control_character.json");
-  ASSERT_TRUE(file.good());
-  const std::string json((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  try {
-    core::detectionsFromJson(json);
-    FAIL() << "accepted";
-  } catch (const core::InvalidInputError& e) {
-    EXPECT_NE(std::string(e.what()).find("detections JSON:1: control character 1"), std::string::npos) << e.what();
-  }
+  expectFileRejected("test/data/fuzz_detections_control_character.json", "detections JSON:1: control character 1");
+}
+
+TEST(DetectionJson, EscapedControlCharactersInTheImageNameAreRejected) {
+  // Found by fuzz_detection_json: "\f" in "image" was read as a form feed that toJson
+  // writes as "\u000c", which the reader does not read back.
+  expectFileRejected("test/data/fuzz_detections_escaped_control_character.json", "\"image\" holds a control character");
+  EXPECT_THROW(core::detectionsFromJson("{\"image\": \"a\\tb\", \"width\": 1, \"height\": 1, \"detect_ms\": 1, "
+                                        "\"boards\": []}"),
+               core::InvalidInputError);
 }

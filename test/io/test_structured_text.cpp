@@ -33,6 +33,8 @@ TEST(StructuredText, CountsFlowBracketsAndBlockIndentation) {
   EXPECT_EQ(errorOf("a:\n - - - 1\n", StructuredFormat::kYaml, limits), "t.yaml:2: nested deeper than 3 levels");
   // Closed levels no longer count.
   EXPECT_EQ(errorOf("a:\n b:\n  c: 1\nd:\n e: [[1]]\n", StructuredFormat::kYaml, limits), "");
+  EXPECT_EQ(errorOf(" w:9\ncaM-\no", StructuredFormat::kYaml, limits), "t.yaml:2: indented less than the first line");
+  EXPECT_EQ(errorOf("\n\n  a: 1\n  b: 2\n", StructuredFormat::kYaml, limits), "");
   // JSON: brackets only, indentation is layout.
   EXPECT_EQ(errorOf("{\"a\":\n      [[1]]}", StructuredFormat::kJson, limits), "");
   EXPECT_EQ(errorOf("{\"a\": [[[1]]]}", StructuredFormat::kJson, limits), "t.yaml:1: nested deeper than 3 levels");

@@ -1,0 +1,23 @@
+%YAML:1.0
+---
+image_width: 640
+image_height: 480
+camera_name: "left camera"
+camera_matrix:
+  rows: 3
+  cols: 3
+  data: [500.1, 0, 320.5,
+    0, 501, 240, 0, 0, 1]
+distortion_model: plumb_bob
+distortion_coefficients:
+  rows: 1
+  cols: 5
+  data: [-0.1, 0.01, 0.001, -0.002, 0]
+rectification_matrix:
+  rows: 7
+  cols: 3
+  :tdaa [1, 0, 0, 0, 1, 0, 0, 0, 1]
+projection_matrix:
+  rows: 3
+  cols: 4
+  data: [480, 0, 321, 0, 0, 480, 241, 0, 0, 0, 1, 0]
