@@ -11,17 +11,25 @@
   <!-- Grey image topics (kitti2bag's names). -->
   <arg name="left_image" default="/kitti/camera_gray_left/image_raw"/>
   <arg name="right_image" default="/kitti/camera_gray_right/image_raw"/>
-  <!-- Checkerboard square [m] (KITTI's corner_dist). -->
+  <!-- Checkerboard square [m] (KITTI's corner_dist): the calibrator's ~square_m;
+       square_size is a shorthand for it. -->
   <arg name="square_size" default="0.0995"/>
+  <arg name="square_m" default="$(arg square_size)"/>
   <!-- Solve once this many stereo frames are in; 0 only on ~calibrate. -->
   <arg name="min_frames" default="1"/>
-  <!-- Rectified image size [px]. -->
+  <!-- Rectified image size [px]: the calibrator's ~size_rect_px (WIDTHxHEIGHT). -->
   <arg name="rect_width" default="1242"/>
   <arg name="rect_height" default="375"/>
+  <arg name="size_rect_px" default="$(arg rect_width)x$(arg rect_height)"/>
   <!-- Folder for the output files; empty writes none. -->
   <arg name="output_dir" default=""/>
   <arg name="left_frame_id" default="camera_gray_left"/>
   <arg name="right_frame_id" default="camera_gray_right"/>
+  <!-- Calibration options (any field of core::CalibrationOptions or
+       core::CalibrationOutputOptions, e.g. fixed, robust_loss, initial_focal_px), the
+       YAML that calibrate reads with config; empty: none. square_m and size_rect_px
+       come from the arguments above. -->
+  <arg name="calibrator_config" default=""/>
   <!-- Detector parameters of both detectors. -->
   <arg name="detector_config" default="$(find oneshot_calib)/config/detector.yaml"/>
 
@@ -41,10 +49,10 @@
   </group>
 
   <node pkg="oneshot_calib" type="stereo_calibrator_node" name="stereo_calibrator" output="screen">
-    <param name="square_size" type="double" value="$(arg square_size)"/>
+    <rosparam if="$(eval calibrator_config != '')" command="load" file="$(arg calibrator_config)"/>
+    <param name="square_m" type="double" value="$(arg square_m)"/>
+    <param name="size_rect_px" type="str" value="$(arg size_rect_px)"/>
     <param name="min_frames" value="$(arg min_frames)"/>
-    <param name="rect_width" value="$(arg rect_width)"/>
-    <param name="rect_height" value="$(arg rect_height)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="left_frame_id" value="$(arg left_frame_id)"/>
     <param name="right_frame_id" value="$(arg right_frame_id)"/>

@@ -10,15 +10,16 @@
 
 #include "oneshot_calib/BoardDetections.h"
 #include "oneshot_calib/detection/board_drawing.h"
-#include "oneshot_calib/detection/detector_option_fields.h"
+#include "oneshot_calib/detection/detector_options_schema.h"
 #include "oneshot_calib/ros/board_conversions.h"
 #include "oneshot_calib/ros/grey_image.h"
+#include "oneshot_calib/ros/option_parameters.h"
 
 namespace oneshot_calib {
 
 core::DetectorOptions detectorOptionsFromParams(const ros::NodeHandle& pnh) {
   core::DetectorOptions options;
-  core::forEachDetectorOption(options, [&pnh](const char* name, auto& value) { pnh.param(name, value, value); });
+  readOptionParameters(pnh, &options);
   return options;
 }
 

@@ -4,11 +4,14 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <sensor_msgs/CameraInfo.h>
 
+#include "oneshot_calib/calibration/calibration_options_schema.h"
 #include "oneshot_calib/calibration/calibration_summary.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "oneshot_calib/ros/board_conversions.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
+#include "oneshot_calib/ros/option_parameters.h"
+#include "oneshot_calib/io/calibration_output_options_schema.h"
 
 namespace oneshot_calib {
 namespace {
@@ -85,23 +88,22 @@ visualization_msgs::MarkerArray boardMarkers(const core::CalibrationResult& resu
   return array;
 }
 
-StereoCalibratorNode::StereoCalibratorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
-    : nh_(nh), pnh_(pnh) {
-  options_.square_m = pnh_.param("square_size", options_.square_m);
+void StereoCalibratorNode::readParameters() {
+  readOptionParameters(pnh_, &options_);
+  readOptionParameters(pnh_, &output_options_);
   min_frames_ = pnh_.param("min_frames", min_frames_);
-  output_options_.size_rect_px.width = pnh_.param("rect_width", output_options_.size_rect_px.width);
-  output_options_.size_rect_px.height = pnh_.param("rect_height", output_options_.size_rect_px.height);
   output_dir_ = pnh_.param<std::string>("output_dir", "");
   left_frame_id_ = pnh_.param<std::string>("left_frame_id", "camera_gray_left");
   right_frame_id_ = pnh_.param<std::string>("right_frame_id", "camera_gray_right");
   const int pair_buffer = pnh_.param("pair_buffer", static_cast<int>(pair_buffer_));
-  if (!(options_.square_m > 0.0)) throw core::InvalidInputError("~square_size must be positive");
   if (min_frames_ < 0) throw core::InvalidInputError("~min_frames must be >= 0");
   if (pair_buffer < 1) throw core::InvalidInputError("~pair_buffer must be >= 1");
-  if (output_options_.size_rect_px.width <= 0 || output_options_.size_rect_px.height <= 0) {
-    throw core::InvalidInputError("~rect_width and ~rect_height must be positive");
-  }
   pair_buffer_ = static_cast<size_t>(pair_buffer);
+}
+
+StereoCalibratorNode::StereoCalibratorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+    : nh_(nh), pnh_(pnh) {
+  readParameters();
 
   left_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("left/camera_info", 1, true);
   right_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("right/camera_info", 1, true);

@@ -9,18 +9,12 @@
 #include "oneshot_calib/io/camera_info_yaml.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/io/stereo_calibration_file.h"
+#include "oneshot_calib/geometry/rectification_options_schema.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
+#include "oneshot_calib/ros/option_parameters.h"
 
 namespace oneshot_calib {
 namespace {
-
-int interpolationFlag(const std::string& name) {
-  if (name == "nearest") return cv::INTER_NEAREST;
-  if (name == "linear") return cv::INTER_LINEAR;
-  if (name == "cubic") return cv::INTER_CUBIC;
-  if (name == "lanczos") return cv::INTER_LANCZOS4;
-  throw core::InvalidInputError("~interpolation must be nearest, linear, cubic or lanczos, not '" + name + "'");
-}
 
 bool sameCalibration(const sensor_msgs::CameraInfo& a, const sensor_msgs::CameraInfo& b) {
   return a.width == b.width && a.height == b.height && a.distortion_model == b.distortion_model && a.D == b.D &&
@@ -29,21 +23,25 @@ bool sameCalibration(const sensor_msgs::CameraInfo& a, const sensor_msgs::Camera
 
 }  // namespace
 
-StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
-    : nh_(nh), private_nh_(private_nh), transport_(nh), hints_("raw", ros::TransportHints(), private_nh) {
-  options_.interpolation = interpolationFlag(private_nh_.param<std::string>("interpolation", "linear"));
+void StereoRectifierNode::readParameters() {
+  readOptionParameters(private_nh_, &options_);
   row_lines_px_ = private_nh_.param<int>("row_lines_px", 0);
   const std::string input_file = private_nh_.param<std::string>("input_calibration", "");
   if (!input_file.empty()) input_calibration_ = core::readStereoCalibration(input_file);
+  calibration_file_ = private_nh_.param<std::string>("calibration_file", "");
+}
+
+StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
+    : nh_(nh), private_nh_(private_nh), transport_(nh), hints_("raw", ros::TransportHints(), private_nh) {
+  readParameters();
   setUpCamera(left_, core::StereoSide::kLeft);
   setUpCamera(right_, core::StereoSide::kRight);
 
-  const std::string calibration_file = private_nh_.param<std::string>("calibration_file", "");
-  if (!calibration_file.empty()) {
-    const core::KittiCalibration calibration = core::readStereoCalibration(calibration_file);
+  if (!calibration_file_.empty()) {
+    const core::KittiCalibration calibration = core::readStereoCalibration(calibration_file_);
     setCalibration(left_, core::RectifiedCamera::fromCalibration(calibration, core::StereoSide::kLeft));
     setCalibration(right_, core::RectifiedCamera::fromCalibration(calibration, core::StereoSide::kRight));
-    ROS_INFO("stereo_rectifier: calibration from %s", calibration_file.c_str());
+    ROS_INFO("stereo_rectifier: calibration from %s", calibration_file_.c_str());
   } else {
     for (Camera* camera : {&left_, &right_}) {
       camera->info_sub = nh_.subscribe<sensor_msgs::CameraInfo>(

@@ -19,7 +19,7 @@
 namespace oneshot_calib {
 
 /// The detector options from the private parameters; fields without a parameter keep
-/// the struct's defaults.
+/// the struct's defaults. Throws core::InvalidInputError for a value out of range.
 core::DetectorOptions detectorOptionsFromParams(const ros::NodeHandle& pnh);
 
 class BoardDetectorNode {

@@ -10,10 +10,11 @@
 ///                                         board's estimated pose, in the left frame)
 ///             /tf_static                  right camera frame in the left camera frame
 /// Services    ~calibrate                  (std_srvs/Trigger) solves with every frame so far
-/// Parameters  ~square_size      0.0995    checkerboard square [m]
+/// Parameters  ~<field>          one per field of core::CalibrationOptions and
+///                                         core::CalibrationOutputOptions (their schemas;
+///                                         e.g. ~square_m, ~fixed, ~size_rect_px)
 ///             ~min_frames       1         solve by itself once this many frames are in
 ///                                         (0: only on ~calibrate)
-///             ~rect_width, ~rect_height   1242, 375: rectified size [px]
 ///             ~output_dir       ""        when set, calib_cam_to_cam.txt, left.yaml,
 ///                                         right.yaml and report.yaml are written there
 ///             ~left_frame_id    camera_gray_left
@@ -49,6 +50,9 @@ class StereoCalibratorNode {
 
  private:
   using DetectionsPtr = oneshot_calib::BoardDetectionsConstPtr;
+
+  /// Every private parameter: the options' schema fields and the node's own.
+  void readParameters();
 
   void onBoards(const DetectionsPtr& msg, bool left);
   void addFrame(const DetectionsPtr& left, const DetectionsPtr& right);

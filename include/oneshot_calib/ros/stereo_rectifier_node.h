@@ -14,6 +14,8 @@
 ///                       calibration (same formats) and are re-rectified through
 ///                       one composed map
 ///   ~interpolation      nearest | linear (default) | cubic | lanczos
+///   ~border_value       grey level of pixels with no source (default 0); both are
+///                       the core::RectifierOptions fields (their schema)
 ///   ~image_transport    transport of the input images (default raw)
 ///   ~row_lines_px       if > 0, also publish left/image_rect_lines and
 ///                       right/image_rect_lines: the rectified image as bgr8 with a
@@ -56,6 +58,9 @@ class StereoRectifierNode {
     sensor_msgs::CameraInfo rect_info;  ///< header filled per image
   };
 
+  /// Every private parameter (the RectifierOptions schema's fields and the node's own);
+  /// reads ~input_calibration.
+  void readParameters();
   void setUpCamera(Camera& camera, core::StereoSide side);
   void updateSubscription(Camera& camera);
   void onCameraInfo(Camera& camera, const sensor_msgs::CameraInfoConstPtr& msg);
@@ -70,6 +75,7 @@ class StereoRectifierNode {
   image_transport::TransportHints hints_;
   core::RectifierOptions options_;
   int row_lines_px_ = 0;
+  std::string calibration_file_;
   std::optional<core::KittiCalibration> input_calibration_;
   Camera left_;
   Camera right_;

@@ -1,7 +1,8 @@
-// forEachDetectorOption, config/detector.yaml and the README's parameter table must
-// list every DetectorOptions field with the struct's default: this test reads the
-// struct's declaration in board_detector.h and compares. (Working directory: the
-// package's source folder.)
+// The DetectorOptions schema (forEachOption) and config/detector.yaml must list every
+// DetectorOptions field with the struct's default: this test reads the struct's
+// declaration in board_detector.h and compares. The documentation's table is checked
+// for every schema by test_option_schema. (Working directory: the package's source
+// folder.)
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -12,18 +13,13 @@
 #include <type_traits>
 #include <vector>
 
-#include "oneshot_calib/detection/detector_option_fields.h"
+#include "oneshot_calib/detection/detector_options_schema.h"
+#include "support/text_file.h"
 
 namespace core = oneshot_calib::core;
+using oneshot_calib::test::slurp;
 
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 struct Field {
   std::string name;
@@ -59,12 +55,13 @@ bool means(const std::string& text, T value) {
 
 }  // namespace
 
-TEST(DetectorOptionFields, VisitsEveryDeclaredFieldInOrder) {
+TEST(DetectorOptionsSchema, VisitsEveryDeclaredFieldInOrder) {
   const std::vector<Field> declared = declaredFields();
   ASSERT_GE(declared.size(), 10u) << "cannot read struct DetectorOptions from board_detector.h";
   std::vector<std::string> visited;
   core::DetectorOptions defaults;
-  core::forEachDetectorOption(defaults, [&](const char* name, auto& value) {
+  core::forEachOption(defaults, [&](const core::OptionSpec& spec, auto& value) {
+    const char* name = spec.name;
     const size_t i = visited.size();
     visited.push_back(name);
     if (i < declared.size()) {
@@ -76,7 +73,7 @@ TEST(DetectorOptionFields, VisitsEveryDeclaredFieldInOrder) {
   EXPECT_EQ(visited, names);
 }
 
-TEST(DetectorOptionFields, YamlListsEveryFieldWithItsDefault) {
+TEST(DetectorOptionsSchema, YamlListsEveryFieldWithItsDefault) {
   std::map<std::string, std::string> yaml;
   std::istringstream lines(slurp("config/detector.yaml"));
   const std::regex entry(R"(^(\w+):\s*(\S+)\s*$)");
@@ -88,7 +85,8 @@ TEST(DetectorOptionFields, YamlListsEveryFieldWithItsDefault) {
   }
   core::DetectorOptions defaults;
   size_t fields = 0;
-  core::forEachDetectorOption(defaults, [&](const char* name, auto& value) {
+  core::forEachOption(defaults, [&](const core::OptionSpec& spec, auto& value) {
+    const char* name = spec.name;
     ++fields;
     const auto it = yaml.find(name);
     ASSERT_NE(it, yaml.end()) << "config/detector.yaml lacks " << name;
@@ -97,18 +95,12 @@ TEST(DetectorOptionFields, YamlListsEveryFieldWithItsDefault) {
   EXPECT_EQ(yaml.size(), fields) << "config/detector.yaml has entries that are no detector option";
 }
 
-TEST(DetectorOptionFields, ReadmeTableListsEveryFieldWithItsDefault) {
-  std::istringstream lines(slurp("README.md"));
-  std::map<std::string, std::string> rows;
-  const std::regex row(R"(^\| `~(\w+)` \| ([^|]+?) \|)");
-  for (std::string line; std::getline(lines, line);) {
-    std::smatch m;
-    if (std::regex_search(line, m, row)) rows[m[1]] = m[2];
-  }
-  core::DetectorOptions defaults;
-  core::forEachDetectorOption(defaults, [&](const char* name, auto& value) {
-    const auto it = rows.find(name);
-    ASSERT_NE(it, rows.end()) << "README.md's parameter table lacks ~" << name;
-    EXPECT_TRUE(means(it->second, value)) << name << ": " << it->second;
-  });
+TEST(DetectorOptionsSchema, YamlFileLoadsAsTheDefaults) {
+  core::DetectorOptions options;
+  options.min_rows = 7;
+  options.fit_curvature = false;
+  EXPECT_EQ(core::setOptions(options, core::readOptionFile("config/detector.yaml")), 16);
+  EXPECT_EQ(options.min_rows, core::DetectorOptions().min_rows);
+  EXPECT_TRUE(options.fit_curvature);
+  EXPECT_EQ(options.gaussian_sigma_px, core::DetectorOptions().gaussian_sigma_px);
 }

@@ -1,0 +1,52 @@
+#pragma once
+/// The schema of DetectorOptions (option_schema.h): every field once, in declaration
+/// order. test_option_schema checks it against the struct, config/detector.yaml and
+/// the documentation's tables.
+#include "oneshot_calib/detection/board_detector.h"
+#include "oneshot_calib/io/option_schema.h"
+
+namespace oneshot_calib::core {
+
+/// Calls visit(spec, field) for each field of `options` (a DetectorOptions, const or not).
+template <typename Options, typename Visitor>
+IfOptionsOf<Options, DetectorOptions> forEachOption(Options& options, Visitor&& visit) {
+  visit(OptionSpec{"gaussian_sigma_px", "px", "sigma of the 5x5 Gaussian before the Sobel filter", 0.1, 10.0},
+        options.gaussian_sigma_px);
+  visit(OptionSpec{"min_gradient", "grey levels / px", "smallest gradient magnitude of an edge pixel", 0.0, 65535.0},
+        options.min_gradient);
+  visit(OptionSpec{"min_segment_length_px", "px", "shorter edge segments are dropped", 0.0, 1000.0},
+        options.min_segment_length_px);
+  visit(OptionSpec{"max_segment_length_ratio", "",
+                   "collinear segments meeting at a corner may differ in length by this factor", 1.0, 100.0},
+        options.max_segment_length_ratio);
+  visit(OptionSpec{"max_end_gap_px", "px", "ends of segments meeting at a corner may be this far apart ...", 0.0,
+                   100.0},
+        options.max_end_gap_px);
+  visit(OptionSpec{"max_end_gap_ratio", "", "... plus this times the shorter segment's length", 0.0, 10.0},
+        options.max_end_gap_ratio);
+  visit(OptionSpec{"max_collinear_angle_deg", "deg", "segments meeting at a corner must be collinear within this",
+                   0.0, 90.0},
+        options.max_collinear_angle_deg);
+  visit(OptionSpec{"corner_exclusion_px", "px", "edge points this close to a corner are left out of its line fits",
+                   0.0, 100.0},
+        options.corner_exclusion_px);
+  visit(OptionSpec{"ransac_iterations", "", "RANSAC iterations per line fit", 1.0, 100000.0},
+        options.ransac_iterations);
+  visit(OptionSpec{"ransac_inlier_px", "px", "RANSAC inlier distance", 0.0, 100.0}, options.ransac_inlier_px);
+  visit(OptionSpec{"max_gradient_angle_deg", "deg",
+                   "an inlier's gradient must be perpendicular to the line within this", 0.0, 90.0},
+        options.max_gradient_angle_deg);
+  visit(OptionSpec{"fit_curvature", "",
+                   "fit a quadratic (lens-bent) edge when both sides of a corner have enough points"},
+        options.fit_curvature);
+  visit(OptionSpec{"curvature_min_points", "", "edge points needed on each side for the quadratic fit", 3.0, 10000.0},
+        options.curvature_min_points);
+  visit(OptionSpec{"repair_grid_outliers", "",
+                   "replace corners that disagree with their grid neighbours by the grid's prediction; fuse "
+                   "imprecise corners with it"},
+        options.repair_grid_outliers);
+  visit(OptionSpec{"min_rows", "inner corners", "smallest board returned: rows ...", 2.0, 1000.0}, options.min_rows);
+  visit(OptionSpec{"min_cols", "inner corners", "... and columns", 2.0, 1000.0}, options.min_cols);
+}
+
+}  // namespace oneshot_calib::core

@@ -1,0 +1,65 @@
+#include "oneshot_calib/calibration/calibration_options_schema.h"
+
+#include <sstream>
+
+namespace oneshot_calib::core {
+namespace {
+
+constexpr const char* kBaselineName = "baseline_m";
+
+}  // namespace
+
+std::vector<std::string> fixableIntrinsicNames() {
+  std::vector<std::string> names;
+  for (const char* camera : {"0", "1"})
+    for (int i = 0; i < kNumIntrinsics; ++i) names.push_back(intrinsicName(static_cast<Intrinsic>(i)) + std::string(camera));
+  return names;
+}
+
+std::string optionText(const FixedParameters& fixed) {
+  std::string text;
+  const auto add = [&text](const std::string& name, double value) {
+    text += (text.empty() ? "" : ",") + name + "=" + optionText(value);
+  };
+  for (int i = 0; i < kNumIntrinsics; ++i) {
+    const Intrinsic parameter = static_cast<Intrinsic>(i);
+    if (fixed.left.isFixed(parameter)) add(intrinsicName(parameter) + std::string("0"), fixed.left.value(parameter));
+  }
+  for (int i = 0; i < kNumIntrinsics; ++i) {
+    const Intrinsic parameter = static_cast<Intrinsic>(i);
+    if (fixed.right.isFixed(parameter)) add(intrinsicName(parameter) + std::string("1"), fixed.right.value(parameter));
+  }
+  if (fixed.baseline_m) add(kBaselineName, *fixed.baseline_m);
+  return text;
+}
+
+bool parseOptionText(const std::string& text, FixedParameters* fixed) {
+  FixedParameters parsed;
+  std::istringstream list(text);
+  std::string entry;
+  const std::vector<std::string> intrinsics = fixableIntrinsicNames();
+  while (std::getline(list, entry, ',')) {
+    const size_t equals = entry.find('=');
+    if (equals == std::string::npos) return false;
+    const std::string name = entry.substr(0, equals);
+    double value = 0.0;
+    if (!parseOptionText(entry.substr(equals + 1), &value)) return false;
+    if (name == kBaselineName) {
+      parsed.baseline_m = value;
+      continue;
+    }
+    bool known = false;
+    for (const std::string& candidate : intrinsics) known = known || candidate == name;
+    if (!known) return false;
+    CameraFixes& camera = name.back() == '0' ? parsed.left : parsed.right;
+    camera.fix(intrinsicFromName(name.substr(0, name.size() - 1)), value);
+  }
+  *fixed = parsed;
+  return true;
+}
+
+std::string optionTextKind(const FixedParameters&) {
+  return "NAME=VALUE,... (NAME: fx0 ... k30, fx1 ... k31, baseline_m)";
+}
+
+}  // namespace oneshot_calib::core

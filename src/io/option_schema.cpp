@@ -1,0 +1,164 @@
+#include "oneshot_calib/io/option_schema.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace oneshot_calib::core {
+
+std::string optionText(double value) {
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  // The shortest text that reads back as the same double, without an exponent unless
+  // that would be long (1e-20).
+  constexpr size_t kLongestFixed = 20;
+  char text[400];
+  std::to_chars_result result = std::to_chars(text, text + sizeof text, value, std::chars_format::fixed);
+  if (result.ec != std::errc() || static_cast<size_t>(result.ptr - text) > kLongestFixed) {
+    result = std::to_chars(text, text + sizeof text, value);
+  }
+  return std::string(text, result.ptr);
+}
+
+std::string optionText(int value) { return std::to_string(value); }
+std::string optionText(bool value) { return value ? "true" : "false"; }
+std::string optionText(const std::string& value) { return value; }
+std::string optionText(const cv::Size& value) {
+  return std::to_string(value.width) + "x" + std::to_string(value.height);
+}
+
+bool parseOptionText(const std::string& text, double* value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  const double parsed = std::strtod(text.c_str(), &end);
+  if (*end != '\0') return false;
+  *value = parsed;
+  return true;
+}
+
+bool parseOptionText(const std::string& text, int* value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const long parsed = std::strtol(text.c_str(), &end, 10);
+  if (*end != '\0' || errno == ERANGE || parsed != static_cast<int>(parsed)) return false;
+  *value = static_cast<int>(parsed);
+  return true;
+}
+
+bool parseOptionText(const std::string& text, bool* value) {
+  if (text != "true" && text != "false") return false;
+  *value = text == "true";
+  return true;
+}
+
+bool parseOptionText(const std::string& text, std::string* value) {
+  *value = text;
+  return true;
+}
+
+bool parseOptionText(const std::string& text, cv::Size* value) {
+  int width = 0, height = 0;
+  char trailing = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &trailing) != 2) return false;
+  *value = cv::Size(width, height);
+  return true;
+}
+
+std::string optionTextKind(double) { return "a number"; }
+std::string optionTextKind(int) { return "an integer"; }
+std::string optionTextKind(bool) { return "true or false"; }
+std::string optionTextKind(const std::string&) { return "a text"; }
+std::string optionTextKind(const cv::Size&) { return "WIDTHxHEIGHT"; }
+
+std::string choiceText(const OptionSpec& spec, int value) {
+  for (const OptionChoice& choice : spec.choices)
+    if (choice.value == value) return choice.name;
+  return "?";
+}
+
+bool parseChoice(const OptionSpec& spec, const std::string& text, int* value) {
+  for (const OptionChoice& choice : spec.choices) {
+    if (text == choice.name) {
+      *value = choice.value;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string rangeText(const OptionSpec& spec, bool is_number, bool is_bool) {
+  if (!spec.choices.empty()) {
+    std::string names;
+    for (const OptionChoice& choice : spec.choices) names += (names.empty() ? "" : "|") + std::string(choice.name);
+    return names;
+  }
+  if (is_bool) return "true|false";
+  if (!is_number) return "";
+  return "[" + optionText(spec.min) + ", " + optionText(spec.max) + "]";
+}
+
+void throwOutOfRange(const OptionSpec& spec, const std::string& value_text) {
+  const std::string unit = *spec.unit != '\0' ? std::string(" ") + spec.unit : "";
+  throw InvalidInputError("option " + std::string(spec.name) + " = " + value_text + " is out of its range " +
+                          rangeText(spec, true, false) + unit);
+}
+
+namespace {
+
+/// `text` with its '|' escaped, for a markdown table cell.
+std::string tableCell(const std::string& text) {
+  std::string cell;
+  for (const char c : text) cell += c == '|' ? std::string("\\|") : std::string(1, c);
+  return cell;
+}
+
+}  // namespace
+
+std::string markdownOptionTable(const std::vector<OptionDoc>& docs) {
+  std::string table = "| option | default | unit | range | meaning |\n| --- | --- | --- | --- | --- |\n";
+  for (const OptionDoc& doc : docs) {
+    const std::string default_text = doc.default_text.empty() ? "\"\"" : doc.default_text;
+    table += "| `" + doc.name + "` | `" + default_text + "` | " + tableCell(doc.unit) + " | " + tableCell(doc.range) +
+             " | " + tableCell(doc.description) + " |\n";
+  }
+  return table;
+}
+
+std::map<std::string, std::string> readOptionFile(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw IoError(path + ": no such file");
+  std::ifstream stream(path);
+  std::ostringstream text;
+  text << stream.rdbuf();
+  if (!stream) throw IoError(path + ": cannot read");
+  // OpenCV's YAML reader needs the directive that plain YAML files (ROS's) leave out.
+  const std::string yaml = text.str().rfind("%YAML", 0) == 0 ? text.str() : "%YAML:1.0\n" + text.str();
+  cv::FileStorage file;
+  try {
+    file.open(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+  } catch (const cv::Exception& e) {
+    throw IoError(path + ": not a YAML file of options (" + e.msg + ")");
+  }
+  if (!file.isOpened()) throw IoError(path + ": cannot read");
+  const cv::FileNode root = file.root();
+  if (!root.isMap()) throw IoError(path + ": not a map of option names to values");
+  std::map<std::string, std::string> values;
+  for (const cv::FileNode& node : root) {
+    if (node.isInt()) {
+      values[node.name()] = optionText(static_cast<int>(node));
+    } else if (node.isReal()) {
+      values[node.name()] = optionText(static_cast<double>(node));
+    } else if (node.isString()) {
+      values[node.name()] = static_cast<std::string>(node);
+    } else {
+      throw IoError(path + ": " + node.name() + " is not a single value");
+    }
+  }
+  return values;
+}
+
+}  // namespace oneshot_calib::core

@@ -1,0 +1,193 @@
+// The option schema (io/option_schema.h) and the schemas of every user-facing option
+// struct: parsing and range checks, each schema against its struct's declaration, and
+// the documentation's tables against the schemas. (Working directory: the package's
+// source folder.)
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "oneshot_calib/calibration/calibration_options_schema.h"
+#include "oneshot_calib/detection/detector_options_schema.h"
+#include "oneshot_calib/geometry/rectification_options_schema.h"
+#include "oneshot_calib/io/calibration_output_options_schema.h"
+#include "support/text_file.h"
+
+namespace core = oneshot_calib::core;
+using oneshot_calib::test::slurp;
+
+namespace {
+
+/// README.md and every docs/*.md, concatenated.
+std::string documentation() {
+  std::string text = slurp("README.md");
+  for (const auto& entry : std::filesystem::directory_iterator("docs")) {
+    if (entry.path().extension() == ".md") text += slurp(entry.path().string());
+  }
+  return text;
+}
+
+/// The field names of `struct NAME {` in `header`, in declaration order.
+std::vector<std::string> declaredFieldNames(const std::string& header, const std::string& name) {
+  const std::string text = slurp(header);
+  const size_t begin = text.find("struct " + name + " {");
+  const size_t end = text.find("\n};", begin);
+  if (begin == std::string::npos || end == std::string::npos) return {};
+  const std::regex field(R"(\n\s*[\w:<>]+\s+(\w+)\s*(?:=[^;]*|\{[^}]*\})?;)");
+  const std::string body = text.substr(begin, end - begin);
+  std::vector<std::string> names;
+  for (auto it = std::sregex_iterator(body.begin(), body.end(), field); it != std::sregex_iterator(); ++it) {
+    names.push_back((*it)[1]);
+  }
+  return names;
+}
+
+template <typename Options>
+std::vector<std::string> schemaNames() {
+  std::vector<std::string> names;
+  for (const core::OptionDoc& doc : core::optionDocs<Options>()) names.push_back(doc.name);
+  return names;
+}
+
+/// Expects the schema of Options to list the struct's fields in order, but `omitted`.
+template <typename Options>
+void expectSchemaMatchesDeclaration(const std::string& header, const std::string& name,
+                                    const std::set<std::string>& omitted = {}) {
+  std::vector<std::string> declared;
+  for (const std::string& field : declaredFieldNames(header, name))
+    if (omitted.count(field) == 0) declared.push_back(field);
+  ASSERT_FALSE(declared.empty()) << "cannot read struct " << name << " from " << header;
+  EXPECT_EQ(schemaNames<Options>(), declared) << name;
+}
+
+/// Expects the documentation to hold the table of Options exactly as the schema makes it.
+template <typename Options>
+void expectDocumented(const std::string& docs, const char* name) {
+  const std::string table = core::markdownOptionTable(core::optionDocs<Options>());
+  EXPECT_NE(docs.find(table), std::string::npos)
+      << "README.md or docs/*.md lacks (or has a stale copy of) the table of " << name << ":\n"
+      << table;
+}
+
+}  // namespace
+
+TEST(OptionSchema, EverySchemaListsItsStructsFieldsInOrder) {
+  expectSchemaMatchesDeclaration<core::DetectorOptions>("include/oneshot_calib/detection/board_detector.h",
+                                                        "DetectorOptions");
+  expectSchemaMatchesDeclaration<core::CalibrationOptions>(
+      "include/oneshot_calib/calibration/calibration_problem.h", "CalibrationOptions", {"matching"});
+  expectSchemaMatchesDeclaration<core::CalibrationOutputOptions>("include/oneshot_calib/io/calibration_outputs.h",
+                                                                 "CalibrationOutputOptions");
+  expectSchemaMatchesDeclaration<core::RectificationOptions>(
+      "include/oneshot_calib/geometry/stereo_rectification.h", "RectificationOptions");
+  expectSchemaMatchesDeclaration<core::RectifierOptions>("include/oneshot_calib/geometry/camera_rectifier.h",
+                                                         "RectifierOptions");
+}
+
+TEST(OptionSchema, DocumentationTablesMatchTheSchemas) {
+  const std::string docs = documentation();
+  expectDocumented<core::DetectorOptions>(docs, "DetectorOptions");
+  expectDocumented<core::CalibrationOptions>(docs, "CalibrationOptions");
+  expectDocumented<core::CalibrationOutputOptions>(docs, "CalibrationOutputOptions");
+  expectDocumented<core::RectificationOptions>(docs, "RectificationOptions");
+  expectDocumented<core::RectifierOptions>(docs, "RectifierOptions");
+}
+
+TEST(OptionSchema, DefaultsAreInRange) {
+  EXPECT_NO_THROW(core::checkOptions(core::DetectorOptions()));
+  EXPECT_NO_THROW(core::checkOptions(core::CalibrationOptions()));
+  EXPECT_NO_THROW(core::checkOptions(core::CalibrationOutputOptions()));
+  EXPECT_NO_THROW(core::checkOptions(core::RectificationOptions()));
+  EXPECT_NO_THROW(core::checkOptions(core::RectifierOptions()));
+}
+
+TEST(OptionSchema, SetsFieldsOfEveryTypeFromText) {
+  core::CalibrationOptions calibration;
+  EXPECT_EQ(core::setOptions(calibration, {{"square_m", "0.06"},
+                                           {"robust_loss", "huber"},
+                                           {"use_corner_covariances", "false"},
+                                           {"max_iterations", "50"},
+                                           {"fixed", "fx0=975.5,cy1=180,baseline_m=0.54"},
+                                           {"not_an_option", "1"}}),
+            5);
+  EXPECT_DOUBLE_EQ(calibration.square_m, 0.06);
+  EXPECT_EQ(calibration.robust_loss, core::RobustLoss::huber);
+  EXPECT_FALSE(calibration.use_corner_covariances);
+  EXPECT_EQ(calibration.max_iterations, 50);
+  EXPECT_DOUBLE_EQ(calibration.fixed.left.value(core::Intrinsic::fx), 975.5);
+  EXPECT_DOUBLE_EQ(calibration.fixed.right.value(core::Intrinsic::cy), 180.0);
+  EXPECT_EQ(calibration.fixed.left.count() + calibration.fixed.right.count(), 2);
+  EXPECT_DOUBLE_EQ(*calibration.fixed.baseline_m, 0.54);
+  EXPECT_EQ(core::optionText(calibration.fixed), "fx0=975.5,cy1=180,baseline_m=0.54");
+
+  core::CalibrationOutputOptions output;
+  core::setOptions(output, {{"size_rect_px", "1241x376"}, {"left_camera_name", "cam0"}});
+  EXPECT_EQ(output.size_rect_px, cv::Size(1241, 376));
+  EXPECT_EQ(output.left_camera_name, "cam0");
+
+  core::RectifierOptions rectifier;
+  core::setOptions(rectifier, {{"interpolation", "lanczos"}});
+  EXPECT_EQ(rectifier.interpolation, cv::INTER_LANCZOS4);
+  EXPECT_EQ(core::optionDocs(rectifier).front().default_text, "lanczos");
+}
+
+TEST(OptionSchema, RejectsBadTextAndOutOfRangeValuesNamingOptionValueAndRange) {
+  core::DetectorOptions detector;
+  const auto message = [&detector](const std::string& name, const std::string& text) {
+    try {
+      core::setOptions(detector, {{name, text}});
+    } catch (const core::InvalidInputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("gaussian_sigma_px", "20"), "option gaussian_sigma_px = 20 is out of its range [0.1, 10] px");
+  EXPECT_EQ(message("min_rows", "1"), "option min_rows = 1 is out of its range [2, 1000] inner corners");
+  EXPECT_EQ(message("min_rows", "3.5"), "option min_rows: '3.5' is not an integer");
+  EXPECT_EQ(message("fit_curvature", "yes"), "option fit_curvature: 'yes' is not true or false");
+  EXPECT_EQ(message("gaussian_sigma_px", "nan"), "option gaussian_sigma_px = nan is out of its range [0.1, 10] px");
+  EXPECT_EQ(detector.gaussian_sigma_px, core::DetectorOptions().gaussian_sigma_px);
+
+  core::CalibrationOptions calibration;
+  EXPECT_THROW(core::setOptions(calibration, {{"robust_loss", "tukey"}}), core::InvalidInputError);
+  EXPECT_THROW(core::setOptions(calibration, {{"fixed", "fx2=1"}}), core::InvalidInputError);
+  EXPECT_THROW(core::setOptions(calibration, {{"fixed", "fx0"}}), core::InvalidInputError);
+  core::CalibrationOutputOptions output;
+  EXPECT_THROW(core::setOptions(output, {{"size_rect_px", "0x375"}}), core::InvalidInputError);
+  EXPECT_THROW(core::setOptions(output, {{"size_rect_px", "1242"}}), core::InvalidInputError);
+  calibration.square_m = -1.0;
+  EXPECT_THROW(core::checkOptions(calibration), core::InvalidInputError);
+}
+
+TEST(OptionSchema, NumbersReadBackExactly) {
+  for (const double value : {0.8, 0.0995, 1e-7, 3.0, 1234567.125, 0.1 + 0.2}) {
+    double parsed = 0.0;
+    ASSERT_TRUE(core::parseOptionText(core::optionText(value), &parsed)) << value;
+    EXPECT_EQ(parsed, value);
+  }
+  EXPECT_EQ(core::optionText(8.0), "8");
+  EXPECT_EQ(core::optionText(0.35), "0.35");
+}
+
+TEST(OptionSchema, ReadsFlatYamlFilesAndNamesBadOnes) {
+  const std::string dir = testing::TempDir();
+  std::ofstream(dir + "/options.yaml") << "# comment\nsquare_m: 0.06\nmax_iterations: 20\nrobust_loss: cauchy\n"
+                                          "fixed: \"fx0=975\"\nuse_corner_covariances: false\n";
+  const std::map<std::string, std::string> values = core::readOptionFile(dir + "/options.yaml");
+  core::CalibrationOptions options;
+  EXPECT_EQ(core::setOptions(options, values), 5);
+  EXPECT_DOUBLE_EQ(options.square_m, 0.06);
+  EXPECT_EQ(options.max_iterations, 20);
+  EXPECT_EQ(options.robust_loss, core::RobustLoss::cauchy);
+  EXPECT_TRUE(options.fixed.left.isFixed(core::Intrinsic::fx));
+  EXPECT_FALSE(options.use_corner_covariances);
+
+  EXPECT_THROW(core::readOptionFile(dir + "/missing.yaml"), core::IoError);
+  std::ofstream(dir + "/list.yaml") << "min_rows: [1, 2]\n";
+  EXPECT_THROW(core::readOptionFile(dir + "/list.yaml"), core::IoError);
+}
