@@ -4,41 +4,40 @@
 #include <string>
 
 #include <cv_bridge/cv_bridge.h>
-#include <opencv2/imgproc.hpp>
 #include <sensor_msgs/image_encodings.h>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/grey_image.h"
 
 namespace oneshot_calib {
 namespace {
 
 namespace enc = sensor_msgs::image_encodings;
 
-/// cvtColor codes to grey; -1: already grey. ROS names Bayer patterns by their first
-/// row, OpenCV by the second, hence rggb -> BayerBG and so on.
-const std::map<std::string, int>& greyConversions() {
-  static const std::map<std::string, int> codes = {
-      {enc::MONO8, -1},
-      {enc::MONO16, -1},
-      {enc::BGR8, cv::COLOR_BGR2GRAY},
-      {enc::RGB8, cv::COLOR_RGB2GRAY},
-      {enc::BGRA8, cv::COLOR_BGRA2GRAY},
-      {enc::RGBA8, cv::COLOR_RGBA2GRAY},
-      {enc::BAYER_RGGB8, cv::COLOR_BayerBG2GRAY},
-      {enc::BAYER_BGGR8, cv::COLOR_BayerRG2GRAY},
-      {enc::BAYER_GBRG8, cv::COLOR_BayerGR2GRAY},
-      {enc::BAYER_GRBG8, cv::COLOR_BayerGB2GRAY},
-      {enc::BAYER_RGGB16, cv::COLOR_BayerBG2GRAY},
-      {enc::BAYER_BGGR16, cv::COLOR_BayerRG2GRAY},
-      {enc::BAYER_GBRG16, cv::COLOR_BayerGR2GRAY},
-      {enc::BAYER_GRBG16, cv::COLOR_BayerGB2GRAY},
+/// The pixel order of each supported encoding (mono images: bgr, which leaves them as they are).
+const std::map<std::string, core::PixelOrder>& pixelOrders() {
+  static const std::map<std::string, core::PixelOrder> orders = {
+      {enc::MONO8, core::PixelOrder::bgr},
+      {enc::MONO16, core::PixelOrder::bgr},
+      {enc::BGR8, core::PixelOrder::bgr},
+      {enc::RGB8, core::PixelOrder::rgb},
+      {enc::BGRA8, core::PixelOrder::bgr},
+      {enc::RGBA8, core::PixelOrder::rgb},
+      {enc::BAYER_RGGB8, core::PixelOrder::bayer_rggb},
+      {enc::BAYER_BGGR8, core::PixelOrder::bayer_bggr},
+      {enc::BAYER_GBRG8, core::PixelOrder::bayer_gbrg},
+      {enc::BAYER_GRBG8, core::PixelOrder::bayer_grbg},
+      {enc::BAYER_RGGB16, core::PixelOrder::bayer_rggb},
+      {enc::BAYER_BGGR16, core::PixelOrder::bayer_bggr},
+      {enc::BAYER_GBRG16, core::PixelOrder::bayer_gbrg},
+      {enc::BAYER_GRBG16, core::PixelOrder::bayer_grbg},
   };
-  return codes;
+  return orders;
 }
 
 std::string supportedList() {
   std::string list;
-  for (const auto& entry : greyConversions()) list += (list.empty() ? "" : ", ") + entry.first;
+  for (const auto& entry : pixelOrders()) list += (list.empty() ? "" : ", ") + entry.first;
   return list;
 }
 
@@ -49,8 +48,8 @@ cv::Mat toGrey(const sensor_msgs::ImageConstPtr& msg) {
     throw core::InvalidInputError("empty image (" + std::to_string(msg->width) + "x" + std::to_string(msg->height) +
                                   ")");
   }
-  const auto code = greyConversions().find(msg->encoding);
-  if (code == greyConversions().end()) {
+  const auto order = pixelOrders().find(msg->encoding);
+  if (order == pixelOrders().end()) {
     throw core::InvalidInputError("unsupported encoding '" + msg->encoding + "' (supported: " + supportedList() + ")");
   }
   const size_t row_bytes =
@@ -61,11 +60,7 @@ cv::Mat toGrey(const sensor_msgs::ImageConstPtr& msg) {
                                   std::to_string(msg->step) + " and " + std::to_string(msg->data.size()) +
                                   " data bytes");
   }
-  const cv::Mat image = cv_bridge::toCvShare(msg)->image;
-  if (code->second < 0) return image;
-  cv::Mat grey;
-  cv::cvtColor(image, grey, code->second);
-  return grey;
+  return core::toGrey(cv_bridge::toCvShare(msg)->image, order->second);
 }
 
 }  // namespace oneshot_calib
