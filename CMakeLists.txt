@@ -108,6 +108,23 @@ if(CATKIN_ENABLE_TESTING)
         ONESHOT_SHARED_DATA_DIR="${REAL_SOURCE_DIR}/../shared/data")
     endforeach()
   endforeach()
+  # Tool tests: one gtest per test/tools/test_<name>.cpp running the tools' binaries
+  # (from the devel space, ONESHOT_TOOL_DIR) without a master.
+  file(GLOB TOOL_TESTS CONFIGURE_DEPENDS test/tools/test_*.cpp)
+  set(TOOL_NAMES)
+  foreach(src ${TOOL_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    list(APPEND TOOL_NAMES ${name})
+  endforeach()
+  foreach(src ${TOOL_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    catkin_add_gtest(tools_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(tools_${name} oneshot_calib_core GTest::gtest_main)
+    target_include_directories(tools_${name} PRIVATE test)
+    target_compile_definitions(tools_${name} PRIVATE
+      ONESHOT_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
+    add_dependencies(tools_${name} ${TOOL_NAMES})
+  endforeach()
   # ROS-library tests without a master: one gtest per test/ros_gtest/test_<name>.cpp.
   file(GLOB ROS_GTESTS CONFIGURE_DEPENDS test/ros_gtest/test_*.cpp)
   foreach(src ${ROS_GTESTS})

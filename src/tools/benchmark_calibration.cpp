@@ -1,14 +1,13 @@
 /// Benchmark of the stereo calibration on synthetic KITTI-like corners, side by side
 /// with OpenCV's calibrateCamera + stereoCalibrate fed the same corners and pairs.
 ///
-/// Usage: benchmark_calibration [--seeds N] [--noise PX] [--square M]
+/// benchmark_calibration [--seeds N] [--noise PX] [--square M]
 /// Prints per seed the errors of fx, cx, cy of both cameras and of the baseline,
 /// the largest |error / sigma|, the RMS and the time of both solvers, then per
 /// parameter the RMS error over the seeds and the RMS of error / sigma.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <string>
 #include <vector>
@@ -20,6 +19,8 @@
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/calibration/homography_initializer.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
+#include "oneshot_calib/io/option_schema.h"
+#include "support/command_line.h"
 
 using namespace oneshot_calib;
 using namespace oneshot_calib::core;
@@ -32,22 +33,23 @@ struct Arguments {
   double square_m = 0.06;
 };
 
-Arguments parseArguments(int argc, char** argv) {
+tools::ToolUsage usage() {
+  const Arguments defaults;
+  tools::ToolUsage usage("benchmark_calibration [--seeds N] [--noise PX] [--square M]",
+                         "The stereo calibration on synthetic KITTI-like corners against OpenCV's calibrateCamera +\n"
+                         "stereoCalibrate fed the same corners (docs/benchmarks.md).");
+  usage.option("seeds", "N", "scenes 1 to N", std::to_string(defaults.seeds))
+      .option("noise", "PX", "corner noise sigma [px]", core::optionText(defaults.noise_px))
+      .option("square", "M", "square size [m]", core::optionText(defaults.square_m));
+  return usage;
+}
+
+Arguments parseArguments(const tools::CommandLine& command_line) {
   Arguments args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (i + 1 >= argc) throw InvalidInputError("missing value after " + flag);
-    const char* value = argv[++i];
-    if (flag == "--seeds")
-      args.seeds = std::atoi(value);
-    else if (flag == "--noise")
-      args.noise_px = std::atof(value);
-    else if (flag == "--square")
-      args.square_m = std::atof(value);
-    else
-      throw InvalidInputError("unknown argument " + flag + " (use --seeds N --noise PX --square M)");
-  }
-  if (args.seeds < 1 || args.noise_px < 0.0 || args.square_m <= 0.0) throw InvalidInputError("bad argument value");
+  args.seeds = command_line.integer("seeds", args.seeds, 1);
+  args.noise_px = command_line.number("noise", args.noise_px);
+  args.square_m = command_line.number("square", args.square_m);
+  if (args.noise_px < 0.0 || args.square_m <= 0.0) throw tools::UsageError("--noise must be >= 0, --square > 0");
   return args;
 }
 
@@ -140,66 +142,63 @@ SolverRun runOpenCv(const CalibrationFrame& frame, double square_m) {
   return run;
 }
 
+int run(const tools::CommandLine& command_line) {
+  const Arguments args = parseArguments(command_line);
+  const std::vector<std::string> names = reportedParameterNames(true);
+  const std::vector<std::string> groups = reportedParameterGroups(true);
+  const int n = static_cast<int>(names.size());
+  const int fx0 = 0, cx0 = 2, cy0 = 3, fx1 = 9, cx1 = 11, cy1 = 12, tx = 18;
+  Eigen::VectorXd sum_error2 = Eigen::VectorXd::Zero(n), sum_cv_error2 = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd sum_z2 = Eigen::VectorXd::Zero(n);
+  int within = 0;
+  double max_time = 0.0, sum_time = 0.0, sum_cpu = 0.0;
+  std::printf("synthetic KITTI-like scene, 12 boards, noise %.3f px, square %.3f m\n", args.noise_px, args.square_m);
+  std::printf("%-4s %-7s %8s %8s %8s %8s %8s %8s %9s %9s %8s %8s %8s\n", "seed", "solver", "fx0[px]", "cx0[px]",
+              "cy0[px]", "fx1[px]", "cx1[px]", "cy1[px]", "base[mm]", "max|e/s|", "rms[px]", "time[s]", "cpu[s]");
+  for (int seed = 1; seed <= args.seeds; ++seed) {
+    synthetic::SyntheticSceneOptions options;
+    options.seed = static_cast<unsigned>(seed);
+    options.noise_px = args.noise_px;
+    options.square_m = args.square_m;
+    const synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(options);
+    const Eigen::VectorXd truth = synthetic::reportedTruth(scene.rig);
+    const double true_baseline = scene.rig.T_01_m.norm();
+    const SolverRun ours = runOurs(synthetic::makeProblem(scene));
+    const SolverRun opencv = runOpenCv(scene.frame, args.square_m);
+    for (const SolverRun* run : {&ours, &opencv}) {
+      const Eigen::VectorXd error = run->values - truth;
+      const double baseline_mm = 1e3 * (run->values.segment<3>(tx).norm() - true_baseline);
+      double max_z = 0.0;
+      if (run->sigmas.size() > 0) {
+        const Eigen::VectorXd z = error.cwiseQuotient(run->sigmas);
+        max_z = z.cwiseAbs().maxCoeff();
+        sum_z2 += z.cwiseProduct(z);
+        for (int i = 0; i < n; ++i) within += std::abs(z[i]) <= 3.0;
+        sum_error2 += error.cwiseProduct(error);
+      } else {
+        sum_cv_error2 += error.cwiseProduct(error);
+      }
+      const std::string z_text = run->sigmas.size() > 0 ? std::to_string(max_z).substr(0, 5) : "-";
+      std::printf("%-4d %-7s %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %9.3f %9s %8.4f %8.3f %8.3f\n", seed,
+                  run == &ours ? "ours" : "opencv", error[fx0], error[cx0], error[cy0], error[fx1], error[cx1],
+                  error[cy1], baseline_mm, z_text.c_str(), run->rms_px, run->time_s, run->cpu_s);
+    }
+    max_time = std::max(max_time, ours.time_s);
+    sum_time += ours.time_s;
+    sum_cpu += ours.cpu_s;
+  }
+  std::printf("\nper parameter over %d seeds: RMS error (ours, opencv) and RMS of error/sigma (ours)\n", args.seeds);
+  std::printf("%-14s %12s %12s %8s\n", "parameter", "ours", "opencv", "e/s");
+  for (int i = 0; i < n; ++i)
+    std::printf("%-14s %12.4g %12.4g %8.2f\n", (groups[i] + "." + names[i]).c_str(),
+                std::sqrt(sum_error2[i] / args.seeds), std::sqrt(sum_cv_error2[i] / args.seeds),
+                std::sqrt(sum_z2[i] / args.seeds));
+  std::printf("\n|error/sigma| <= 3: %.1f %% of %d; solve time mean %.3f s, max %.3f s, CPU mean %.3f s\n",
+              100.0 * within / (n * args.seeds), n * args.seeds, sum_time / args.seeds, max_time,
+              sum_cpu / args.seeds);
+  return tools::kExitSuccess;
+}
+
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    const Arguments args = parseArguments(argc, argv);
-    const std::vector<std::string> names = reportedParameterNames(true);
-    const std::vector<std::string> groups = reportedParameterGroups(true);
-    const int n = static_cast<int>(names.size());
-    const int fx0 = 0, cx0 = 2, cy0 = 3, fx1 = 9, cx1 = 11, cy1 = 12, tx = 18;
-    Eigen::VectorXd sum_error2 = Eigen::VectorXd::Zero(n), sum_cv_error2 = Eigen::VectorXd::Zero(n);
-    Eigen::VectorXd sum_z2 = Eigen::VectorXd::Zero(n);
-    int within = 0;
-    double max_time = 0.0, sum_time = 0.0, sum_cpu = 0.0;
-    std::printf("synthetic KITTI-like scene, 12 boards, noise %.3f px, square %.3f m\n", args.noise_px, args.square_m);
-    std::printf("%-4s %-7s %8s %8s %8s %8s %8s %8s %9s %9s %8s %8s %8s\n", "seed", "solver", "fx0[px]", "cx0[px]",
-                "cy0[px]", "fx1[px]", "cx1[px]", "cy1[px]", "base[mm]", "max|e/s|", "rms[px]", "time[s]", "cpu[s]");
-    for (int seed = 1; seed <= args.seeds; ++seed) {
-      synthetic::SyntheticSceneOptions options;
-      options.seed = static_cast<unsigned>(seed);
-      options.noise_px = args.noise_px;
-      options.square_m = args.square_m;
-      const synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(options);
-      const Eigen::VectorXd truth = synthetic::reportedTruth(scene.rig);
-      const double true_baseline = scene.rig.T_01_m.norm();
-      const SolverRun ours = runOurs(synthetic::makeProblem(scene));
-      const SolverRun opencv = runOpenCv(scene.frame, args.square_m);
-      for (const SolverRun* run : {&ours, &opencv}) {
-        const Eigen::VectorXd error = run->values - truth;
-        const double baseline_mm = 1e3 * (run->values.segment<3>(tx).norm() - true_baseline);
-        double max_z = 0.0;
-        if (run->sigmas.size() > 0) {
-          const Eigen::VectorXd z = error.cwiseQuotient(run->sigmas);
-          max_z = z.cwiseAbs().maxCoeff();
-          sum_z2 += z.cwiseProduct(z);
-          for (int i = 0; i < n; ++i) within += std::abs(z[i]) <= 3.0;
-          sum_error2 += error.cwiseProduct(error);
-        } else {
-          sum_cv_error2 += error.cwiseProduct(error);
-        }
-        const std::string z_text = run->sigmas.size() > 0 ? std::to_string(max_z).substr(0, 5) : "-";
-        std::printf("%-4d %-7s %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %9.3f %9s %8.4f %8.3f %8.3f\n", seed,
-                    run == &ours ? "ours" : "opencv", error[fx0], error[cx0], error[cy0], error[fx1], error[cx1],
-                    error[cy1], baseline_mm, z_text.c_str(), run->rms_px, run->time_s, run->cpu_s);
-      }
-      max_time = std::max(max_time, ours.time_s);
-      sum_time += ours.time_s;
-      sum_cpu += ours.cpu_s;
-    }
-    std::printf("\nper parameter over %d seeds: RMS error (ours, opencv) and RMS of error/sigma (ours)\n", args.seeds);
-    std::printf("%-14s %12s %12s %8s\n", "parameter", "ours", "opencv", "e/s");
-    for (int i = 0; i < n; ++i)
-      std::printf("%-14s %12.4g %12.4g %8.2f\n", (groups[i] + "." + names[i]).c_str(),
-                  std::sqrt(sum_error2[i] / args.seeds), std::sqrt(sum_cv_error2[i] / args.seeds),
-                  std::sqrt(sum_z2[i] / args.seeds));
-    std::printf("\n|error/sigma| <= 3: %.1f %% of %d; solve time mean %.3f s, max %.3f s, CPU mean %.3f s\n",
-                100.0 * within / (n * args.seeds), n * args.seeds, sum_time / args.seeds, max_time,
-                sum_cpu / args.seeds);
-    return 0;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "benchmark_calibration: %s\n", e.what());
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

@@ -39,9 +39,17 @@ using namespace oneshot_calib;
 
 namespace {
 
-const char* const kUsage =
-    "benchmark_detector [--seeds N] [--quick] [--conditions nominal,blurred,overexposed,rolled] "
-    "[--csv OUT.csv] [--kitti PATH]";
+tools::ToolUsage usage() {
+  tools::ToolUsage usage("benchmark_detector [--seeds N] [--quick] [--conditions LIST] [--csv OUT.csv] [--kitti PATH]",
+                         "The detector benchmark (docs/benchmarks.md): ours against OpenCV on rendered scenes and the\n"
+                         "real KITTI frame; markdown tables. Exit code 3: a target missed.");
+  usage.option("seeds", "N", "scenes 1 to N per condition", "5")
+      .flag("quick", "2 seeds instead of 5")
+      .option("conditions", "LIST", "comma-separated subset of nominal,blurred,overexposed,rolled", "all")
+      .option("csv", "OUT.csv", "also write the summary table as CSV")
+      .option("kitti", "PATH", "the real frame", "../shared/data/kitti_garage_left.png beside the checkout");
+  return usage;
+}
 
 constexpr int kDefaultSeeds = 5;
 constexpr int kQuickSeeds = 2;
@@ -411,8 +419,7 @@ std::vector<Condition> selectConditions(const tools::CommandLine& args) {
   return selected;
 }
 
-int run(int argc, char** argv) {
-  const tools::CommandLine args(argc, argv, {"seeds", "conditions", "csv", "kitti"}, {"quick"});
+int run(const tools::CommandLine& args) {
   const int seeds = static_cast<int>(args.number("seeds", args.has("quick") ? kQuickSeeds : kDefaultSeeds));
   if (seeds < 1) throw tools::UsageError("--seeds must be at least 1");
   const std::vector<Condition> conditions = selectConditions(args);
@@ -454,11 +461,9 @@ int run(int argc, char** argv) {
   } else {
     std::printf("- %s: skipped (frame not found)\n", kitti_target);
   }
-  return all ? 0 : 1;
+  return all ? tools::kExitSuccess : tools::kExitFailed;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return tools::runTool(kUsage, [&] { return run(argc, argv); });
-}
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

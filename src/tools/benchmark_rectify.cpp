@@ -17,7 +17,12 @@ using namespace oneshot_calib;
 
 namespace {
 
-const char* const kUsage = "benchmark_rectify [--iterations N] [--channels 1|3]";
+tools::ToolUsage usage() {
+  tools::ToolUsage usage("benchmark_rectify [--iterations N] [--channels 1|3]",
+                         "Time of rectifying a KITTI-sized 1392x512 pair against two plain cv::remap calls.");
+  usage.option("iterations", "N", "timed runs (median)", "200").option("channels", "1|3", "image channels", "1");
+  return usage;
+}
 
 template <typename F>
 double medianMs(int iterations, F&& f) {
@@ -41,8 +46,7 @@ void plainMaps(const core::RectifiedCamera& camera, cv::Mat* map_xy, cv::Mat* ma
                               *map_fraction);
 }
 
-int run(int argc, char** argv) {
-  const tools::CommandLine args(argc, argv, {"iterations", "channels"});
+int run(const tools::CommandLine& args) {
   const int iterations = std::max(1, static_cast<int>(args.number("iterations", 200)));
   const int channels = args.choice("channels", {"1", "3"}, "1") == "3" ? 3 : 1;
 
@@ -87,6 +91,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return tools::runTool(kUsage, [&] { return run(argc, argv); });
-}
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

@@ -36,7 +36,12 @@ using namespace oneshot_calib;
 
 namespace {
 
-const char* const kUsage = "benchmark_stereo_opencv [--seeds N]";
+tools::ToolUsage usage() {
+  tools::ToolUsage usage("benchmark_stereo_opencv [--seeds N]",
+                         "Ours against OpenCV stereoCalibrate fed our corners and SB's corners on rendered scenes.");
+  usage.option("seeds", "N", "scenes 1 to N", "5");
+  return usage;
+}
 
 /// Board correspondences in the form calibrateCamera and stereoCalibrate take.
 struct OpenCvInput {
@@ -271,8 +276,7 @@ Errors evaluate(const MethodRun& run, const core::GroundTruth& truth) {
   return e;
 }
 
-int run(int argc, char** argv) {
-  const tools::CommandLine args(argc, argv, {"seeds"});
+int run(const tools::CommandLine& args) {
   const int seeds = static_cast<int>(args.number("seeds", 5));
   if (seeds < 1) throw tools::UsageError("--seeds must be at least 1");
   const char* const methods[3] = {"ours", "OpenCV, our corners", "OpenCV, SB corners"};
@@ -341,11 +345,9 @@ int run(int argc, char** argv) {
   }
   std::printf("\nOurs: %d of %d free parameter estimates (%.1f %%) have |error/sigma| <= 3.\n", within, reported,
               reported > 0 ? 100.0 * within / reported : 0.0);
-  return 0;
+  return tools::kExitSuccess;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return tools::runTool(kUsage, [&] { return run(argc, argv); });
-}
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

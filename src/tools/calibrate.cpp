@@ -1,18 +1,22 @@
 // calibrate: one-shot stereo (or mono) calibration from images, a KITTI raw drive or
-// a rosbag. Detects the boards with the default detector, calibrates, writes
-// calib_cam_to_cam.txt, left.yaml, right.yaml and report.yaml, prints a summary.
+// a rosbag. Detects the boards, calibrates, writes calib_cam_to_cam.txt, left.yaml,
+// right.yaml and report.yaml, prints a summary. Every field of DetectorOptions,
+// CalibrationOptions and CalibrationOutputOptions is an option (and a --config key).
 // See docs/calibration.md.
 #include <cstdio>
-#include <set>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "oneshot_calib/detection/board_detector.h"
-#include "oneshot_calib/io/calibration_outputs.h"
+#include "oneshot_calib/calibration/calibration_options_schema.h"
 #include "oneshot_calib/calibration/calibration_summary.h"
-#include "oneshot_calib/errors.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
+#include "oneshot_calib/detection/board_detector.h"
+#include "oneshot_calib/detection/detector_options_schema.h"
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/calibration_output_options_schema.h"
+#include "oneshot_calib/io/grey_image.h"
 #include "support/command_line.h"
 #include "support/image_sources.h"
 #include "support/stereo_bag.h"
@@ -21,49 +25,52 @@ using namespace oneshot_calib;
 
 namespace {
 
-const char* const kUsage =
-    "calibrate (--left L.png [--right R.png] | --kitti-raw DRIVE_DIR | --bag FILE --left-topic T [--right-topic T])\n"
-    "          --out DIR [--square M] [--focal F] [--rect-size WxH] [--robust none|huber|cauchy] [--leave-one-out]\n"
-    "          [--unweighted]\n"
-    "          [--fix NAME,... --NAME VALUE ...]\n"
-    "  NAME: fx0 fy0 cx0 cy0 k10 k20 p10 p20 k30 (left camera), the same ending in 1 (right), baseline [m]";
+/// The shorthand name of the fixed baseline in --fix.
+constexpr const char* kFixBaseline = "baseline";
 
-/// "fx0" ... "k31": an intrinsic of camera 0 (left) or 1 (right).
-std::vector<std::string> intrinsicFixNames() {
-  std::vector<std::string> names;
-  for (const char* camera : {"0", "1"})
-    for (int i = 0; i < core::kNumIntrinsics; ++i)
-      names.push_back(std::string(core::intrinsicName(static_cast<core::Intrinsic>(i))) + camera);
-  return names;
+tools::ToolUsage usage() {
+  tools::ToolUsage usage(
+      "calibrate (--left L.png [--right R.png] | --kitti-raw DRIVE_DIR | --bag FILE --left-topic T [--right-topic T]) "
+      "--out DIR [options]",
+      "One-shot stereo calibration (mono with --left alone or without --right-topic): detects the boards,\n"
+      "calibrates, prints a summary and writes DIR/calib_cam_to_cam.txt (stereo), DIR/left.yaml,\n"
+      "DIR/right.yaml (stereo) and DIR/report.yaml.");
+  usage.option("left", "L.png", "left image (alone: mono calibration of the left camera)")
+      .option("right", "R.png", "right image of the pair")
+      .option("kitti-raw", "DRIVE_DIR", "image_00/data/*.png with image_01/data/*.png, paired by index")
+      .option("bag", "FILE", "sensor_msgs/Image pairs of the same header stamp, read with the rosbag API")
+      .option("left-topic", "T", "left image topic of --bag")
+      .option("right-topic", "T", "right image topic of --bag (without it: mono)")
+      .option("out", "DIR", "output folder, created if missing (required)")
+      .option("fix", "NAME,...",
+              "shorthand for --fixed: holds each NAME at the value of its --NAME VALUE (NAME: fx0 fy0 cx0 cy0 k10 k20 "
+              "p10 p20 k30, the same ending in 1, baseline [m])");
+  for (const std::string& name : core::fixableIntrinsicNames()) usage.option(name, "VALUE", "");
+  usage.option(kFixBaseline, "VALUE", "")
+      .alias("square", "square_m", "M")
+      .alias("focal", "initial_focal_px", "F")
+      .alias("robust", "robust_loss", "none|huber|cauchy")
+      .alias("unweighted", "use_corner_covariances", "", "false")
+      .alias("leave-one-out", "leave_one_board_out", "", "true")
+      .alias("rect-size", "size_rect_px", "WxH")
+      .options("detector options", core::DetectorOptions())
+      .options("calibration options", core::CalibrationOptions())
+      .options("output options", core::CalibrationOutputOptions());
+  return usage;
 }
 
-std::set<std::string> optionsWithValue() {
-  std::set<std::string> options = {"left",   "right", "kitti-raw", "bag",   "left-topic", "right-topic",
-                                   "out",    "square", "focal",    "rect-size", "fix",     "baseline", "robust"};
-  for (const std::string& name : intrinsicFixNames()) options.insert(name);
-  return options;
-}
-
-core::FixedParameters parseFixes(const tools::CommandLine& args) {
-  core::FixedParameters fixed;
-  if (!args.has("fix")) return fixed;
-  const std::vector<std::string> intrinsics = intrinsicFixNames();
+/// The option `fixed` as "--fix NAME,... --NAME VALUE ..." gives it; none without --fix.
+std::map<std::string, std::string> fixedFromShorthand(const tools::CommandLine& args) {
+  if (!args.has("fix")) return {};
+  if (args.has("fixed")) throw tools::UsageError("give --fix or --fixed, not both");
   std::istringstream list(args.value("fix"));
-  std::string name;
-  while (std::getline(list, name, ',')) {
+  std::string text;
+  for (std::string name; std::getline(list, name, ',');) {
     if (!args.has(name)) throw tools::UsageError("--fix " + name + " needs its value as --" + name + " VALUE");
-    const double value = args.number(name, 0.0);
-    if (name == "baseline") {
-      fixed.baseline_m = value;
-      continue;
-    }
-    bool known = false;
-    for (const std::string& candidate : intrinsics) known = known || candidate == name;
-    if (!known) throw tools::UsageError("--fix: unknown parameter '" + name + "'");
-    core::CameraFixes& camera = name.back() == '0' ? fixed.left : fixed.right;
-    camera.fix(core::intrinsicFromName(name.substr(0, name.size() - 1)), value);
+    text += (text.empty() ? "" : ",") + (name == kFixBaseline ? std::string("baseline_m") : name) + "=" +
+            args.value(name);
   }
-  return fixed;
+  return {{"fixed", text}};
 }
 
 /// The boards of one image pair (right empty in mono mode).
@@ -79,24 +86,25 @@ core::CalibrationFrame detectFrame(const core::BoardDetector& detector, const cv
 }
 
 /// The frames of the chosen source; sets *stereo.
-std::vector<core::CalibrationFrame> readFrames(const tools::CommandLine& args, bool* stereo) {
+std::vector<core::CalibrationFrame> readFrames(const tools::CommandLine& args, const core::BoardDetector& detector,
+                                               bool* stereo) {
   const int sources = args.has("left") + args.has("kitti-raw") + args.has("bag");
   if (sources != 1) throw tools::UsageError("give exactly one of --left, --kitti-raw and --bag");
   if (args.has("right") && !args.has("left")) throw tools::UsageError("--right needs --left");
   if ((args.has("left-topic") || args.has("right-topic")) && !args.has("bag")) {
     throw tools::UsageError("--left-topic and --right-topic need --bag");
   }
-  const core::BoardDetector detector;
   std::vector<core::CalibrationFrame> frames;
   if (args.has("left")) {
     *stereo = args.has("right");
-    const cv::Mat left = tools::readImageFile(args.value("left"));
-    const cv::Mat right = *stereo ? tools::readImageFile(args.value("right")) : cv::Mat();
+    const cv::Mat left = core::toGrey(tools::readImageFile(args.value("left")));
+    const cv::Mat right = *stereo ? core::toGrey(tools::readImageFile(args.value("right"))) : cv::Mat();
     frames.push_back(detectFrame(detector, left, right));
   } else if (args.has("kitti-raw")) {
     *stereo = true;
     for (const tools::ImagePairPaths& pair : tools::kittiRawPairs(args.value("kitti-raw"))) {
-      frames.push_back(detectFrame(detector, tools::readImageFile(pair.left), tools::readImageFile(pair.right)));
+      frames.push_back(detectFrame(detector, core::toGrey(tools::readImageFile(pair.left)),
+                                    core::toGrey(tools::readImageFile(pair.right))));
     }
   } else {
     *stereo = args.has("right-topic");
@@ -113,23 +121,16 @@ std::vector<core::CalibrationFrame> readFrames(const tools::CommandLine& args, b
   return frames;
 }
 
-int run(int argc, char** argv) {
-  const tools::CommandLine args(argc, argv, optionsWithValue(), {"leave-one-out", "unweighted"});
+int run(const tools::CommandLine& args) {
   const std::string out = args.value("out");
+  core::DetectorOptions detector_options;
   core::CalibrationProblem problem;
-  problem.options.square_m = args.number("square", problem.options.square_m);
-  problem.options.initial_focal_px = args.number("focal", problem.options.initial_focal_px);
-  problem.options.fixed = parseFixes(args);
-  problem.options.leave_one_board_out = args.has("leave-one-out");
-  problem.options.use_corner_covariances = !args.has("unweighted");
-  const std::string robust = args.choice("robust", {"none", "huber", "cauchy"}, "none");
-  problem.options.robust_loss = robust == "huber"    ? core::RobustLoss::huber
-                                : robust == "cauchy" ? core::RobustLoss::cauchy
-                                                     : core::RobustLoss::none;
   core::CalibrationOutputOptions output_options;
-  output_options.size_rect_px = args.imageSize("rect-size", output_options.size_rect_px);
+  args.apply(&detector_options);
+  args.apply(&problem.options, fixedFromShorthand(args));
+  args.apply(&output_options);
 
-  problem.frames = readFrames(args, &problem.stereo);
+  problem.frames = readFrames(args, core::BoardDetector(detector_options), &problem.stereo);
   size_t left_boards = 0, right_boards = 0;
   for (const core::CalibrationFrame& frame : problem.frames) {
     left_boards += frame.left.size();
@@ -144,11 +145,9 @@ int run(int argc, char** argv) {
   for (const std::string& path : core::writeCalibrationOutputs(out, result, output_options)) {
     std::printf("wrote %s\n", path.c_str());
   }
-  return 0;
+  return tools::kExitSuccess;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return tools::runTool(kUsage, [&] { return run(argc, argv); });
-}
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

@@ -16,7 +16,14 @@ using namespace oneshot_calib;
 
 namespace {
 
-const char* const kUsage = "compare_calibration --truth GROUND_TRUTH.yaml --report REPORT.yaml";
+tools::ToolUsage usage() {
+  tools::ToolUsage usage("compare_calibration --truth GROUND_TRUTH.yaml --report REPORT.yaml",
+                         "Prints each parameter of a calibration report with its sigma against the true value of a\n"
+                         "synth_scene scene: error and error/sigma, then the baseline and the RMS.");
+  usage.option("truth", "GROUND_TRUTH.yaml", "synth_scene's ground truth (required)")
+      .option("report", "REPORT.yaml", "report.yaml of calibrate or stereo_calibrator_node (required)");
+  return usage;
+}
 
 Eigen::VectorXd truthValues(const core::StereoRig& rig, bool stereo) {
   core::CalibrationParameters parameters;
@@ -26,8 +33,7 @@ Eigen::VectorXd truthValues(const core::StereoRig& rig, bool stereo) {
   return core::reportedValues(parameters, stereo);
 }
 
-int run(int argc, char** argv) {
-  const tools::CommandLine args(argc, argv, {"truth", "report"});
+int run(const tools::CommandLine& args) {
   const core::StereoRig rig = core::readGroundTruth(args.value("truth")).scene.rig;
   const std::string report_path = args.value("report");
   cv::FileStorage report;
@@ -63,11 +69,9 @@ int run(int argc, char** argv) {
   std::printf("rms_px: left %.4f", static_cast<double>(report["rms_px"]["left"]));
   if (stereo) std::printf(", right %.4f", static_cast<double>(report["rms_px"]["right"]));
   std::printf(", total %.4f\n", static_cast<double>(report["rms_px"]["total"]));
-  return 0;
+  return tools::kExitSuccess;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return tools::runTool(kUsage, [&] { return run(argc, argv); });
-}
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

@@ -17,10 +17,19 @@ using namespace oneshot_calib;
 
 namespace {
 
-const char* const kUsage =
-    "convert_points --calib A [--to-calib B] --camera left|right --from raw|rect --to raw|rect < points\n"
-    "  A, B: calib_cam_to_cam.txt or LEFT.yaml,RIGHT.yaml; input 'rect' is A's rectified image,\n"
-    "  output 'rect' is B's with --to-calib, else A's";
+tools::ToolUsage usage() {
+  tools::ToolUsage usage(
+      "convert_points --calib A [--to-calib B] --camera left|right --from raw|rect --to raw|rect < in.txt > out.txt",
+      "Moves pixel coordinates of one camera between its raw and rectified images: 'u v' lines on stdin [px],\n"
+      "'u v' lines on stdout; a point without an image becomes 'nan nan'. A, B: calib_cam_to_cam.txt or\n"
+      "LEFT.yaml,RIGHT.yaml.");
+  usage.option("calib", "A", "the calibration of the input (required)")
+      .option("to-calib", "B", "output 'rect' is B's rectified image", "A")
+      .option("camera", "left|right", "the camera (required)")
+      .option("from", "raw|rect", "input space; rect is A's rectified image (required)")
+      .option("to", "raw|rect", "output space (required)");
+  return usage;
+}
 
 /// A number, "nan" included (our own output for points without an image).
 bool parseNumber(const std::string& text, double* value) {
@@ -29,8 +38,7 @@ bool parseNumber(const std::string& text, double* value) {
   return end == text.c_str() + text.size();
 }
 
-int run(int argc, char** argv) {
-  const tools::CommandLine args(argc, argv, {"calib", "to-calib", "camera", "from", "to"});
+int run(const tools::CommandLine& args) {
   const core::StereoSide side =
       args.choice("camera", {"left", "right"}, "") == "left" ? core::StereoSide::kLeft : core::StereoSide::kRight;
   const bool from_raw = args.choice("from", {"raw", "rect"}, "") == "raw";
@@ -61,11 +69,9 @@ int run(int argc, char** argv) {
       std::printf("nan nan\n");
     }
   }
-  return 0;
+  return tools::kExitSuccess;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return tools::runTool(kUsage, [&] { return run(argc, argv); });
-}
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

@@ -5,9 +5,7 @@
 /// found / present, partial boards (a consistent part of a missed board), false
 /// boards, boards in the wrong corner order and the corner errors of the found boards;
 /// then one line per missed, partial, false or reordered board.
-/// Exit codes: 0 done, 1 bad arguments, 2 an input file that cannot be read.
 #include <cstdio>
-#include <iostream>
 #include <string>
 #include <vector>
 
@@ -15,16 +13,19 @@
 #include "oneshot_calib/io/detection_json.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/evaluation/ground_truth.h"
+#include "support/command_line.h"
 
-namespace core = oneshot_calib::core;
+using namespace oneshot_calib;
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: evaluate_detections GROUND_TRUTH.yaml LEFT.json [RIGHT.json]\n"
-    "  GROUND_TRUTH.yaml  synth_scene's ground truth\n"
-    "  LEFT.json, RIGHT.json  detect_boards --json output for the scene's left and right image\n"
-    "exit codes: 0 done, 1 bad arguments, 2 an input file that cannot be read\n";
+tools::ToolUsage usage() {
+  tools::ToolUsage usage("evaluate_detections GROUND_TRUTH.yaml LEFT.json [RIGHT.json]",
+                         "Compares detect_boards --json output for the left (and right) image of a synth_scene scene\n"
+                         "with its ground truth: boards found, partial, false, reordered; corner errors [px].");
+  usage.positionals(2, 3);
+  return usage;
+}
 
 void printCamera(const char* name, const core::GroundTruth& truth, int camera, const core::ImageDetections& d) {
   const std::vector<core::Board> present = core::trueBoardsInImage(truth, camera);
@@ -63,31 +64,20 @@ void printCamera(const char* name, const core::GroundTruth& truth, int camera, c
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  if (argc < 3 || argc > 4 || argv[1][0] == '-') {
-    std::cerr << kUsage;
-    return 1;
-  }
-  core::GroundTruth truth;
+int run(const tools::CommandLine& args) {
+  const std::vector<std::string>& files = args.positionals();
+  const core::GroundTruth truth = core::readGroundTruth(files[0]);
   std::vector<core::ImageDetections> detections;
-  try {
-    truth = core::readGroundTruth(argv[1]);
-    for (int i = 2; i < argc; ++i) detections.push_back(core::readDetectionsJson(argv[i]));
-  } catch (const core::Error& e) {
-    std::cerr << "evaluate_detections: " << e.what() << "\n";
-    return 2;
-  }
-  std::printf("detections vs ground truth %s (errors: distance to the exact corner [px])\n", argv[1]);
+  for (size_t i = 1; i < files.size(); ++i) detections.push_back(core::readDetectionsJson(files[i]));
+  std::printf("detections vs ground truth %s (errors: distance to the exact corner [px])\n", files[0].c_str());
   std::printf("%-6s %13s %7s %5s %7s %7s %8s %8s %8s %7s\n", "camera", "found/present", "partial", "false",
               "reorder", "corners", "RMS", "p95", "max", "ms");
   const char* names[] = {"left", "right"};
   const int cameras[] = {core::kLeftCamera, core::kRightCamera};
   for (size_t i = 0; i < detections.size(); ++i) printCamera(names[i], truth, cameras[i], detections[i]);
-  return 0;
+  return tools::kExitSuccess;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

@@ -13,12 +13,16 @@ using namespace oneshot_calib;
 
 namespace {
 
-const char* const kUsage =
-    "rectification_error --truth GROUND_TRUTH.yaml --calib CALIB\n"
-    "  CALIB: calib_cam_to_cam.txt or LEFT.yaml,RIGHT.yaml";
+tools::ToolUsage usage() {
+  tools::ToolUsage usage("rectification_error --truth GROUND_TRUTH.yaml --calib CALIB",
+                         "Maps the exact corners of a synth_scene scene into the rectified images of CALIB\n"
+                         "(calib_cam_to_cam.txt or LEFT.yaml,RIGHT.yaml) and prints the vertical disparity [px].");
+  usage.option("truth", "GROUND_TRUTH.yaml", "synth_scene's ground truth (required)")
+      .option("calib", "CALIB", "the calibration (required)");
+  return usage;
+}
 
-int run(int argc, char** argv) {
-  const tools::CommandLine args(argc, argv, {"truth", "calib"});
+int run(const tools::CommandLine& args) {
   const core::GroundTruth truth = core::readGroundTruth(args.value("truth"));
   const core::KittiCalibration calibration = core::readStereoCalibration(args.value("calib"));
   const core::VerticalDisparity disparity = core::measureVerticalDisparity(
@@ -27,11 +31,9 @@ int run(int argc, char** argv) {
   std::printf("rectification_error: %d true corners in both images; vertical disparity v_left - v_right after "
               "rectification: RMS %.4g px, mean %+.4g px, max |.| %.4g px\n",
               disparity.corners, disparity.rms_px, disparity.mean_px, disparity.max_abs_px);
-  return 0;
+  return tools::kExitSuccess;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return tools::runTool(kUsage, [&] { return run(argc, argv); });
-}
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

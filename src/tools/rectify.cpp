@@ -12,6 +12,7 @@
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/io/kitti_calibration.h"
 #include "oneshot_calib/io/kitti_odometry_calibration.h"
+#include "oneshot_calib/geometry/rectification_options_schema.h"
 #include "oneshot_calib/geometry/stereo_rectifier.h"
 #include "oneshot_calib/io/stereo_calibration_file.h"
 #include "support/command_line.h"
@@ -22,10 +23,26 @@ using namespace oneshot_calib;
 
 namespace {
 
-const char* const kUsage =
-    "rectify --calib CALIB [--input-calib CALIB] (--left L.png --right R.png | --kitti-raw DRIVE_DIR) --out DIR\n"
-    "        [--interpolation nearest|linear|cubic|lanczos] [--size WxH] [--alpha A]\n"
-    "  CALIB: calib_cam_to_cam.txt or LEFT.yaml,RIGHT.yaml";
+tools::ToolUsage usage() {
+  tools::ToolUsage usage(
+      "rectify --calib CALIB [--input-calib CALIB] (--left L.png --right R.png | --kitti-raw DRIVE_DIR) --out DIR "
+      "[options]",
+      "Rectifies a stereo pair or a KITTI raw drive with a calibration (CALIB: calib_cam_to_cam.txt or\n"
+      "LEFT.yaml,RIGHT.yaml), or re-rectifies images rectified with --input-calib (one resampling). Writes the\n"
+      "images and their calibration: calib_cam_to_cam.txt, calib.txt, left_rect.yaml, right_rect.yaml.");
+  usage.option("calib", "CALIB", "the calibration to rectify with (required)")
+      .option("input-calib", "CALIB", "the inputs were rectified with this calibration")
+      .option("left", "L.png", "left image of one pair")
+      .option("right", "R.png", "right image of the pair")
+      .option("kitti-raw", "DRIVE_DIR", "every frame of image_00/data and image_01/data")
+      .option("out", "DIR", "output folder (required)")
+      .alias("size", "size_rect_px", "WxH")
+      .options("rectification options (given: the rectification of --calib is recomputed; size default: S_rect "
+               "of --calib)",
+               core::RectificationOptions())
+      .options("rectifier options", core::RectifierOptions());
+  return usage;
+}
 
 void writeImage(const std::string& path, const cv::Mat& image) {
   bool written = false;
@@ -43,13 +60,6 @@ void makeDirectory(const fs::path& dir) {
   if (error || !fs::is_directory(dir)) throw core::IoError(dir.string() + ": cannot create directory");
 }
 
-int interpolationFlag(const std::string& name) {
-  if (name == "nearest") return cv::INTER_NEAREST;
-  if (name == "cubic") return cv::INTER_CUBIC;
-  if (name == "lanczos") return cv::INTER_LANCZOS4;
-  return cv::INTER_LINEAR;
-}
-
 void writeCalibrations(const fs::path& out, const core::KittiCalibration& calibration) {
   core::writeKittiCalibration((out / "calib_cam_to_cam.txt").string(), calibration);
   core::writeKittiOdometryCalibration((out / "calib.txt").string(), calibration.rectification);
@@ -60,24 +70,20 @@ void writeCalibrations(const fs::path& out, const core::KittiCalibration& calibr
   }
 }
 
-int run(int argc, char** argv) {
-  const tools::CommandLine args(argc, argv,
-                                {"calib", "input-calib", "left", "right", "kitti-raw", "out", "interpolation", "size",
-                                 "alpha"});
+int run(const tools::CommandLine& args) {
   const bool raw_drive = args.has("kitti-raw");
   if (raw_drive == (args.has("left") || args.has("right"))) {
     throw tools::UsageError("give either --left and --right, or --kitti-raw");
   }
-  core::KittiCalibration target = core::readStereoCalibration(args.value("calib"));
-  if (args.has("size") || args.has("alpha")) {
-    core::RectificationOptions options;
-    options.size_rect_px = args.imageSize("size", target.rectification.size_rect_px);
-    options.alpha = args.number("alpha", options.alpha);
-    target.rectification = core::computeRectification(target.rig, options);
-  }
   core::RectifierOptions options;
-  options.interpolation =
-      interpolationFlag(args.choice("interpolation", {"nearest", "linear", "cubic", "lanczos"}, "linear"));
+  args.apply(&options);
+  core::RectificationOptions rectification;
+  const bool recompute = args.apply(&rectification) > 0;
+  core::KittiCalibration target = core::readStereoCalibration(args.value("calib"));
+  if (recompute) {
+    if (!args.gives("size_rect_px")) rectification.size_rect_px = target.rectification.size_rect_px;
+    target.rectification = core::computeRectification(target.rig, rectification);
+  }
   const core::StereoRectifier rectifier =
       args.has("input-calib")
           ? core::StereoRectifier(core::readStereoCalibration(args.value("input-calib")), target, options)
@@ -108,11 +114,9 @@ int run(int argc, char** argv) {
     std::printf("rectified %zu frames\n", names.size());
   }
   writeCalibrations(out, target);
-  return 0;
+  return tools::kExitSuccess;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return tools::runTool(kUsage, [&] { return run(argc, argv); });
-}
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

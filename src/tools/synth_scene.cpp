@@ -7,14 +7,10 @@
 // Writes DIR/left.png, DIR/right.png, DIR/ground_truth.yaml, the true rig as
 // DIR/true_calib_cam_to_cam.txt and, with --bag, DIR/scene.bag: the pair as a static
 // sequence of --bag-frames frames at 10 Hz (docs/synthetic_scenes.md).
-// Exit codes: 0 done, 1 failure, 2 bad arguments.
 #include <chrono>
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
@@ -24,15 +20,13 @@
 #include "oneshot_calib/io/kitti_calibration.h"
 #include "oneshot_calib/simulation/scene_layout.h"
 #include "oneshot_calib/simulation/scene_renderer.h"
+#include "support/command_line.h"
 #include "support/stereo_bag.h"
 
-namespace core = oneshot_calib::core;
+using namespace oneshot_calib;
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: synth_scene --out DIR [--seed N] [--blur S] [--noise S] [--gain G] [--boards N] "
-    "[--no-margin] [--no-clutter] [--roll-max-deg D] [--supersampling N] [--bag] [--bag-frames N]";
 /// Header stamp and bag time of the first frame: 2011-09-26 00:00:00 UTC (KITTI's
 /// recording day), fixed so that the same seed gives the same bag.
 constexpr std::uint32_t kStampSec = 1316995200;
@@ -49,64 +43,44 @@ struct Arguments {
   int bag_frames = 10;
 };
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-double parseNumber(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value))
-    throw UsageError(flag + " needs a number, got '" + text + "'");
-  return value;
+tools::ToolUsage usage() {
+  const core::LayoutOptions layout;
+  const core::RenderOptions render;
+  const Arguments defaults;
+  tools::ToolUsage usage(
+      "synth_scene --out DIR [--seed N] [--blur S] [--noise S] [--gain G] [--boards N] [--no-margin] [--no-clutter] "
+      "[--roll-max-deg D] [--supersampling N] [--bag] [--bag-frames N]",
+      "Renders a synthetic KITTI-like stereo pair with exact ground truth: DIR/left.png, DIR/right.png,\n"
+      "DIR/ground_truth.yaml, DIR/true_calib_cam_to_cam.txt and with --bag DIR/scene.bag.");
+  usage.option("out", "DIR", "output folder, created if missing (required)")
+      .option("seed", "N", "seed of the layout, clutter and noise", std::to_string(layout.seed))
+      .option("blur", "S", "Gaussian optical blur sigma [px]", core::optionText(render.blur_sigma_px))
+      .option("noise", "S", "Gaussian noise sigma [grey levels]", core::optionText(render.noise_sigma))
+      .option("gain", "G", "exposure gain; > 1 over-exposes (clips at 255)", core::optionText(render.gain))
+      .option("boards", "N", "number of boards", std::to_string(layout.board_count))
+      .flag("no-margin", "no board has a white margin")
+      .flag("no-clutter", "plain gradient background")
+      .option("roll-max-deg", "D", "largest in-plane rotation of a board [deg]", core::optionText(layout.max_roll_deg))
+      .option("supersampling", "N", "N x N samples per pixel", std::to_string(render.supersampling))
+      .flag("bag", "also write the rosbag")
+      .option("bag-frames", "N", "frames in the bag, 0.1 s apart", std::to_string(defaults.bag_frames));
+  return usage;
 }
 
-long long parseInteger(const std::string& flag, const std::string& text, long long min_value) {
-  char* end = nullptr;
-  const long long value = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || value < min_value)
-    throw UsageError(flag + " needs an integer >= " + std::to_string(min_value) + ", got '" + text + "'");
-  return value;
-}
-
-Arguments parseArguments(int argc, char** argv) {
+Arguments parseArguments(const tools::CommandLine& args) {
   Arguments a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(flag + " needs a value");
-      return argv[++i];
-    };
-    if (flag == "--out") {
-      a.out_dir = value();
-    } else if (flag == "--seed") {
-      a.layout.seed = a.render.seed = static_cast<std::uint64_t>(parseInteger(flag, value(), 0));
-    } else if (flag == "--blur") {
-      a.render.blur_sigma_px = parseNumber(flag, value());
-    } else if (flag == "--noise") {
-      a.render.noise_sigma = parseNumber(flag, value());
-    } else if (flag == "--gain") {
-      a.render.gain = parseNumber(flag, value());
-    } else if (flag == "--boards") {
-      a.layout.board_count = static_cast<int>(parseInteger(flag, value(), 1));
-    } else if (flag == "--no-margin") {
-      a.layout.margin_squares = 0.0;
-    } else if (flag == "--no-clutter") {
-      a.render.background.clutter = false;
-    } else if (flag == "--roll-max-deg") {
-      a.layout.max_roll_deg = parseNumber(flag, value());
-    } else if (flag == "--supersampling") {
-      a.render.supersampling = static_cast<int>(parseInteger(flag, value(), 1));
-    } else if (flag == "--bag") {
-      a.bag = true;
-    } else if (flag == "--bag-frames") {
-      a.bag_frames = static_cast<int>(parseInteger(flag, value(), 1));
-    } else {
-      throw UsageError("unknown argument '" + flag + "'");
-    }
-  }
-  if (a.out_dir.empty()) throw UsageError("--out DIR is required");
+  a.out_dir = args.value("out");
+  a.layout.seed = a.render.seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0));
+  a.render.blur_sigma_px = args.number("blur", a.render.blur_sigma_px);
+  a.render.noise_sigma = args.number("noise", a.render.noise_sigma);
+  a.render.gain = args.number("gain", a.render.gain);
+  a.layout.board_count = args.integer("boards", a.layout.board_count, 1);
+  if (args.has("no-margin")) a.layout.margin_squares = 0.0;
+  if (args.has("no-clutter")) a.render.background.clutter = false;
+  a.layout.max_roll_deg = args.number("roll-max-deg", a.layout.max_roll_deg);
+  a.render.supersampling = args.integer("supersampling", a.render.supersampling, 1);
+  a.bag = args.has("bag");
+  a.bag_frames = args.integer("bag-frames", a.bag_frames, 1);
   return a;
 }
 
@@ -127,51 +101,41 @@ void writePng(const std::filesystem::path& path, const cv::Mat& image) {
   if (!cv::imwrite(path.string(), image)) throw core::IoError("cannot write " + path.string());
 }
 
+int run(const tools::CommandLine& command_line) {
+  const Arguments args = parseArguments(command_line);
+  const auto start = std::chrono::steady_clock::now();
+  const core::Scene scene = core::makeKittiLikeScene(args.layout);
+  const double layout_s = secondsSince(start);
+  const auto render_start = std::chrono::steady_clock::now();
+  const cv::Mat left = core::renderView(scene, core::kLeftCamera, args.render);
+  const cv::Mat right = core::renderView(scene, core::kRightCamera, args.render);
+  const double render_s = secondsSince(render_start);
+  const core::GroundTruth truth = core::makeGroundTruth(scene, args.render);
+
+  const std::filesystem::path dir(args.out_dir);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw core::IoError(dir.string() + ": cannot create directory");
+  writePng(dir / "left.png", left);
+  writePng(dir / "right.png", right);
+  core::writeGroundTruth((dir / "ground_truth.yaml").string(), truth);
+  writeTrueCalibration(dir / "true_calib_cam_to_cam.txt", scene.rig);
+  if (args.bag) {
+    tools::writeStereoBag((dir / "scene.bag").string(), left, right, ros::Time(kStampSec, 0), args.bag_frames,
+                          kBagPeriodS);
+  }
+
+  int corners = 0;
+  for (const core::BoardTarget& b : scene.boards) corners += b.cornerCount();
+  std::printf("synth_scene: seed %llu, %zu boards, %d corners, %d in left / %d in right image, "
+              "layout %.2f s, render %.2f s (2 views, %dx%d samples), wrote %s\n",
+              static_cast<unsigned long long>(args.render.seed), scene.boards.size(), corners,
+              truth.cornersInImage(core::kLeftCamera), truth.cornersInImage(core::kRightCamera),
+              layout_s, render_s, args.render.supersampling, args.render.supersampling,
+              dir.string().c_str());
+  return tools::kExitSuccess;
+}
+
 }  // namespace
 
-int main(int argc, char** argv) {
-  Arguments args;
-  try {
-    args = parseArguments(argc, argv);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "synth_scene: %s (%s)\n", e.what(), kUsage);
-    return 2;
-  }
-  try {
-    const auto start = std::chrono::steady_clock::now();
-    const core::Scene scene = core::makeKittiLikeScene(args.layout);
-    const double layout_s = secondsSince(start);
-    const auto render_start = std::chrono::steady_clock::now();
-    const cv::Mat left = core::renderView(scene, core::kLeftCamera, args.render);
-    const cv::Mat right = core::renderView(scene, core::kRightCamera, args.render);
-    const double render_s = secondsSince(render_start);
-    const core::GroundTruth truth = core::makeGroundTruth(scene, args.render);
-
-    const std::filesystem::path dir(args.out_dir);
-    std::filesystem::create_directories(dir);
-    writePng(dir / "left.png", left);
-    writePng(dir / "right.png", right);
-    core::writeGroundTruth((dir / "ground_truth.yaml").string(), truth);
-    writeTrueCalibration(dir / "true_calib_cam_to_cam.txt", scene.rig);
-    if (args.bag) {
-      oneshot_calib::tools::writeStereoBag((dir / "scene.bag").string(), left, right, ros::Time(kStampSec, 0),
-                                           args.bag_frames, kBagPeriodS);
-    }
-
-    int corners = 0;
-    for (const core::BoardTarget& b : scene.boards) corners += b.cornerCount();
-    std::printf("synth_scene: seed %llu, %zu boards, %d corners, %d in left / %d in right image, "
-                "layout %.2f s, render %.2f s (2 views, %dx%d samples), wrote %s\n",
-                static_cast<unsigned long long>(args.render.seed), scene.boards.size(), corners,
-                truth.cornersInImage(core::kLeftCamera), truth.cornersInImage(core::kRightCamera),
-                layout_s, render_s, args.render.supersampling, args.render.supersampling,
-                dir.string().c_str());
-    return 0;
-  } catch (const core::InvalidInputError& e) {
-    std::fprintf(stderr, "synth_scene: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "synth_scene: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

@@ -1,13 +1,16 @@
-/// gtest for calibrate_cli.test: renders a scene with synth_scene (image pair and bag),
-/// runs calibrate on the pair, the bag and the left image alone, and on unusable input.
+/// Renders a scene with synth_scene (image pair and bag), runs calibrate on the pair,
+/// the bag and the left image alone, and on unusable input; compare_calibration.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "oneshot_calib/io/camera_info_yaml.h"
 #include "oneshot_calib/io/kitti_calibration.h"
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include "tool_run.h"
 
 namespace fs = std::filesystem;
@@ -90,6 +93,27 @@ TEST_F(CalibrateCli, FixedParametersKeepTheirValues) {
       oneshot_calib::core::readKittiCalibration(path("fixed/calib_cam_to_cam.txt"));
   EXPECT_NEAR(kitti.rig.left.fx, 975.5, 1e-3);
   EXPECT_NEAR(kitti.rig.T_01_m.norm(), 0.54, 1e-6);
+  // The same through --config with the schema's names (square_m, fixed).
+  std::ofstream(path("calibration.yaml")) << "square_m: 0.06\nfixed: \"fx0=975.5,baseline_m=0.54\"\n";
+  const ToolRun configured = run("calibrate", pair() + " --config " + path("calibration.yaml") + " --out " +
+                                                  path("configured"));
+  ASSERT_EQ(configured.exit_code, 0) << configured.err;
+  const oneshot_calib::core::KittiCalibration from_config =
+      oneshot_calib::core::readKittiCalibration(path("configured/calib_cam_to_cam.txt"));
+  EXPECT_NEAR(from_config.rig.left.fx, 975.5, 1e-3);
+  EXPECT_NEAR(from_config.rig.T_01_m.norm(), 0.54, 1e-6);
+  EXPECT_DOUBLE_EQ(from_config.corner_dist_m, 0.06);
+}
+
+TEST_F(CalibrateCli, ColourImagesAndTheDetectorConfigAreAccepted) {
+  render();
+  cv::Mat left = cv::imread(path("scene/left.png"), cv::IMREAD_GRAYSCALE), colour;
+  cv::cvtColor(left, colour, cv::COLOR_GRAY2BGR);
+  ASSERT_TRUE(cv::imwrite(path("colour.png"), colour));
+  const ToolRun r = run("calibrate", "--left " + path("colour.png") +
+                                         " --square 0.06 --config config/detector.yaml --out " + path("colour"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(path("colour/left.yaml")));
 }
 
 TEST_F(CalibrateCli, UnusableInputExitsWith2AndOneLine) {
@@ -104,9 +128,17 @@ TEST_F(CalibrateCli, UnusableInputExitsWith2AndOneLine) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(path("never"))) << args;
   }
-  EXPECT_EQ(run("calibrate", pair()).exit_code, 2);                       // no --out
-  EXPECT_EQ(run("calibrate", pair() + " --fix fx0" + out).exit_code, 2);  // no --fx0 value
-  EXPECT_EQ(run("calibrate", pair() + " --rect-size 12" + out).exit_code, 2);
+}
+
+TEST_F(CalibrateCli, BadArgumentsExitWith1) {
+  const std::string out = " --out " + path("never");
+  EXPECT_EQ(run("calibrate", pair()).exit_code, 1);                       // no --out
+  EXPECT_EQ(run("calibrate", pair() + " --fix fx0" + out).exit_code, 1);  // no --fx0 value
+  EXPECT_EQ(run("calibrate", pair() + " --rect-size 12" + out).exit_code, 1);
+  EXPECT_EQ(run("calibrate", pair() + " --square 0.06 --square_m 0.06" + out).exit_code, 1);
+  EXPECT_EQ(run("calibrate", pair() + " --robust_loss tukey" + out).exit_code, 1);
+  EXPECT_EQ(run("calibrate", pair() + " --fixed fx0=975,zz=1" + out).exit_code, 1);
+  EXPECT_FALSE(fs::exists(path("never")));
 }
 
 TEST_F(CalibrateCli, ImpossibleCalibrationExitsWith3AndTheReason) {
@@ -118,8 +150,3 @@ TEST_F(CalibrateCli, ImpossibleCalibrationExitsWith3AndTheReason) {
 }
 
 }  // namespace
-
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

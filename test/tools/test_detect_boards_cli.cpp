@@ -1,11 +1,12 @@
-/// gtest for detect_boards_cli.test: runs `rosrun oneshot_calib detect_boards` on
-/// drawn images and checks its JSON, annotated image, messages and exit codes.
+/// Runs detect_boards on drawn images and checks its JSON, annotated image, messages,
+/// options (flags, --config) and exit codes.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "support/drawn_checkerboard.h"
 #include "oneshot_calib/io/detection_json.h"
@@ -82,9 +83,49 @@ TEST_F(DetectBoardsCli, BadArgumentsExitWith1) {
   EXPECT_EQ(run("--help").exit_code, 0);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
+TEST_F(DetectBoardsCli, ColourImagesAreConvertedToGrey) {
+  const auto board = oneshot_calib::test::drawCheckerboard(cv::Size(200, 160), cv::Point(40, 30), 3, 4, 20, 0.8);
+  cv::Mat colour;
+  cv::cvtColor(board.image, colour, cv::COLOR_GRAY2BGR);
+  ASSERT_TRUE(cv::imwrite(path("colour.png"), colour));
+  const ToolRun r = run(path("colour.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(core::detectionsFromJson(r.out).boards.size(), 1u);
 }
+
+TEST_F(DetectBoardsCli, OptionsComeFromFlagsAndConfigFlagsWinning) {
+  const auto board = oneshot_calib::test::drawCheckerboard(cv::Size(200, 160), cv::Point(40, 30), 3, 4, 20, 0.8);
+  ASSERT_TRUE(cv::imwrite(path("small.png"), board.image));
+  // The package's detector configuration loads.
+  const ToolRun with_config = run(path("small.png") + " --config config/detector.yaml");
+  ASSERT_EQ(with_config.exit_code, 0) << with_config.err;
+  EXPECT_EQ(core::detectionsFromJson(with_config.out).boards.size(), 1u);
+  // A 3x4 board is dropped when boards need 4 rows, from a flag or from a file.
+  EXPECT_TRUE(core::detectionsFromJson(run(path("small.png") + " --min_rows 4").out).boards.empty());
+  std::ofstream(path("rows.yaml")) << "min_rows: 4\n";
+  EXPECT_TRUE(core::detectionsFromJson(run(path("small.png") + " --config " + path("rows.yaml")).out).boards.empty());
+  const ToolRun flag_wins = run(path("small.png") + " --config " + path("rows.yaml") + " --min_rows 3");
+  ASSERT_EQ(flag_wins.exit_code, 0) << flag_wins.err;
+  EXPECT_EQ(core::detectionsFromJson(flag_wins.out).boards.size(), 1u);
+}
+
+TEST_F(DetectBoardsCli, OptionOutOfRangeOrUnknownInConfigExitsWith1NamingIt) {
+  ASSERT_TRUE(cv::imwrite(path("blank.png"), cv::Mat(120, 160, CV_8UC1, cv::Scalar(128))));
+  const ToolRun out_of_range = run(path("blank.png") + " --gaussian_sigma_px -1");
+  EXPECT_EQ(out_of_range.exit_code, 1);
+  EXPECT_NE(out_of_range.err.find("gaussian_sigma_px = -1 is out of its range [0.1, 10] px"), std::string::npos)
+      << out_of_range.err;
+  EXPECT_EQ(run(path("blank.png") + " --min_rows three").exit_code, 1);
+  std::ofstream(path("bad.yaml")) << "min_rows: 3\nsquare_m: 0.1\n";
+  const ToolRun unknown = run(path("blank.png") + " --config " + path("bad.yaml"));
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.err.find("square_m"), std::string::npos) << unknown.err;
+  EXPECT_EQ(run(path("blank.png") + " --config " + path("missing.yaml")).exit_code, 2);
+}
+
+TEST_F(DetectBoardsCli, UnwritableOutputExitsWith2) {
+  ASSERT_TRUE(cv::imwrite(path("blank.png"), cv::Mat(120, 160, CV_8UC1, cv::Scalar(128))));
+  EXPECT_EQ(run(path("blank.png") + " --json " + path("no/such/dir/d.json")).exit_code, 2);
+}
+
+}  // namespace

@@ -1,6 +1,7 @@
 #pragma once
-/// Test helper: runs a command-line tool with `rosrun` in a temporary folder and
-/// collects its exit code, stdout and stderr.
+/// Test helper: runs a command-line tool's binary (from ONESHOT_TOOL_DIR, the devel
+/// space; no master, no rosrun) in a temporary folder and collects its exit code,
+/// stdout and stderr.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -10,19 +11,16 @@
 #include <sstream>
 #include <string>
 
+#include "support/text_file.h"
+
 namespace oneshot_calib::testing_support {
+
+using oneshot_calib::test::slurp;
 
 struct ToolRun {
   int exit_code = -1;
   std::string out, err;
 };
-
-inline std::string slurp(const std::string& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 /// A fixture with a fresh temporary folder (removed afterwards) and run().
 class ToolTest : public ::testing::Test {
@@ -36,10 +34,10 @@ class ToolTest : public ::testing::Test {
 
   std::string path(const std::string& name) const { return dir_ + "/" + name; }
 
-  /// `rosrun oneshot_calib TOOL ARGS`, stdout and stderr captured in the folder.
+  /// `TOOL ARGS`, stdout and stderr captured in the folder.
   ToolRun run(const std::string& tool, const std::string& args) const {
-    const std::string command = "rosrun oneshot_calib " + tool + " " + args + " >'" + path("out.txt") + "' 2>'" +
-                                path("err.txt") + "'";
+    const std::string command = std::string(ONESHOT_TOOL_DIR) + "/" + tool + " " + args + " >'" + path("out.txt") +
+                                "' 2>'" + path("err.txt") + "'";
     ToolRun r;
     const int status = std::system(command.c_str());
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -51,7 +51,7 @@ void writeStereoBag(const std::string& path, const cv::Mat& left, const cv::Mat&
     }
     bag.close();
   } catch (const rosbag::BagException& e) {
-    throw std::runtime_error("cannot write bag " + path + ": " + e.what());
+    throw core::IoError("cannot write bag " + path + ": " + e.what());
   }
 }
 

@@ -1,0 +1,89 @@
+/// The tools' one front end: --help and -h on every tool (usage, every option, exit
+/// codes; exit 0), unknown options exit 1, unreadable input or unwritable output exit 2.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "tool_run.h"
+
+namespace {
+
+using oneshot_calib::testing_support::ToolRun;
+
+const std::vector<std::string> kTools = {
+    "benchmark_calibration", "benchmark_detector",  "benchmark_rectify", "benchmark_stereo_opencv",
+    "calibrate",             "compare_calibration", "convert_points",    "detect_boards",
+    "evaluate_detections",   "rectification_error", "rectify",           "synth_scene"};
+
+class EveryToolCli : public oneshot_calib::testing_support::ToolTest {};
+
+TEST_F(EveryToolCli, HelpPrintsTheUsageAndExitCodesAndExitsWith0) {
+  for (const std::string& tool : kTools) {
+    for (const char* option : {"--help", "-h"}) {
+      const ToolRun r = run(tool, option);
+      EXPECT_EQ(r.exit_code, 0) << tool << " " << option << ": " << r.err;
+      EXPECT_EQ(r.out.rfind("usage: " + tool, 0), 0u) << tool << ": " << r.out;
+      EXPECT_NE(r.out.find("exit codes: 0 success, 1 bad arguments"), std::string::npos) << tool;
+      EXPECT_EQ(r.err, "") << tool;
+    }
+  }
+}
+
+TEST_F(EveryToolCli, UnknownOptionExitsWith1AndNamesIt) {
+  for (const std::string& tool : kTools) {
+    const ToolRun r = run(tool, "--frobnicate 1");
+    EXPECT_EQ(r.exit_code, 1) << tool;
+    EXPECT_NE(r.err.find("--frobnicate"), std::string::npos) << tool << ": " << r.err;
+    EXPECT_NE(r.err.find("usage: " + tool), std::string::npos) << tool << ": " << r.err;
+  }
+}
+
+TEST_F(EveryToolCli, HelpListsSchemaOptionsWithUnitDefaultAndRange) {
+  const ToolRun calibrate = run("calibrate", "--help");
+  for (const char* text : {"--config FILE.yaml", "--square_m", "[m] (default 0.0995, [0.001, 10])", "--fixed",
+                           "--robust_loss", "none|huber|cauchy", "--gaussian_sigma_px", "--size_rect_px",
+                           "(default 1242x375", "--square M", "shorthand for --square_m M"}) {
+    EXPECT_NE(calibrate.out.find(text), std::string::npos) << text << " in\n" << calibrate.out;
+  }
+  const ToolRun rectify = run("rectify", "--help");
+  for (const char* text : {"--interpolation", "nearest|linear|cubic|lanczos", "(default linear", "--alpha"}) {
+    EXPECT_NE(rectify.out.find(text), std::string::npos) << text << " in\n" << rectify.out;
+  }
+  EXPECT_NE(run("detect_boards", "--help").out.find("--min_rows"), std::string::npos);
+}
+
+TEST_F(EveryToolCli, UnreadableInputExitsWith2) {
+  const std::string missing = path("missing");
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"detect_boards", missing + ".png"},
+      {"calibrate", "--left " + missing + ".png --out " + path("out")},
+      {"compare_calibration", "--truth " + missing + ".yaml --report " + missing + ".yaml"},
+      {"convert_points", "--calib " + missing + ".txt --camera left --from raw --to rect"},
+      {"evaluate_detections", missing + ".yaml " + missing + ".json"},
+      {"rectification_error", "--truth " + missing + ".yaml --calib " + missing + ".txt"},
+      {"rectify", "--calib " + missing + ".txt --left a.png --right b.png --out " + path("out")},
+  };
+  for (const auto& [tool, args] : runs) {
+    const ToolRun r = run(tool, args);
+    EXPECT_EQ(r.exit_code, 2) << tool << " " << args << ": " << r.err;
+    EXPECT_NE(r.err.find(missing), std::string::npos) << tool << ": " << r.err;
+  }
+}
+
+TEST_F(EveryToolCli, UnwritableOutputExitsWith2) {
+  std::ofstream(path("file")) << "a file, not a folder\n";
+  const ToolRun r = run("synth_scene", "--out " + path("file/scene") + " --supersampling 1 --boards 2");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+}
+
+TEST_F(EveryToolCli, BadOptionValuesExitWith1) {
+  EXPECT_EQ(run("rectify", "--calib c.txt --left a.png --right b.png --out o --interpolation bicubic").exit_code, 1);
+  EXPECT_EQ(run("rectify", "--calib c.txt --left a.png --right b.png --out o --alpha 2").exit_code, 1);
+  EXPECT_EQ(run("synth_scene", "--out " + path("s") + " --boards 0").exit_code, 1);
+  EXPECT_EQ(run("evaluate_detections", "only_one.yaml").exit_code, 1);
+  EXPECT_EQ(run("benchmark_detector", "--seeds 0").exit_code, 1);
+}
+
+}  // namespace
