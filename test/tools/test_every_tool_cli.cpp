@@ -13,9 +13,10 @@ namespace {
 using oneshot_calib::testing_support::ToolRun;
 
 const std::vector<std::string> kTools = {
-    "benchmark_calibration", "benchmark_detector",  "benchmark_rectify", "benchmark_stereo_opencv",
-    "calibrate",             "compare_calibration", "convert_points",    "detect_boards",
-    "evaluate_detections",   "rectification_error", "rectify",           "synth_scene"};
+    "benchmark_calibration", "benchmark_detector",  "benchmark_rectify",   "benchmark_stereo_opencv",
+    "calibrate",             "compare_calibration", "convert_points",      "detect_boards",
+    "evaluate_detections",   "evaluate_odometry",   "rectification_error", "rectify",
+    "synth_scene"};
 
 class EveryToolCli : public oneshot_calib::testing_support::ToolTest {};
 
@@ -62,6 +63,7 @@ TEST_F(EveryToolCli, UnreadableInputExitsWith2) {
       {"compare_calibration", "--truth " + missing + ".yaml --report " + missing + ".yaml"},
       {"convert_points", "--calib " + missing + ".txt --camera left --from raw --to rect"},
       {"evaluate_detections", missing + ".yaml " + missing + ".json"},
+      {"evaluate_odometry", "--gt " + missing + ".txt --result " + missing + ".txt"},
       {"rectification_error", "--truth " + missing + ".yaml --calib " + missing + ".txt"},
       {"rectify", "--calib " + missing + ".txt --left a.png --right b.png --out " + path("out")},
   };
