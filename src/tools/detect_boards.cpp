@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "oneshot_calib/detection/board_detector.h"
 #include "oneshot_calib/detection/board_drawing.h"
@@ -35,16 +34,6 @@ tools::ToolUsage usage() {
   return usage;
 }
 
-void writeAnnotated(const std::string& path, const cv::Mat& grey, const std::vector<core::Board>& boards) {
-  bool written = false;
-  try {
-    written = cv::imwrite(path, core::drawBoards(grey, boards));
-  } catch (const cv::Exception& e) {
-    throw core::IoError("cannot write annotated image '" + path + "': " + e.msg);
-  }
-  if (!written) throw core::IoError("cannot write annotated image '" + path + "'");
-}
-
 int run(const tools::CommandLine& args) {
   core::DetectorOptions options;
   args.apply(&options);
@@ -65,7 +54,7 @@ int run(const tools::CommandLine& args) {
   } else {
     std::cout << core::toJson(detections);
   }
-  if (args.has("annotated")) writeAnnotated(args.value("annotated"), grey, detections.boards);
+  if (args.has("annotated")) tools::writeImageFile(args.value("annotated"), core::drawBoards(grey, detections.boards));
   if (detections.boards.empty()) std::fprintf(stderr, "detect_boards: warning: no board found in '%s'\n", image.c_str());
   return tools::kExitSuccess;
 }

@@ -14,6 +14,7 @@
 #include "oneshot_calib/odometry/devkit_files.h"
 #include "oneshot_calib/odometry/odometry_metric.h"
 #include "support/command_line.h"
+#include "support/image_sources.h"
 #include "support/line_plot.h"
 
 using namespace oneshot_calib;
@@ -95,7 +96,7 @@ void writePlots(const fs::path& out, const std::string& name, const core::PoseSe
     truth_path.points.emplace_back(truth[i](0, 3), truth[i](2, 3));
     estimate_path.points.emplace_back(estimate[i](0, 3), estimate[i](2, 3));
   }
-  tools::writePng((out / "plot_path" / (name + ".png")).string(),
+  tools::writeImageFile((out / "plot_path" / (name + ".png")).string(),
                   tools::drawLinePlot({truth_path, estimate_path}, {"Sequence " + name, "x [m]", "z [m]"}, size, true,
                                       {0.0, 0.0}));
   const std::vector<core::BinnedError> by_length = core::errorsByLength(errors);
@@ -115,7 +116,7 @@ void writePlots(const fs::path& out, const std::string& name, const core::PoseSe
       for (cv::Point2d& point : series.points) point.x *= 3.6;  // the devkit plots km/h
     }
     const std::string y_label = figure.rotation ? "Rotation error [deg/100 m]" : "Translation error [%]";
-    tools::writePng((out / "plot_error" / (name + "_" + figure.suffix + ".png")).string(),
+    tools::writeImageFile((out / "plot_error" / (name + "_" + figure.suffix + ".png")).string(),
                     tools::drawLinePlot({series}, {"Sequence " + name, figure.x_label, y_label}, size));
   }
 }

@@ -4,7 +4,6 @@
 // rectified camera_info YAMLs). See docs/rectification.md.
 #include <cstdio>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
 
@@ -44,22 +43,6 @@ tools::ToolUsage usage() {
   return usage;
 }
 
-void writeImage(const std::string& path, const cv::Mat& image) {
-  bool written = false;
-  try {
-    written = cv::imwrite(path, image);
-  } catch (const cv::Exception&) {
-    written = false;
-  }
-  if (!written) throw core::IoError(path + ": cannot write image");
-}
-
-void makeDirectory(const fs::path& dir) {
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error || !fs::is_directory(dir)) throw core::IoError(dir.string() + ": cannot create directory");
-}
-
 void writeCalibrations(const fs::path& out, const core::KittiCalibration& calibration) {
   core::writeKittiCalibration((out / "calib_cam_to_cam.txt").string(), calibration);
   core::writeKittiOdometryCalibration((out / "calib.txt").string(), calibration.rectification);
@@ -93,23 +76,23 @@ int run(const tools::CommandLine& args) {
   cv::Mat left_rect, right_rect;
   if (!raw_drive) {
     const cv::Mat left = tools::readImageFile(args.value("left")), right = tools::readImageFile(args.value("right"));
-    makeDirectory(out);
+    tools::makeDirectories(out.string());
     rectifier.rectify(left, right, &left_rect, &right_rect);
-    writeImage((out / "left.png").string(), left_rect);
-    writeImage((out / "right.png").string(), right_rect);
+    tools::writeImageFile((out / "left.png").string(), left_rect);
+    tools::writeImageFile((out / "right.png").string(), right_rect);
   } else {
     const fs::path drive = args.value("kitti-raw");
     const std::vector<std::string> names = tools::pngNames((drive / "image_00" / "data").string());
     if (tools::pngNames((drive / "image_01" / "data").string()) != names) {
       throw core::IoError(drive.string() + ": image_00/data and image_01/data hold different frames");
     }
-    makeDirectory(out / "image_00" / "data");
-    makeDirectory(out / "image_01" / "data");
+    tools::makeDirectories((out / "image_00" / "data").string());
+    tools::makeDirectories((out / "image_01" / "data").string());
     for (const std::string& name : names) {
       rectifier.rectify(tools::readImageFile((drive / "image_00" / "data" / name).string()),
                         tools::readImageFile((drive / "image_01" / "data" / name).string()), &left_rect, &right_rect);
-      writeImage((out / "image_00" / "data" / name).string(), left_rect);
-      writeImage((out / "image_01" / "data" / name).string(), right_rect);
+      tools::writeImageFile((out / "image_00" / "data" / name).string(), left_rect);
+      tools::writeImageFile((out / "image_01" / "data" / name).string(), right_rect);
     }
     std::printf("rectified %zu frames\n", names.size());
   }

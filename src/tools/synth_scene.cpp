@@ -13,7 +13,6 @@
 #include <filesystem>
 #include <string>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/evaluation/ground_truth.h"
@@ -21,6 +20,7 @@
 #include "oneshot_calib/simulation/scene_layout.h"
 #include "oneshot_calib/simulation/scene_renderer.h"
 #include "support/command_line.h"
+#include "support/image_sources.h"
 #include "support/stereo_bag.h"
 
 using namespace oneshot_calib;
@@ -97,10 +97,6 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void writePng(const std::filesystem::path& path, const cv::Mat& image) {
-  if (!cv::imwrite(path.string(), image)) throw core::IoError("cannot write " + path.string());
-}
-
 int run(const tools::CommandLine& command_line) {
   const Arguments args = parseArguments(command_line);
   const auto start = std::chrono::steady_clock::now();
@@ -113,11 +109,9 @@ int run(const tools::CommandLine& command_line) {
   const core::GroundTruth truth = core::makeGroundTruth(scene, args.render);
 
   const std::filesystem::path dir(args.out_dir);
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) throw core::IoError(dir.string() + ": cannot create directory");
-  writePng(dir / "left.png", left);
-  writePng(dir / "right.png", right);
+  tools::makeDirectories(dir.string());
+  tools::writeImageFile((dir / "left.png").string(), left);
+  tools::writeImageFile((dir / "right.png").string(), right);
   core::writeGroundTruth((dir / "ground_truth.yaml").string(), truth);
   writeTrueCalibration(dir / "true_calib_cam_to_cam.txt", scene.rig);
   if (args.bag) {

@@ -11,9 +11,30 @@ namespace fs = std::filesystem;
 namespace oneshot_calib::tools {
 cv::Mat readImageFile(const std::string& path) {
   if (!fs::is_regular_file(path)) throw core::IoError(path + ": no such file");
-  cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
+  cv::Mat image;
+  try {
+    image = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    image.release();
+  }
   if (image.empty()) throw core::IoError(path + ": cannot read image");
   return image;
+}
+
+void makeDirectories(const std::string& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir)) throw core::IoError(dir + ": cannot create directory");
+}
+
+void writeImageFile(const std::string& path, const cv::Mat& image) {
+  bool written = false;
+  try {
+    written = cv::imwrite(path, image);
+  } catch (const cv::Exception&) {
+    written = false;
+  }
+  if (!written) throw core::IoError(path + ": cannot write image");
 }
 
 std::vector<std::string> pngNames(const std::string& dir) {

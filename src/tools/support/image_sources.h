@@ -12,6 +12,14 @@ namespace oneshot_calib::tools {
 /// the file when it is missing or not an image.
 cv::Mat readImageFile(const std::string& path);
 
+/// Creates the folder and its parents if missing; throws core::IoError naming it when
+/// that fails.
+void makeDirectories(const std::string& dir);
+
+/// Writes `image` to path (format from the extension); throws core::IoError naming
+/// the file when it cannot be written.
+void writeImageFile(const std::string& path, const cv::Mat& image);
+
 /// The *.png file names (not paths) of a folder, sorted; throws core::IoError when the
 /// folder is missing or holds none.
 std::vector<std::string> pngNames(const std::string& dir);

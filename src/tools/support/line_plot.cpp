@@ -4,10 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "oneshot_calib/errors.h"
 
 namespace oneshot_calib::tools {
 namespace {
@@ -140,16 +138,6 @@ cv::Mat drawLinePlot(const std::vector<PlotSeries>& series, const PlotLabels& la
     label.copyTo(image(cv::Rect(0, top, label.cols, label.rows)));
   }
   return image;
-}
-
-void writePng(const std::string& path, const cv::Mat& image) {
-  bool written = false;
-  try {
-    written = cv::imwrite(path, image);
-  } catch (const cv::Exception&) {
-    written = false;
-  }
-  if (!written) throw core::IoError(path + ": cannot write image");
 }
 
 }  // namespace oneshot_calib::tools

@@ -28,7 +28,5 @@ struct PlotLabels {
 cv::Mat drawLinePlot(const std::vector<PlotSeries>& series, const PlotLabels& labels, const cv::Size& size,
                      bool equal_aspect = false, const cv::Point2d& highlight = {NAN, NAN});
 
-/// Writes `image` as PNG; throws core::IoError naming the file on failure.
-void writePng(const std::string& path, const cv::Mat& image);
 
 }  // namespace oneshot_calib::tools
