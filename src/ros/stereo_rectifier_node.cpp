@@ -9,18 +9,12 @@
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/io/camera_info_yaml.h"
 #include "oneshot_calib/io/stereo_calibration_file.h"
+#include "oneshot_calib/geometry/rectification_options_schema.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
+#include "oneshot_calib/ros/option_parameters.h"
 
 namespace oneshot_calib {
 namespace {
-
-int interpolationFlag(const std::string& name) {
-  if (name == "nearest") return cv::INTER_NEAREST;
-  if (name == "linear") return cv::INTER_LINEAR;
-  if (name == "cubic") return cv::INTER_CUBIC;
-  if (name == "lanczos") return cv::INTER_LANCZOS4;
-  throw core::InvalidInputError("~interpolation must be nearest, linear, cubic or lanczos, not '" + name + "'");
-}
 
 bool sameCalibration(const sensor_msgs::CameraInfo& a, const sensor_msgs::CameraInfo& b) {
   return a.width == b.width && a.height == b.height && a.distortion_model == b.distortion_model && a.D == b.D &&
@@ -30,21 +24,24 @@ bool sameCalibration(const sensor_msgs::CameraInfo& a, const sensor_msgs::Camera
 
 }  // namespace
 
-StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
-    : nh_(nh), private_nh_(private_nh), transport_(nh), hints_("raw", ros::TransportHints(), private_nh) {
-  options_.interpolation = interpolationFlag(private_nh_.param<std::string>("interpolation", "linear"));
+void StereoRectifierNode::readParameters() {
+  readOptionParameters(private_nh_, &options_);
   row_lines_px_ = private_nh_.param<int>("row_lines_px", 0);
   rect_size_px_.width = private_nh_.param<int>("rect_width", rect_size_px_.width);
   rect_size_px_.height = private_nh_.param<int>("rect_height", rect_size_px_.height);
   sync_options_.approximate = private_nh_.param("approximate_sync", sync_options_.approximate);
   sync_options_.queue_size = private_nh_.param("queue_size", sync_options_.queue_size);
   const std::string input_file = private_nh_.param<std::string>("input_calibration", "");
-  const std::string calibration_file = private_nh_.param<std::string>("calibration_file", "");
+  calibration_file_ = private_nh_.param<std::string>("calibration_file", "");
   if (rect_size_px_.width < 0 || rect_size_px_.height < 0 || (rect_size_px_.width == 0) != (rect_size_px_.height == 0)) {
     throw core::InvalidInputError("~rect_width and ~rect_height must both be positive, or both 0");
   }
-
   if (!input_file.empty()) input_calibration_ = core::readStereoCalibration(input_file);
+}
+
+StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
+    : nh_(nh), private_nh_(private_nh), transport_(nh), hints_("raw", ros::TransportHints(), private_nh) {
+  readParameters();
   sync_ = std::make_unique<StereoSynchronizer<sensor_msgs::Image>>(
       left_.image_sub, right_.image_sub, sync_options_,
       [this](const sensor_msgs::ImageConstPtr& left, const sensor_msgs::ImageConstPtr& right) {
@@ -57,11 +54,11 @@ StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle pri
       });
   setUpCamera(left_, core::CameraId::kLeft);
   setUpCamera(right_, core::CameraId::kRight);
-  if (!calibration_file.empty()) {
-    const core::StereoCalibration calibration = core::readStereoCalibration(calibration_file);
+  if (!calibration_file_.empty()) {
+    const core::StereoCalibration calibration = core::readStereoCalibration(calibration_file_);
     setCalibration(left_, core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kLeft));
     setCalibration(right_, core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kRight));
-    ROS_INFO("stereo_rectifier: calibration from %s", calibration_file.c_str());
+    ROS_INFO("stereo_rectifier: calibration from %s", calibration_file_.c_str());
   } else {
     for (Camera* camera : {&left_, &right_}) {
       camera->info_sub = nh_.subscribe<sensor_msgs::CameraInfo>(
@@ -139,7 +136,9 @@ void StereoRectifierNode::setCalibration(Camera& camera, const core::RectifiedCa
 
 void StereoRectifierNode::onReconfigure(const StereoRectifierConfig& config, uint32_t) {
   try {
-    const int interpolation = interpolationFlag(config.interpolation);
+    core::RectifierOptions requested;
+    core::setOptions(requested, {{"interpolation", config.interpolation}});
+    const int interpolation = requested.interpolation;
     const std::lock_guard<std::mutex> lock(mutex_);
     if (interpolation == options_.interpolation) return;
     options_.interpolation = interpolation;

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "tool_run.h"
+#include "tools/tool_run.h"
 
 namespace oneshot_calib {
 namespace {

@@ -30,7 +30,7 @@
 namespace oneshot_calib {
 
 /// The detector options from the private parameters; fields without a parameter keep
-/// the struct's defaults.
+/// the struct's defaults. Throws core::InvalidInputError for a value out of range.
 core::DetectorOptions detectorOptionsFromParams(const ros::NodeHandle& pnh);
 /// The detector options of a dynamic_reconfigure set. Throws core::InvalidInputError
 /// if cfg/BoardDetector.cfg lacks a field of core::DetectorOptions.

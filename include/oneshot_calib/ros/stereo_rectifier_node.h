@@ -24,6 +24,8 @@
 ///                       one composed map
 ///   ~interpolation      nearest | linear (default) | cubic | lanczos; also a
 ///                       dynamic_reconfigure parameter (cfg/StereoRectifier.cfg)
+///   ~border_value       grey level of pixels with no source (default 0); both are
+///                       the core::RectifierOptions fields (their schema)
 ///   ~image_transport    transport of the input images (default raw)
 ///   ~approximate_sync   false: pair images of the same stamp; true: the closest stamps
 ///   ~queue_size         10: images per side waiting for a partner
@@ -80,6 +82,9 @@ class StereoRectifierNode {
     std::optional<Calibration> calibration;
   };
 
+  /// Every private parameter (the RectifierOptions schema's fields and the node's own);
+  /// reads ~input_calibration.
+  void readParameters();
   void setUpCamera(Camera& camera, core::CameraId side);
   void updateSubscriptions();
   void onCameraInfo(Camera& camera, const sensor_msgs::CameraInfoConstPtr& msg);
@@ -100,6 +105,7 @@ class StereoRectifierNode {
   int row_lines_px_ = 0;
   cv::Size rect_size_px_{0, 0};
   StereoSyncOptions sync_options_;
+  std::string calibration_file_;
   std::optional<core::StereoCalibration> input_calibration_;
   CallbackGuard guard_{"stereo_rectifier"};
   mutable std::mutex mutex_;  ///< guards options_ and the cameras' calibration
