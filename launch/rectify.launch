@@ -52,8 +52,7 @@
         args="$(eval '' if loader_manager == '' else 'load oneshot_calib/StereoRectifier ' + loader_manager)"
         name="$(arg name)" output="screen" required="true">
     <param name="calibration_file" value="$(arg calibration_file)"/>
-    <param name="rect_width" value="$(arg rect_width)"/>
-    <param name="rect_height" value="$(arg rect_height)"/>
+    <param name="size_rect_px" type="str" value="$(arg rect_width)x$(arg rect_height)"/>
     <param name="input_calibration" value="$(arg input_calibration)"/>
     <param name="interpolation" value="$(arg interpolation)"/>
     <param name="row_lines_px" value="$(arg row_lines_px)"/>

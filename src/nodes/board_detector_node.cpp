@@ -4,5 +4,5 @@
 #include "oneshot_calib/ros/board_detector_node.h"
 
 int main(int argc, char** argv) {
-  return oneshot_calib::runNode<oneshot_calib::BoardDetectorNode>(argc, argv, "board_detector", 1);
+  return oneshot_calib::runNode<oneshot_calib::BoardDetectorNode>(argc, argv, "board_detector");
 }

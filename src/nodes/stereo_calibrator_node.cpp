@@ -4,5 +4,5 @@
 #include "oneshot_calib/ros/stereo_calibrator_node.h"
 
 int main(int argc, char** argv) {
-  return oneshot_calib::runNode<oneshot_calib::StereoCalibratorNode>(argc, argv, "stereo_calibrator", 2);
+  return oneshot_calib::runNode<oneshot_calib::StereoCalibratorNode>(argc, argv, "stereo_calibrator");
 }

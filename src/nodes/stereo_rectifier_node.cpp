@@ -4,5 +4,5 @@
 #include "oneshot_calib/ros/stereo_rectifier_node.h"
 
 int main(int argc, char** argv) {
-  return oneshot_calib::runNode<oneshot_calib::StereoRectifierNode>(argc, argv, "stereo_rectifier", 2);
+  return oneshot_calib::runNode<oneshot_calib::StereoRectifierNode>(argc, argv, "stereo_rectifier");
 }

@@ -27,14 +27,16 @@ bool sameCalibration(const sensor_msgs::CameraInfo& a, const sensor_msgs::Camera
 void StereoRectifierNode::readParameters() {
   readOptionParameters(private_nh_, &options_);
   row_lines_px_ = private_nh_.param<int>("row_lines_px", 0);
-  rect_size_px_.width = private_nh_.param<int>("rect_width", rect_size_px_.width);
-  rect_size_px_.height = private_nh_.param<int>("rect_height", rect_size_px_.height);
+  const std::string size_text = private_nh_.param<std::string>("size_rect_px", core::optionText(rect_size_px_));
+  if (!core::parseOptionText(size_text, &rect_size_px_)) {
+    throw core::InvalidInputError("~size_rect_px: '" + size_text + "' is not WIDTHxHEIGHT");
+  }
   sync_options_.approximate = private_nh_.param("approximate_sync", sync_options_.approximate);
   sync_options_.queue_size = private_nh_.param("queue_size", sync_options_.queue_size);
   const std::string input_file = private_nh_.param<std::string>("input_calibration", "");
   calibration_file_ = private_nh_.param<std::string>("calibration_file", "");
   if (rect_size_px_.width < 0 || rect_size_px_.height < 0 || (rect_size_px_.width == 0) != (rect_size_px_.height == 0)) {
-    throw core::InvalidInputError("~rect_width and ~rect_height must both be positive, or both 0");
+    throw core::InvalidInputError("~size_rect_px: " + size_text + " must be positive on both sides, or 0x0");
   }
   if (!input_file.empty()) input_calibration_ = core::readStereoCalibration(input_file);
 }

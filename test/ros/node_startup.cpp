@@ -1,5 +1,6 @@
 // A node whose construction fails logs ROS_FATAL naming the reason and exits with a
-// non-zero code (its documented one), rather than spinning uselessly.
+// non-zero code (1 for a bad parameter, 2 for a file it cannot read), rather than
+// spinning uselessly.
 #include <gtest/gtest.h>
 
 #include <ros/ros.h>
@@ -23,10 +24,14 @@ TEST_F(NodeStartupTest, UnusableParametersEndTheNodeWithAFatalMessage) {
   // A name each: the parameters stay on the parameter server after the node ends.
   const Case cases[] = {
       {"board_detector_node", "__name:=bad_detector _gaussian_sigma_px:=-1.0", 1, "gaussian_sigma_px"},
-      {"stereo_calibrator_node", "__name:=bad_calibrator _square_size:=-1.0", 2, "~square_size must be positive"},
-      {"stereo_calibrator_node", "__name:=bad_calibrator_queue _queue_size:=0", 2, "~queue_size must be >= 1"},
-      {"stereo_rectifier_node", "__name:=bad_rectifier _interpolation:=bogus", 2, "~interpolation must be"},
-      {"stereo_rectifier_node", "__name:=bad_rectifier_size _rect_width:=1242", 2, "~rect_width and ~rect_height"},
+      {"stereo_calibrator_node", "__name:=bad_calibrator _square_m:=-1.0", 1, "option square_m = -1 is out of its range"},
+      {"stereo_calibrator_node", "__name:=bad_calibrator_queue _queue_size:=0", 1, "~queue_size must be >= 1"},
+      {"stereo_rectifier_node", "__name:=bad_rectifier _interpolation:=bogus", 1,
+       "option interpolation: 'bogus' is not nearest|linear|cubic|lanczos"},
+      {"stereo_rectifier_node", "__name:=bad_rectifier_size _size_rect_px:=1242x0", 1,
+       "~size_rect_px: 1242x0 must be positive on both sides, or 0x0"},
+      {"stereo_rectifier_node", "__name:=bad_rectifier_file _calibration_file:=/nonexistent.txt", 2,
+       "/nonexistent.txt"},
   };
   for (const Case& c : cases) {
     const testing_support::ToolRun run = this->run(c.node, c.args);

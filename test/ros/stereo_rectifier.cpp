@@ -2,7 +2,7 @@
 // after the images, keeps encodings, stamps and frame ids, drops images of the
 // wrong size and keeps going, publishes the rectified camera (rect/image and
 // rect/camera_info). A second rectifier (namespace stereo_approx) pairs images by
-// approximate time, rectifies to ~rect_width x ~rect_height and rejects binning.
+// approximate time, rectifies to ~size_rect_px and rejects binning.
 #include <gtest/gtest.h>
 
 #include <cv_bridge/cv_bridge.h>
@@ -196,8 +196,8 @@ TEST_F(StereoRectifierNodeTest, ReconfiguredInterpolationRebuildsTheMaps) {
   EXPECT_GT(cv::norm(rectified, core::CameraRectifier(camera).rectify(left), cv::NORM_INF), 0.0);
 }
 
-/// The second rectifier, in namespace stereo_approx: ~approximate_sync, ~rect_width 1242,
-/// ~rect_height 375.
+/// The second rectifier, in namespace stereo_approx: ~approximate_sync, ~size_rect_px
+/// 1242x375.
 class StereoRectifierApproxTest : public StereoRectifierNodeTest {
  protected:
   void SetUp() override { setUpIn("/stereo_approx"); }

@@ -1,15 +1,22 @@
 #pragma once
 /// The main of a standalone node (src/nodes): ros::init, the node class on the
 /// global and private NodeHandles, ros::spin. A node that cannot start logs
-/// ROS_FATAL with the reason and main returns failure_exit_code.
+/// ROS_FATAL with the reason and exits with the tools' codes (README, "Exit codes"):
+/// 2 for a file that cannot be read (core::IoError), 1 for anything else (a bad
+/// parameter, most often).
 #include <exception>
 
 #include <ros/ros.h>
 
+#include "oneshot_calib/errors.h"
+
 namespace oneshot_calib {
 
+constexpr int kNodeExitBadParameter = 1;
+constexpr int kNodeExitUnreadableFile = 2;
+
 template <typename Node>
-int runNode(int argc, char** argv, const char* name, int failure_exit_code) {
+int runNode(int argc, char** argv, const char* name) {
   ros::init(argc, argv, name);
   // Outlives the node: when the last NodeHandle goes, roscpp shuts down, rosconsole
   // with it, and the ROS_FATAL below would print nothing.
@@ -17,9 +24,12 @@ int runNode(int argc, char** argv, const char* name, int failure_exit_code) {
   try {
     Node node(nh, ros::NodeHandle("~"));
     ros::spin();
+  } catch (const core::IoError& e) {
+    ROS_FATAL("%s: %s", name, e.what());
+    return kNodeExitUnreadableFile;
   } catch (const std::exception& e) {
     ROS_FATAL("%s: %s", name, e.what());
-    return failure_exit_code;
+    return kNodeExitBadParameter;
   }
   return 0;
 }

@@ -14,10 +14,10 @@
 ///                       right/camera_info (as the calibrator publishes them) and is
 ///                       replaced whenever a different one arrives; camera_info with
 ///                       binning or an ROI is rejected (throttled error)
-///   ~rect_width, ~rect_height  size of the rectified images [px]; 0 (default): the
+///   ~size_rect_px       size of the rectified images, WIDTHxHEIGHT [px]; 0x0 (default): the
 ///                       calibration's, i.e. a file's S_rect, a camera_info's image size
 ///                       (the raw size, as image_proc does). The calibrator's P_rect is
-///                       made for its own ~rect_width/~rect_height (KITTI: 1242x375):
+///                       made for its own ~size_rect_px (KITTI: 1242x375):
 ///                       give the rectifier the same
 ///   ~input_calibration  if set, the input images were rectified with this
 ///                       calibration (same formats) and are re-rectified through
@@ -92,7 +92,7 @@ class StereoRectifierNode {
   void rectify(Camera& camera, const sensor_msgs::ImageConstPtr& msg);
   void publishRowLines(Camera& camera, const cv_bridge::CvImageConstPtr& rectified);
   void onReconfigure(const StereoRectifierConfig& config, uint32_t level);
-  /// Builds the camera's rectifier for `target` at ~rect_width x ~rect_height (if set),
+  /// Builds the camera's rectifier for `target` at ~size_rect_px (if set),
   /// from ~input_calibration's rectified images if set. Locks mutex_.
   void setCalibration(Camera& camera, const core::RectifiedCamera& target);
   Calibration makeCalibration(const Camera& camera, const core::RectifiedCamera& target) const;
