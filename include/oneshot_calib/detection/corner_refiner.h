@@ -58,6 +58,8 @@ class CornerRefiner {
     std::vector<Sample> all;  ///< lo, then hi
     bool one_sided = false;   ///< one of the two segments is missing
   };
+  /// A segment's points in the local frame, those nearer than the exclusion to
+  /// either end of its span left out (a short segment keeps its two most central).
   std::vector<Sample> collectSamples(int segment, bool before, const cv::Point2d& origin, const cv::Point2d& t,
                                      const cv::Point2d& n) const;
   /// Fits the edge through segments `before` and `after` (either may be -1) in the
@@ -68,12 +70,13 @@ class CornerRefiner {
                   EdgeSamples* samples) const;
   /// Step 2: RANSAC on the straight model (with a step when both sides have two
   /// points); false if no trial gathers as many inliers as the model has terms.
-  /// One RANSAC trial: a point of each side and, if two_from_one_side, a second
-  /// point of one of them (of the only side when one-sided), as (s, d) pairs.
-  static void drawTrial(const EdgeSamples& samples, bool two_from_one_side, cv::RNG& rng, std::vector<double>* ss,
-                        std::vector<double>* dd);
   bool findInliers(const EdgeSamples& samples, const cv::Point2d& t, const cv::Point2d& n, cv::RNG& rng,
                    std::vector<bool>* inliers) const;
+  /// One RANSAC trial as (s, d) pairs: a point of one side (picked at random, the
+  /// side must have two if two_from_one_side), with two_from_one_side a second point
+  /// of that side, and a point of the other side unless the edge is one-sided.
+  static void drawTrial(const EdgeSamples& samples, bool two_from_one_side, cv::RNG& rng, std::vector<double>* ss,
+                        std::vector<double>* dd);
   /// Step 3: least squares through the inliers with the full model (step, bend) that
   /// they support; false if one side has no inlier left or the fit is degenerate.
   bool refitInliers(const EdgeSamples& samples, const std::vector<bool>& inliers, EdgeFit* fit) const;
