@@ -36,15 +36,7 @@ bool CameraModel::undistortNormalized(const Eigen::Vector2d& xy_distorted, Eigen
   const cv::Matx<double, 1, 5> coefficients = D();
   Eigen::Vector2d p = xy_distorted;
   for (int iter = 0; iter < 50; ++iter) {
-    const double x = p.x(), y = p.y();
-    const double r2 = x * x + y * y;
-    const double radial = radialDistortionFactor(r2, coefficients.val);
-    const double dradial = k1 + r2 * (2.0 * k2 + 3.0 * r2 * k3);  // d radial / d r2
-    Eigen::Matrix2d J;
-    J(0, 0) = radial + 2.0 * x * x * dradial + 2.0 * p1 * y + 6.0 * p2 * x;
-    J(0, 1) = 2.0 * x * y * dradial + 2.0 * p1 * x + 2.0 * p2 * y;
-    J(1, 0) = 2.0 * x * y * dradial + 2.0 * p1 * x + 2.0 * p2 * y;
-    J(1, 1) = radial + 2.0 * y * y * dradial + 6.0 * p1 * y + 2.0 * p2 * x;
+    const Eigen::Matrix2d J = distortionJacobian(p.x(), p.y(), coefficients.val);
     const Eigen::Vector2d residual = distortNormalized(p) - xy_distorted;
     if (residual.squaredNorm() < 1e-28) break;
     const Eigen::Vector2d step = J.partialPivLu().solve(residual);
