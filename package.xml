@@ -26,6 +26,10 @@
   <depend>image_transport</depend>
   <depend>cv_bridge</depend>
   <depend>tf2_ros</depend>
+  <depend>message_filters</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>libopencv-dev</depend>
   <depend>eigen</depend>
   <depend>libceres-dev</depend>
@@ -37,4 +41,8 @@
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>camera_calibration_parsers</test_depend>
   <test_depend>gtest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/geometry/camera_id.h"
 
 namespace oneshot_calib::core {
 namespace {
@@ -35,10 +36,10 @@ void validateOptions(const CalibrationOptions& options) {
       if (value && !std::isfinite(*value)) throw InvalidInputError("a fixed intrinsic value is not finite");
   if (options.fixed.baseline_m) requireFinitePositive(*options.fixed.baseline_m, "the fixed baseline");
   if (options.fixed.right_pose) {
-    const Eigen::Matrix3d& R = options.fixed.right_pose->R_01;
+    const Eigen::Matrix3d& R = options.fixed.right_pose->R_right_left;
     if (!R.allFinite() || (R * R.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-6 || R.determinant() < 0.0)
-      throw InvalidInputError("the fixed R_01 is not a rotation matrix");
-    requireFinitePositive(options.fixed.right_pose->T_01_m.norm(), "the fixed |T_01|");
+      throw InvalidInputError("the fixed R_right_left is not a rotation matrix");
+    requireFinitePositive(options.fixed.right_pose->t_right_left_m.norm(), "the fixed |t_right_left|");
   }
 }
 
@@ -61,8 +62,9 @@ void validateBoard(const Board& board, const cv::Size& image_size, const std::st
   }
 }
 
-void validateCamera(const CalibrationProblem& problem, bool right) {
-  const char* camera = right ? "right" : "left";
+void validateCamera(const CalibrationProblem& problem, CameraId id) {
+  const bool right = id == CameraId::kRight;
+  const char* camera = cameraName(id);
   const cv::Size& first = right ? problem.frames.front().right_size_px : problem.frames.front().left_size_px;
   for (size_t f = 0; f < problem.frames.size(); ++f) {
     const CalibrationFrame& frame = problem.frames[f];
@@ -120,9 +122,9 @@ void checkCameraGeometry(const std::vector<BoardPlane>& planes, const CameraFixe
 void validateCalibrationProblem(const CalibrationProblem& problem) {
   validateOptions(problem.options);
   if (problem.frames.empty()) throw CalibrationError("no frames were given");
-  validateCamera(problem, false);
+  validateCamera(problem, CameraId::kLeft);
   if (problem.stereo) {
-    validateCamera(problem, true);
+    validateCamera(problem, CameraId::kRight);
   } else {
     for (const CalibrationFrame& frame : problem.frames)
       if (!frame.right.empty()) throw InvalidInputError("a mono calibration was given right boards");
@@ -142,17 +144,17 @@ void checkTargetCounts(const std::vector<CalibrationTarget>& targets, const Cali
       throw CalibrationError(std::string("fewer than two boards: the ") + camera +
                              " camera sees only 1 board; a calibration needs at least two");
   };
-  require(left, "left");
+  require(left, cameraName(CameraId::kLeft));
   if (!problem.stereo) return;
-  require(right, "right");
+  require(right, cameraName(CameraId::kRight));
   if (both == 0 && !problem.options.fixed.right_pose)
     throw CalibrationError("no board is seen by both cameras: the right camera's pose cannot be found");
 }
 
 void checkBoardGeometry(const std::vector<CalibrationTarget>& targets, const CalibrationParameters& parameters,
                         const CalibrationProblem& problem) {
-  const Eigen::Matrix3d R_01 = parameters.R_01();
-  const Eigen::Vector3d T_01 = parameters.T_01_m();
+  const Eigen::Matrix3d R_right_left = parameters.R_right_left();
+  const Eigen::Vector3d t_right_left_m = parameters.t_right_left_m();
   std::vector<BoardPlane> left, right;
   for (size_t i = 0; i < targets.size(); ++i) {
     const Eigen::Matrix3d R = poseRotation(parameters.board_poses[i]);
@@ -160,10 +162,11 @@ void checkBoardGeometry(const std::vector<CalibrationTarget>& targets, const Cal
     const Eigen::Vector3d centre = R * Eigen::Vector3d(half * (targets[i].cols - 1), half * (targets[i].rows - 1), 0.0) +
                                    poseTranslation(parameters.board_poses[i]);
     if (targets[i].seenLeft()) left.push_back({R.col(2), centre});
-    if (problem.stereo && targets[i].seenRight()) right.push_back({R_01 * R.col(2), R_01 * centre + T_01});
+    if (problem.stereo && targets[i].seenRight())
+      right.push_back({R_right_left * R.col(2), R_right_left * centre + t_right_left_m});
   }
-  checkCameraGeometry(left, problem.options.fixed.left, problem.options, "left");
-  if (problem.stereo) checkCameraGeometry(right, problem.options.fixed.right, problem.options, "right");
+  checkCameraGeometry(left, problem.options.fixed.left, problem.options, cameraName(CameraId::kLeft));
+  if (problem.stereo) checkCameraGeometry(right, problem.options.fixed.right, problem.options, cameraName(CameraId::kRight));
 }
 
 }  // namespace oneshot_calib::core

@@ -12,17 +12,18 @@ namespace {
 
 /// Sum of squared corner distances [px^2] of target i seen by one camera.
 double sumSquaredDistances(const CalibrationTarget& target, const PoseBlock& pose,
-                           const CalibrationParameters& parameters, bool right, double square_m) {
+                           const CalibrationParameters& parameters, CameraId camera, double square_m) {
+  const bool right = camera == CameraId::kRight;
   const Board& board = right ? target.right : target.left;
   const IntrinsicBlock& intrinsics = right ? parameters.right : parameters.left;
-  const Eigen::Matrix3d R_01 = parameters.R_01();
-  const Eigen::Vector3d T_01 = parameters.T_01_m();
+  const Eigen::Matrix3d R_right_left = parameters.R_right_left();
+  const Eigen::Vector3d t_right_left_m = parameters.t_right_left_m();
   const std::vector<cv::Point3d> points = boardPoints(target.rows, target.cols, square_m);
   double sum = 0.0;
   for (size_t k = 0; k < points.size(); ++k) {
     Eigen::Vector3d X;
     boardToLeftCamera(pose.data(), Eigen::Vector3d(points[k].x, points[k].y, points[k].z), X.data());
-    if (right) X = R_01 * X + T_01;
+    if (right) X = R_right_left * X + t_right_left_m;
     double uv[2];
     if (!projectWithIntrinsics(intrinsics.data(), X.data(), uv)) return INFINITY;
     sum += std::pow(uv[0] - board.corners_px[k].x, 2) + std::pow(uv[1] - board.corners_px[k].y, 2);
@@ -37,7 +38,7 @@ double median(std::vector<double> values) {
 }
 
 void flagOutliers(const CalibrationOptions& options, CalibrationResult* result) {
-  for (const char* camera : {"left", "right"}) {
+  for (const CameraId camera : kStereoCameras) {
     std::vector<double> rms;
     for (const BoardResidual& b : result->boards)
       if (b.camera == camera) rms.push_back(b.rms_px);
@@ -50,7 +51,7 @@ void flagOutliers(const CalibrationOptions& options, CalibrationResult* result) 
       std::snprintf(text, sizeof(text),
                     "board %d (%s camera, frame %d, %dx%d) has an RMS of %.3f px, %.1f times the median %.3f px: "
                     "bent, misdetected or moved?",
-                    b.board_id, camera, b.frame, b.rows, b.cols, b.rms_px, b.rms_px / typical, typical);
+                    b.board_id, cameraName(camera), b.frame, b.rows, b.cols, b.rms_px, b.rms_px / typical, typical);
       result->warnings.push_back(text);
     }
   }
@@ -67,22 +68,23 @@ void fillResidualDiagnostics(const std::vector<CalibrationTarget>& targets, cons
   for (size_t i = 0; i < targets.size(); ++i) {
     const CalibrationTarget& target = targets[i];
     const PoseBlock& pose = parameters.board_poses[i];
-    for (int camera = 0; camera < (problem.stereo ? 2 : 1); ++camera) {
-      const bool right = camera == 1;
+    for (const CameraId camera : kStereoCameras) {
+      if (camera == CameraId::kRight && !problem.stereo) continue;
+      const bool right = camera == CameraId::kRight;
       if (!(right ? target.seenRight() : target.seenLeft())) continue;
-      const double squared = sumSquaredDistances(target, pose, parameters, right, problem.options.square_m);
+      const double squared = sumSquaredDistances(target, pose, parameters, camera, problem.options.square_m);
       const int corners = target.rows * target.cols;
       BoardResidual residual;
       residual.target = static_cast<int>(i);
       residual.frame = target.frame;
       residual.board_id = right ? target.right.id : target.left.id;
-      residual.camera = right ? "right" : "left";
+      residual.camera = camera;
       residual.rows = target.rows;
       residual.cols = target.cols;
       residual.rms_px = std::sqrt(squared / corners);
       result->boards.push_back(residual);
-      sum[camera] += squared;
-      count[camera] += corners;
+      sum[cameraIndex(camera)] += squared;
+      count[cameraIndex(camera)] += corners;
     }
     BoardPoseEstimate estimate;
     estimate.target = static_cast<int>(i);

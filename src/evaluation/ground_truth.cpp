@@ -124,19 +124,19 @@ RenderOptions readRender(const Reader& r, const cv::FileNode& node) {
 
 }  // namespace
 
-int GroundTruth::cornersInImage(int camera) const {
+int GroundTruth::cornersInImage(CameraId camera) const {
   rigCamera(scene.rig, camera);
   int count = 0;
   for (const auto& board : corners)
-    for (const ProjectedCorner& c : board[camera]) count += c.in_image ? 1 : 0;
+    for (const ProjectedCorner& c : board[cameraIndex(camera)]) count += c.in_image ? 1 : 0;
   return count;
 }
 
 GroundTruth makeGroundTruth(const Scene& scene, const RenderOptions& render) {
   GroundTruth truth{scene, render, {}};
   for (const BoardTarget& board : scene.boards)
-    truth.corners.push_back({projectCorners(scene.rig, board, kLeftCamera),
-                             projectCorners(scene.rig, board, kRightCamera)});
+    truth.corners.push_back({projectCorners(scene.rig, board, CameraId::kLeft),
+                             projectCorners(scene.rig, board, CameraId::kRight)});
   return truth;
 }
 
@@ -152,7 +152,7 @@ void writeGroundTruth(const std::string& path, const GroundTruth& truth) {
     fs << "rig" << "{";
     writeCamera(fs, "left", truth.scene.rig.left);
     writeCamera(fs, "right", truth.scene.rig.right);
-    fs << "R_01" << toMat(truth.scene.rig.R_01) << "T_01_m" << toMat(truth.scene.rig.T_01_m) << "}";
+    fs << "R_01" << toMat(truth.scene.rig.R_right_left) << "T_01_m" << toMat(truth.scene.rig.t_right_left_m) << "}";
     fs << "render" << "{"
        << "supersampling" << o.supersampling << "blur_sigma_px" << o.blur_sigma_px << "noise_sigma"
        << o.noise_sigma << "gain" << o.gain << "black_level" << o.black_level << "white_level"
@@ -188,8 +188,8 @@ GroundTruth readGroundTruth(const std::string& path) {
   const cv::FileNode rig = r.child(root, "rig");
   truth.scene.rig.left = r.camera(r.child(rig, "left"));
   truth.scene.rig.right = r.camera(r.child(rig, "right"));
-  cv::cv2eigen(r.matrix(rig, "R_01", 3, 3, CV_64F), truth.scene.rig.R_01);
-  cv::cv2eigen(r.matrix(rig, "T_01_m", 3, 1, CV_64F), truth.scene.rig.T_01_m);
+  cv::cv2eigen(r.matrix(rig, "R_01", 3, 3, CV_64F), truth.scene.rig.R_right_left);
+  cv::cv2eigen(r.matrix(rig, "T_01_m", 3, 1, CV_64F), truth.scene.rig.t_right_left_m);
   truth.render = readRender(r, r.child(root, "render"));
 
   const cv::FileNode boards = r.child(root, "boards");
@@ -220,7 +220,7 @@ GroundTruth readGroundTruth(const std::string& path) {
   return truth;
 }
 
-std::vector<Board> trueBoardsInImage(const GroundTruth& truth, int camera) {
+std::vector<Board> trueBoardsInImage(const GroundTruth& truth, CameraId camera) {
   std::vector<Board> boards;
   for (size_t b = 0; b < truth.scene.boards.size(); ++b) {
     const BoardTarget& target = truth.scene.boards[b];
@@ -229,7 +229,7 @@ std::vector<Board> trueBoardsInImage(const GroundTruth& truth, int camera) {
     board.rows = target.rows;
     board.cols = target.cols;
     bool inside = true;
-    for (const ProjectedCorner& corner : truth.corners[b][static_cast<size_t>(camera)]) {
+    for (const ProjectedCorner& corner : truth.corners[b][cameraIndex(camera)]) {
       inside = inside && corner.in_image;
       board.corners_px.emplace_back(corner.uv_px.x(), corner.uv_px.y());
     }

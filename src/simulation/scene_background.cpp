@@ -81,14 +81,14 @@ void drawClutter(cv::Mat& canvas, const BackgroundOptions& o, const std::vector<
 
 }  // namespace
 
-cv::Mat1f renderBackground(const Scene& scene, int camera, const BackgroundOptions& options,
+cv::Mat1f renderBackground(const Scene& scene, CameraId camera, const BackgroundOptions& options,
                            std::uint64_t seed) {
   const StereoRig& rig = scene.rig;
   const CameraModel& model = rigCamera(rig, camera);
   if (!(options.distance_m > 0.0) || options.rectangles < 0 || options.lines < 0 ||
       options.ceiling_bars < 0 || options.checker_strips < 0)
     throw InvalidInputError("BackgroundOptions: need distance_m > 0 and non-negative counts");
-  const double disparity_px = rig.right.fx * std::abs(rig.T_01_m.x()) / options.distance_m;
+  const double disparity_px = rig.right.fx * std::abs(rig.t_right_left_m.x()) / options.distance_m;
   const int pad = static_cast<int>(std::ceil(disparity_px)) + 1;
   const int width = std::max(rig.left.width_px, rig.right.width_px) + 2 * pad;
   const int height = std::max(rig.left.height_px, rig.right.height_px);
@@ -102,17 +102,17 @@ cv::Mat1f renderBackground(const Scene& scene, int camera, const BackgroundOptio
   if (options.clutter) {
     std::vector<cv::Rect2d> keep_out;
     for (const BoardTarget& board : scene.boards) {
-      for (int cam = 0; cam < 2; ++cam) {
+      for (const CameraId cam : kStereoCameras) {
         cv::Rect2d box;
         if (!projectedOutlineBox(rig, board, cam, &box)) box = cv::Rect2d(0, 0, width, height);
-        keep_out.emplace_back(box.x + x0[cam], box.y, box.width, box.height);
+        keep_out.emplace_back(box.x + x0[cameraIndex(cam)], box.y, box.width, box.height);
       }
     }
     DeterministicRng rng(seed);
     drawClutter(canvas, options, keep_out, rng);
   }
   cv::Mat1f background;
-  canvas(cv::Rect(x0[camera], 0, model.width_px, model.height_px)).convertTo(background, CV_32F);
+  canvas(cv::Rect(x0[cameraIndex(camera)], 0, model.width_px, model.height_px)).convertTo(background, CV_32F);
   return background;
 }
 

@@ -11,16 +11,16 @@
 namespace oneshot_calib::core {
 namespace {
 
-KittiCalibration calibrationOf(const StereoRig& rig) {
-  KittiCalibration calibration;
+StereoCalibration calibrationOf(const StereoRig& rig) {
+  StereoCalibration calibration;
   calibration.rig = rig;
   calibration.rectification = computeRectification(rig);
   return calibration;
 }
 
-VerticalDisparity measure(const GroundTruth& truth, const KittiCalibration& calibration) {
-  return measureVerticalDisparity(truth, RectifiedCamera::fromCalibration(calibration, StereoSide::kLeft),
-                                  RectifiedCamera::fromCalibration(calibration, StereoSide::kRight));
+VerticalDisparity measure(const GroundTruth& truth, const StereoCalibration& calibration) {
+  return measureVerticalDisparity(truth, RectifiedCamera::fromCalibration(calibration, CameraId::kLeft),
+                                  RectifiedCamera::fromCalibration(calibration, CameraId::kRight));
 }
 
 TEST(VerticalDisparity, TrueCalibrationAlignsTheRows) {
@@ -36,7 +36,8 @@ TEST(VerticalDisparity, RightCameraTurnedAboutTheBaselineShiftsTheRows) {
   StereoRig believed = truth.scene.rig;
   // 0.01 deg about the x axis moves the right image's rows by about fy * 1.75e-4 = 0.17 px.
   const double angle_rad = 0.01 * M_PI / 180.0;
-  believed.R_01 = Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitX()).toRotationMatrix() * believed.R_01;
+  believed.R_right_left =
+      Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitX()).toRotationMatrix() * believed.R_right_left;
   const VerticalDisparity disparity = measure(truth, calibrationOf(believed));
   const double expected_px = believed.left.fy * angle_rad;
   EXPECT_NEAR(std::abs(disparity.mean_px), expected_px, 0.3 * expected_px);
@@ -48,7 +49,7 @@ TEST(VerticalDisparity, RejectsACalibrationOfAnotherImageSize) {
   const GroundTruth truth = makeGroundTruth(makeKittiLikeScene(), RenderOptions());
   StereoRig other = truth.scene.rig;
   other.left.width_px = other.right.width_px = 1242;
-  const KittiCalibration calibration = calibrationOf(other);
+  const StereoCalibration calibration = calibrationOf(other);
   EXPECT_THROW(measure(truth, calibration), InvalidInputError);
 }
 

@@ -16,9 +16,9 @@ bool insideSize(const Eigen::Vector2d& uv, const cv::Size& size) {
 }
 
 TEST(PointConverter, RoundTripsAreExactInsideTheImage) {
-  const KittiCalibration a = test::kittiRigCalibration();
-  const KittiCalibration b = test::perturbedKittiCalibration();
-  for (const StereoSide side : {StereoSide::kLeft, StereoSide::kRight}) {
+  const StereoCalibration a = test::kittiRigCalibration();
+  const StereoCalibration b = test::perturbedKittiCalibration();
+  for (const CameraId side : kStereoCameras) {
     const PointConverter converter(RectifiedCamera::fromCalibration(a, side),
                                    RectifiedCamera::fromCalibration(b, side));
     const cv::Size rect_size = a.rectification.size_rect_px;
@@ -42,7 +42,7 @@ TEST(PointConverter, RoundTripsAreExactInsideTheImage) {
       }
     }
     EXPECT_GT(count, 5000);
-    EXPECT_LT(worst, 1e-6) << toString(side);
+    EXPECT_LT(worst, 1e-6) << cameraName(side);
   }
 }
 
@@ -50,8 +50,8 @@ TEST(PointConverter, RoundTripsAreExactWithKittisOwnFile) {
   // KITTI's printed rotations are 1e-7 off orthonormal; the round trip must not care.
   const std::string path = test::sharedKittiCalibrationPath();
   if (!std::ifstream(path)) GTEST_SKIP() << "shared data absent: " << path;
-  const KittiCalibration kitti = readKittiCalibration(path);
-  for (const StereoSide side : {StereoSide::kLeft, StereoSide::kRight}) {
+  const StereoCalibration kitti = readKittiCalibration(path).stereo;
+  for (const CameraId side : kStereoCameras) {
     const PointConverter converter(RectifiedCamera::fromCalibration(kitti, side));
     double worst = 0.0;
     for (double v = 0.0; v < 375.0; v += 9.7) {
@@ -62,15 +62,15 @@ TEST(PointConverter, RoundTripsAreExactWithKittisOwnFile) {
         worst = std::max(worst, (back - Eigen::Vector2d(u, v)).norm());
       }
     }
-    EXPECT_LT(worst, 1e-6) << toString(side);
+    EXPECT_LT(worst, 1e-6) << cameraName(side);
   }
 }
 
 TEST(PointConverter, RejectsPointsBeyondTheFoldOfTheDistortion) {
   // KITTI's barrel distortion folds back beyond ~1.2 normalised radius: a raw pixel
   // far outside the image has a spurious undistorted root on the image's far side.
-  const KittiCalibration calibration = test::kittiRigCalibration();
-  const PointConverter converter(RectifiedCamera::fromCalibration(calibration, StereoSide::kLeft));
+  const StereoCalibration calibration = test::kittiRigCalibration();
+  const PointConverter converter(RectifiedCamera::fromCalibration(calibration, CameraId::kLeft));
   Eigen::Vector2d out;
   EXPECT_FALSE(converter.convert({-500.0, -500.0}, PixelSpace::kRaw, PixelSpace::kRectifiedA, &out));
   EXPECT_FALSE(converter.convert({-3000.0, -1500.0}, PixelSpace::kRectifiedA, PixelSpace::kRaw, &out));
@@ -78,10 +78,10 @@ TEST(PointConverter, RejectsPointsBeyondTheFoldOfTheDistortion) {
 }
 
 TEST(PointConverter, RectifiedRowsOfTrueStereoPointsAlign) {
-  const KittiCalibration calibration = test::kittiRigCalibration();
+  const StereoCalibration calibration = test::kittiRigCalibration();
   const StereoRig& rig = calibration.rig;
-  const PointConverter left(RectifiedCamera::fromCalibration(calibration, StereoSide::kLeft));
-  const PointConverter right(RectifiedCamera::fromCalibration(calibration, StereoSide::kRight));
+  const PointConverter left(RectifiedCamera::fromCalibration(calibration, CameraId::kLeft));
+  const PointConverter right(RectifiedCamera::fromCalibration(calibration, CameraId::kRight));
   const StereoRectification& rect = calibration.rectification;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> lateral(-0.6, 0.6), depth(4.0, 40.0);
@@ -90,7 +90,9 @@ TEST(PointConverter, RectifiedRowsOfTrueStereoPointsAlign) {
     const double z = depth(rng);
     const Eigen::Vector3d X_0(lateral(rng) * z, 0.3 * lateral(rng) * z, z);
     Eigen::Vector2d raw_left, raw_right, rect_left, rect_right;
-    if (!rig.left.project(X_0, &raw_left) || !rig.right.project(rig.R_01 * X_0 + rig.T_01_m, &raw_right)) continue;
+    if (!rig.left.project(X_0, &raw_left) ||
+        !rig.right.project(rig.R_right_left * X_0 + rig.t_right_left_m, &raw_right))
+      continue;
     if (!rig.left.inImage(raw_left) || !rig.right.inImage(raw_right)) continue;
     ASSERT_TRUE(left.convert(raw_left, PixelSpace::kRaw, PixelSpace::kRectifiedA, &rect_left));
     ASSERT_TRUE(right.convert(raw_right, PixelSpace::kRaw, PixelSpace::kRectifiedA, &rect_right));
@@ -104,7 +106,7 @@ TEST(PointConverter, RectifiedRowsOfTrueStereoPointsAlign) {
 }
 
 TEST(PointConverter, RectifiedToRawAgreesWithOpenCvsMaps) {
-  const RectifiedCamera camera = RectifiedCamera::fromCalibration(test::kittiRigCalibration(), StereoSide::kRight);
+  const RectifiedCamera camera = RectifiedCamera::fromCalibration(test::kittiRigCalibration(), CameraId::kRight);
   cv::Mat map_x, map_y;
   camera.rectifiedToRawMaps(&map_x, &map_y);
   double worst = 0.0;
@@ -119,10 +121,10 @@ TEST(PointConverter, RectifiedToRawAgreesWithOpenCvsMaps) {
 }
 
 TEST(PointConverter, RejectsCalibrationsOfDifferentCameras) {
-  KittiCalibration b = test::kittiRigCalibration();
+  StereoCalibration b = test::kittiRigCalibration();
   b.rig.left.width_px = 1242;
-  EXPECT_THROW(PointConverter(RectifiedCamera::fromCalibration(test::kittiRigCalibration(), StereoSide::kLeft),
-                              RectifiedCamera::fromCalibration(b, StereoSide::kLeft)),
+  EXPECT_THROW(PointConverter(RectifiedCamera::fromCalibration(test::kittiRigCalibration(), CameraId::kLeft),
+                              RectifiedCamera::fromCalibration(b, CameraId::kLeft)),
                InvalidInputError);
 }
 
