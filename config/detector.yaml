@@ -34,3 +34,13 @@ repair_grid_outliers: true
 # Smallest board returned [inner corners].
 min_rows: 3
 min_cols: 3
+# Grid consistency (with repair_grid_outliers): a corner outlier_sigma [-] standard
+# deviations (and at least min_outlier_px [px]) from its grid prediction is replaced by
+# it, one beyond gross_error_px [px] whatever its variance; at most max_replaced_fraction
+# [-] of a board's corners; a corner whose variance exceeds weak_variance_ratio [-] times
+# its prediction's is fused with it.
+outlier_sigma: 5.0
+min_outlier_px: 0.1
+gross_error_px: 0.5
+max_replaced_fraction: 0.1
+weak_variance_ratio: 4.0

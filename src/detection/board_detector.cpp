@@ -40,7 +40,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey) const {
       board.corners_px.push_back(refined[index].position_px);
       board.covariances_px2.push_back(refined[index].covariance_px2);
     }
-    if (options_.repair_grid_outliers) repairGridOutliers(&board, GridConsistencyOptions());
+    if (options_.repair_grid_outliers) repairGridOutliers(&board, options_.grid_consistency);
     boards.push_back(std::move(board));
   }
   std::sort(boards.begin(), boards.end(), [](const Board& a, const Board& b) { return a.centroid().x < b.centroid().x; });

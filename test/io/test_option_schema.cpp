@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -54,13 +55,22 @@ std::vector<std::string> schemaNames() {
   return names;
 }
 
-/// Expects the schema of Options to list the struct's fields in order, but `omitted`.
+/// Expects the schema of Options to list the struct's fields in order, but `omitted`;
+/// a field named in `nested` stands for the fields of that struct (of the same header).
 template <typename Options>
 void expectSchemaMatchesDeclaration(const std::string& header, const std::string& name,
-                                    const std::set<std::string>& omitted = {}) {
+                                    const std::set<std::string>& omitted = {},
+                                    const std::map<std::string, std::pair<std::string, std::string>>& nested = {}) {
   std::vector<std::string> declared;
-  for (const std::string& field : declaredFieldNames(header, name))
-    if (omitted.count(field) == 0) declared.push_back(field);
+  for (const std::string& field : declaredFieldNames(header, name)) {
+    if (omitted.count(field) != 0) continue;
+    const auto inner = nested.find(field);
+    if (inner == nested.end()) {
+      declared.push_back(field);
+      continue;
+    }
+    for (const std::string& f : declaredFieldNames(inner->second.first, inner->second.second)) declared.push_back(f);
+  }
   ASSERT_FALSE(declared.empty()) << "cannot read struct " << name << " from " << header;
   EXPECT_EQ(schemaNames<Options>(), declared) << name;
 }
@@ -77,8 +87,9 @@ void expectDocumented(const std::string& docs, const char* name) {
 }  // namespace
 
 TEST(OptionSchema, EverySchemaListsItsStructsFieldsInOrder) {
-  expectSchemaMatchesDeclaration<core::DetectorOptions>("include/oneshot_calib/detection/board_detector.h",
-                                                        "DetectorOptions");
+  expectSchemaMatchesDeclaration<core::DetectorOptions>(
+      "include/oneshot_calib/detection/board_detector.h", "DetectorOptions", {},
+      {{"grid_consistency", {"include/oneshot_calib/detection/grid_consistency.h", "GridConsistencyOptions"}}});
   expectSchemaMatchesDeclaration<core::CalibrationOptions>(
       "include/oneshot_calib/calibration/calibration_problem.h", "CalibrationOptions", {"matching"});
   expectSchemaMatchesDeclaration<core::CalibrationOutputOptions>("include/oneshot_calib/io/calibration_outputs.h",

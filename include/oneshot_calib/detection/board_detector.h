@@ -18,6 +18,7 @@
 #include <opencv2/core.hpp>
 
 #include "oneshot_calib/detection/board.h"
+#include "oneshot_calib/detection/grid_consistency.h"
 
 namespace oneshot_calib::core {
 
@@ -55,6 +56,8 @@ struct DetectorOptions {
   /// Smallest board returned [inner corners].
   int min_rows = 3;
   int min_cols = 3;
+  /// The grid-consistency stage (with repair_grid_outliers).
+  GridConsistencyOptions grid_consistency;
 };
 
 class BoardDetector {

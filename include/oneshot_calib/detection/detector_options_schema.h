@@ -7,7 +7,32 @@
 
 namespace oneshot_calib::core {
 
-/// Calls visit(spec, field) for each field of `options` (a DetectorOptions, const or not).
+/// Calls visit(spec, field) for each field of `options` (a GridConsistencyOptions, const
+/// or not): the grid-consistency stage, part of the detector's options.
+template <typename Options, typename Visitor>
+IfOptionsOf<Options, GridConsistencyOptions> forEachOption(Options& options, Visitor&& visit) {
+  visit(OptionSpec{"outlier_sigma", "", "grid consistency: a corner this many standard deviations from its grid "
+                   "prediction is an outlier", 0.5, 100.0},
+        options.outlier_sigma);
+  visit(OptionSpec{"min_outlier_px", "px", "grid consistency: smallest deviation treated as an outlier", 0.0, 10.0},
+        options.min_outlier_px);
+  visit(OptionSpec{"gross_error_px", "px",
+                   "grid consistency: a deviation above this (and outlier_sigma) is an outlier whatever the "
+                   "corner's variance",
+                   0.0, 100.0},
+        options.gross_error_px);
+  visit(OptionSpec{"max_replaced_fraction", "", "grid consistency: at most this share of a board's corners is replaced",
+                   0.0, 1.0},
+        options.max_replaced_fraction);
+  visit(OptionSpec{"weak_variance_ratio", "",
+                   "grid consistency: a corner whose variance exceeds this many times its prediction's is fused "
+                   "with it",
+                   1.0, 1e6},
+        options.weak_variance_ratio);
+}
+
+/// Calls visit(spec, field) for each field of `options` (a DetectorOptions, const or not),
+/// its grid_consistency's fields last.
 template <typename Options, typename Visitor>
 IfOptionsOf<Options, DetectorOptions> forEachOption(Options& options, Visitor&& visit) {
   visit(OptionSpec{"gaussian_sigma_px", "px", "sigma of the 5x5 Gaussian before the Sobel filter", 0.1, 10.0},
@@ -47,6 +72,7 @@ IfOptionsOf<Options, DetectorOptions> forEachOption(Options& options, Visitor&& 
         options.repair_grid_outliers);
   visit(OptionSpec{"min_rows", "inner corners", "smallest board returned: rows ...", 2.0, 1000.0}, options.min_rows);
   visit(OptionSpec{"min_cols", "inner corners", "... and columns", 2.0, 1000.0}, options.min_cols);
+  forEachOption(options.grid_consistency, visit);
 }
 
 }  // namespace oneshot_calib::core

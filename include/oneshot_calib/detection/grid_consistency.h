@@ -15,6 +15,8 @@
 
 namespace oneshot_calib::core {
 
+/// Options of the grid-consistency stage (DetectorOptions::grid_consistency; units in
+/// the names or comments).
 struct GridConsistencyOptions {
   double outlier_sigma = 5.0;    ///< test threshold [standard deviations]
   double min_outlier_px = 0.1;   ///< smallest deviation treated as an outlier [px]
