@@ -35,6 +35,8 @@
   <arg name="queue_size" default="10"/>
   <!-- Send each new calibration to left/set_camera_info and right/set_camera_info. -->
   <arg name="commit_to_driver" default="false"/>
+  <!-- Calibrate the left camera alone (the right detector's boards are not used). -->
+  <arg name="mono" default="false"/>
   <!-- Calibration options (any field of core::CalibrationOptions or
        core::CalibrationOutputOptions, e.g. fixed, robust_loss, initial_focal_px), the
        YAML that calibrate reads with config; empty: none. square_m and size_rect_px
@@ -87,5 +89,6 @@
     <param name="approximate_sync" value="$(arg approximate_sync)"/>
     <param name="queue_size" value="$(arg queue_size)"/>
     <param name="commit_to_driver" value="$(arg commit_to_driver)"/>
+    <param name="mono" value="$(arg mono)"/>
   </node>
 </launch>

@@ -102,6 +102,7 @@ void StereoCalibratorNode::readParameters() {
   sync_options_.approximate = pnh_.param("approximate_sync", sync_options_.approximate);
   sync_options_.queue_size = pnh_.param("queue_size", sync_options_.queue_size);
   commit_to_driver_ = pnh_.param("commit_to_driver", commit_to_driver_);
+  mono_ = pnh_.param("mono", mono_);
   if (min_frames_ < 0) throw core::InvalidInputError("~min_frames must be >= 0");
   if (max_frames_ < 1) throw core::InvalidInputError("~max_frames must be >= 1");
   if (min_frames_ > max_frames_) throw core::InvalidInputError("~min_frames must not exceed ~max_frames");
@@ -112,20 +113,28 @@ StereoCalibratorNode::StereoCalibratorNode(const ros::NodeHandle& nh, const ros:
   readParameters();
 
   left_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("left/camera_info", 1, true);
-  right_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("right/camera_info", 1, true);
+  if (!mono_) right_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("right/camera_info", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("board_markers", 1, true);
-  sync_ = std::make_unique<StereoSynchronizer<BoardDetections>>(
-      left_sub_, right_sub_, sync_options_,
-      [this](const DetectionsPtr& left, const DetectionsPtr& right) { onPair(left, right); },
-      [this](const DetectionsPtr& msg, core::CameraId camera) { onUnpaired(msg, camera); });
   const auto queue = static_cast<uint32_t>(sync_options_.queue_size);
+  if (mono_) {
+    left_sub_.registerCallback(&StereoCalibratorNode::onMono, this);
+  } else {
+    sync_ = std::make_unique<StereoSynchronizer<BoardDetections>>(
+        left_sub_, right_sub_, sync_options_,
+        [this](const DetectionsPtr& left, const DetectionsPtr& right) { onPair(left, right); },
+        [this](const DetectionsPtr& msg, core::CameraId camera) { onUnpaired(msg, camera); });
+    right_sub_.subscribe(nh_, "right/boards", queue);
+  }
   left_sub_.subscribe(nh_, "left/boards", queue);
-  right_sub_.subscribe(nh_, "right/boards", queue);
   calibrate_srv_ = pnh_.advertiseService("calibrate", &StereoCalibratorNode::onCalibrate, this);
 }
 
 void StereoCalibratorNode::onPair(const DetectionsPtr& left, const DetectionsPtr& right) {
   guard_.run("boards", [&] { addFrame(left, right); });
+}
+
+void StereoCalibratorNode::onMono(const DetectionsPtr& left) {
+  guard_.run("boards", [&] { addFrame(left, nullptr); });
 }
 
 void StereoCalibratorNode::onUnpaired(const DetectionsPtr& msg, core::CameraId camera) {
@@ -138,9 +147,11 @@ void StereoCalibratorNode::addFrame(const DetectionsPtr& left, const DetectionsP
   core::CalibrationFrame frame;
   try {
     frame.left_size_px = cv::Size(static_cast<int>(left->image_width), static_cast<int>(left->image_height));
-    frame.right_size_px = cv::Size(static_cast<int>(right->image_width), static_cast<int>(right->image_height));
     frame.left = boardsFromMsg(*left);
-    frame.right = boardsFromMsg(*right);
+    if (right) {
+      frame.right_size_px = cv::Size(static_cast<int>(right->image_width), static_cast<int>(right->image_height));
+      frame.right = boardsFromMsg(*right);
+    }
   } catch (const core::Error& e) {
     ROS_WARN_THROTTLE(kWarnPeriodS, "stereo_calibrator: boards at %.6f dropped: %s", left->header.stamp.toSec(),
                       e.what());
@@ -202,7 +213,7 @@ bool StereoCalibratorNode::requestSolve(std::string* message) {
 
 void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& frames, const ros::Time& stamp) {
   core::CalibrationProblem problem;
-  problem.stereo = true;
+  problem.stereo = !mono_;
   problem.frames = frames;
   problem.options = options_;
   core::CalibrationResult result;
@@ -220,8 +231,13 @@ void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& fram
   }
   ROS_INFO("stereo_calibrator: %zu frame(s)\n%s", frames.size(), core::calibrationSummary(result).c_str());
   char text[128];
-  std::snprintf(text, sizeof(text), "rms %.4f px (left %.4f, right %.4f), %zu frame(s)", result.rms_total_px,
-                result.rms_left_px, result.rms_right_px, frames.size());
+  if (mono_) {
+    std::snprintf(text, sizeof(text), "rms %.4f px (left camera alone), %zu frame(s)", result.rms_total_px,
+                  frames.size());
+  } else {
+    std::snprintf(text, sizeof(text), "rms %.4f px (left %.4f, right %.4f), %zu frame(s)", result.rms_total_px,
+                  result.rms_left_px, result.rms_right_px, frames.size());
+  }
   std::string outcome = text;
   // Files first: whoever sees the camera_info finds them written.
   if (!output_dir_.empty()) {
@@ -240,20 +256,25 @@ void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& fram
   sensor_msgs::CameraInfo left = toMsg(outputs.left);
   left.header.frame_id = left_frame_id_;
   left.header.stamp = stamp;
-  sensor_msgs::CameraInfo right = toMsg(*outputs.right);
-  right.header.frame_id = right_frame_id_;
-  right.header.stamp = stamp;
+  std::optional<sensor_msgs::CameraInfo> right;
+  if (outputs.right) {
+    right = toMsg(*outputs.right);
+    right->header.frame_id = right_frame_id_;
+    right->header.stamp = stamp;
+  }
   publish(result, left, right, stamp);
   if (commit_to_driver_) {
     commitToDriver("left", left);
-    commitToDriver("right", right);
+    if (right) commitToDriver("right", *right);
   }
 }
 
 void StereoCalibratorNode::publish(const core::CalibrationResult& result, const sensor_msgs::CameraInfo& left,
-                                   const sensor_msgs::CameraInfo& right, const ros::Time& stamp) {
+                                   const std::optional<sensor_msgs::CameraInfo>& right, const ros::Time& stamp) {
   left_info_pub_.publish(left);
-  right_info_pub_.publish(right);
+  markers_pub_.publish(boardMarkers(result, left_frame_id_, stamp));
+  if (!right) return;
+  right_info_pub_.publish(*right);
 
   // X_right = R_right_left X_left + t_right_left: the right camera's pose in the left frame is
   // the inverse, X_left = R_right_left^T X_right - R_right_left^T t_right_left.
@@ -268,8 +289,6 @@ void StereoCalibratorNode::publish(const core::CalibrationResult& result, const 
   transform.transform.translation.z = t_left_right_m.z();
   transform.transform.rotation = toQuaternion(R_left_right);
   tf_broadcaster_.sendTransform(transform);
-
-  markers_pub_.publish(boardMarkers(result, left_frame_id_, stamp));
 }
 
 void StereoCalibratorNode::commitToDriver(const std::string& camera, const sensor_msgs::CameraInfo& info) {

@@ -172,6 +172,24 @@ class BoardsPublisher {
   std::vector<std::string> warnings_;
 };
 
+/// The mono calibrator (namespace mono, ~mono) solves the left camera alone from the
+/// left detector's boards of the scene the first test published: its left camera_info
+/// is near the truth and it publishes nothing for a right camera.
+TEST(StereoCalibratorNode, MonoCalibratesTheLeftCameraAlone) {
+  ros::NodeHandle nh;
+  const core::Scene scene = core::makeKittiLikeScene();
+  sensor_msgs::CameraInfoConstPtr left_info;
+  const ros::Subscriber sub = nh.subscribe<sensor_msgs::CameraInfo>(
+      "/mono/left/camera_info", 1, [&](const sensor_msgs::CameraInfoConstPtr& msg) { left_info = msg; });
+  ASSERT_TRUE(spinUntil([&] { return left_info != nullptr; }, 120.0)) << "no mono calibration published";
+  EXPECT_NEAR(left_info->K[0], scene.rig.left.fx, 10.0);
+  EXPECT_NEAR(left_info->K[2], scene.rig.left.cx, 15.0);
+  EXPECT_NEAR(left_info->D[0], scene.rig.left.k1, 0.05);
+  ros::master::V_TopicInfo topics;
+  ASSERT_TRUE(ros::master::getTopics(topics));
+  for (const ros::master::TopicInfo& topic : topics) EXPECT_NE(topic.name, "/mono/right/camera_info");
+}
+
 /// Boards messages without a partner and with malformed boards: throttled warnings on
 /// /rosout, the node keeps serving.
 TEST(StereoCalibratorNode, WarnsAboutUnpairedAndMalformedBoards) {

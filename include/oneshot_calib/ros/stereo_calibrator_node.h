@@ -29,6 +29,9 @@
 ///             ~right_frame_id   camera_gray_right
 ///             ~approximate_sync false     pair by closest stamps instead of equal ones
 ///             ~queue_size       10        messages per side waiting for a partner
+///             ~mono             false     calibrate the left camera alone from left/boards
+///                                         (no right/boards, right/camera_info or tf), as
+///                                         `calibrate --left` does
 ///             ~commit_to_driver false     send each camera's new camera_info to its
 ///                                         driver's set_camera_info service
 /// Solves run in a worker thread with a one-slot queue (a request made while one runs
@@ -38,6 +41,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +80,8 @@ class StereoCalibratorNode {
   void readParameters();
 
   void onPair(const DetectionsPtr& left, const DetectionsPtr& right);
+  /// ~mono: every left/boards message is a frame of its own.
+  void onMono(const DetectionsPtr& left);
   void onUnpaired(const DetectionsPtr& msg, core::CameraId camera);
   void addFrame(const DetectionsPtr& left, const DetectionsPtr& right);
   bool onCalibrate(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
@@ -85,8 +91,9 @@ class StereoCalibratorNode {
   /// In the worker: solves, writes the files (if ~output_dir is set), publishes,
   /// commits to the drivers (if ~commit_to_driver); the outcome in last_outcome_.
   void solve(const std::vector<core::CalibrationFrame>& frames, const ros::Time& stamp);
+  /// The latched camera_info, the markers and (stereo: right set) the static tf.
   void publish(const core::CalibrationResult& result, const sensor_msgs::CameraInfo& left,
-               const sensor_msgs::CameraInfo& right, const ros::Time& stamp);
+               const std::optional<sensor_msgs::CameraInfo>& right, const ros::Time& stamp);
   void commitToDriver(const std::string& camera, const sensor_msgs::CameraInfo& info);
 
   ros::NodeHandle nh_;
@@ -100,6 +107,7 @@ class StereoCalibratorNode {
   std::string right_frame_id_;
   StereoSyncOptions sync_options_;
   bool commit_to_driver_ = false;
+  bool mono_ = false;
 
   CallbackGuard guard_{"stereo_calibrator"};
   std::mutex frames_mutex_;  ///< guards frames_, frames_received_, last_stamp_
