@@ -61,13 +61,15 @@ TEST_F(InstallTest, InstallsToolsLibrariesHeadersAndShareFilesButNoBenchmarks) {
     EXPECT_TRUE(fs::exists(prefix_ / "lib/oneshot_calib" / tool)) << tool;
   }
   for (const char* library : {"liboneshot_calib_core.so", "liboneshot_calib_sim.so", "liboneshot_calib_ros.so",
-                              "liboneshot_calib_tool_support.so", "liboneshot_calib_tool_bag.so"}) {
+                              "liboneshot_calib_tool_support.so", "liboneshot_calib_tool_bag.so",
+                              "liboneshot_calib_nodelets.so"}) {
     EXPECT_TRUE(fs::exists(prefix_ / "lib" / library)) << library;
   }
   EXPECT_FALSE(fs::exists(prefix_ / "lib/oneshot_calib/benchmark_detector"));
   EXPECT_FALSE(fs::exists(prefix_ / "lib/liboneshot_calib_benchmark_support.so"));
   EXPECT_TRUE(fs::exists(prefix_ / "include/oneshot_calib/detection/board_detector.h"));
   EXPECT_TRUE(fs::exists(prefix_ / "share/oneshot_calib/package.xml"));
+  EXPECT_TRUE(fs::exists(prefix_ / "share/oneshot_calib/nodelet_plugins.xml"));
   EXPECT_TRUE(fs::exists(prefix_ / "share/oneshot_calib/launch/demo.launch"));
   EXPECT_TRUE(fs::exists(prefix_ / "share/oneshot_calib/config/detector.yaml"));
 }
