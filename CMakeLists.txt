@@ -168,6 +168,7 @@ if(CATKIN_ENABLE_TESTING)
   # (test/install/test_install.cpp).
   catkin_add_gtest(install_test_install test/install/test_install.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(install_test_install GTest::gtest_main)
+  target_include_directories(install_test_install PRIVATE test)
   target_compile_definitions(install_test_install PRIVATE
     ONESHOT_WORKSPACE_BUILD_DIR="${CMAKE_BINARY_DIR}" ONESHOT_CMAKE_COMMAND="${CMAKE_COMMAND}"
     ONESHOT_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}" ONESHOT_SOURCE_DIR="${REAL_SOURCE_DIR}")

@@ -11,16 +11,13 @@
 #include <sstream>
 #include <string>
 
+#include "support/text_file.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string readFile(const fs::path& path) { return oneshot_calib::test::slurp(path.string()); }
 
 int exitCode(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
 

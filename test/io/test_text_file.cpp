@@ -1,35 +1,23 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/io/text_file.h"
+#include "support/temp_dir.h"
+#include "support/text_file.h"
 
 using namespace oneshot_calib::core;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string contents(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string contents(const fs::path& path) { return oneshot_calib::test::slurp(path.string()); }
 
-class TextFile : public ::testing::Test {
+class TextFile : public oneshot_calib::test::TempDirTest {
  protected:
-  void SetUp() override {
-    char pattern[] = "/tmp/oneshot_text_file_XXXXXX";
-    ASSERT_NE(mkdtemp(pattern), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   size_t entries() const { return std::distance(fs::directory_iterator(dir_), fs::directory_iterator()); }
-  fs::path dir_;
 };
 
 TEST_F(TextFile, WritesAndReplacesWithoutLeavingTemporaries) {

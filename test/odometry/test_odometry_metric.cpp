@@ -11,6 +11,7 @@
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/odometry/devkit_files.h"
 #include "oneshot_calib/odometry/odometry_metric.h"
+#include "support/temp_dir.h"
 
 using namespace oneshot_calib::core;
 namespace fs = std::filesystem;
@@ -40,18 +41,7 @@ PoseSequence drive(int frames, double step_m, double yaw_rad_per_frame = 0.0) {
   return poses;
 }
 
-class TempDir : public ::testing::Test {
- protected:
-  void SetUp() override {
-    char pattern[] = "/tmp/oneshot_odometry_XXXXXX";
-    ASSERT_NE(mkdtemp(pattern), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
-
-using DevkitEquality = TempDir;
+using DevkitEquality = oneshot_calib::test::TempDirTest;
 
 // Our errors/NN.txt and plot_error files equal the devkit's shipped ones, line for line.
 TEST_F(DevkitEquality, ErrorFilesEqualTheDevkitsOnEveryPublishedTrajectory) {
@@ -149,7 +139,7 @@ TEST(OdometryMetric, BinsNeedThreeSegments) {
   EXPECT_FLOAT_EQ(errorsBySpeed(errors)[0].bin, 10.0f);
 }
 
-using PoseFiles = TempDir;
+using PoseFiles = oneshot_calib::test::TempDirTest;
 
 TEST_F(PoseFiles, RoundTrip) {
   const PoseSequence poses = drive(20, 0.7, 0.01);
