@@ -138,6 +138,23 @@ if(CATKIN_ENABLE_TESTING)
         ONESHOT_SHARED_DATA_DIR="${REAL_SOURCE_DIR}/../shared/data")
     endforeach()
   endforeach()
+  # Tool tests: one gtest per test/tools/test_<name>.cpp running the tools' binaries
+  # (from the devel space, ONESHOT_TOOL_DIR) without a master.
+  file(GLOB TOOL_TESTS CONFIGURE_DEPENDS test/tools/test_*.cpp)
+  set(TOOL_NAMES)
+  foreach(src ${TOOL_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    list(APPEND TOOL_NAMES ${name})
+  endforeach()
+  foreach(src ${TOOL_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    catkin_add_gtest(tools_${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(tools_${name} oneshot_calib_core GTest::gtest_main)
+    target_include_directories(tools_${name} PRIVATE test)
+    target_compile_definitions(tools_${name} PRIVATE
+      ONESHOT_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
+    add_dependencies(tools_${name} ${TOOL_NAMES})
+  endforeach()
   # ROS-library tests without a master: one gtest per test/ros_gtest/test_<name>.cpp.
   file(GLOB ROS_GTESTS CONFIGURE_DEPENDS test/ros_gtest/test_*.cpp)
   foreach(src ${ROS_GTESTS})
@@ -151,6 +168,7 @@ if(CATKIN_ENABLE_TESTING)
   # (test/install/test_install.cpp).
   catkin_add_gtest(install_test_install test/install/test_install.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(install_test_install GTest::gtest_main)
+  target_include_directories(install_test_install PRIVATE test)
   target_compile_definitions(install_test_install PRIVATE
     ONESHOT_WORKSPACE_BUILD_DIR="${CMAKE_BINARY_DIR}" ONESHOT_CMAKE_COMMAND="${CMAKE_COMMAND}"
     ONESHOT_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}" ONESHOT_SOURCE_DIR="${REAL_SOURCE_DIR}")
@@ -162,6 +180,8 @@ if(CATKIN_ENABLE_TESTING)
       add_rostest_gtest(rostest_${name} ${launch} test/ros/${name}.cpp)
       target_link_libraries(rostest_${name} oneshot_calib_ros oneshot_calib_sim ${GTEST_LIBRARIES})
       target_include_directories(rostest_${name} PRIVATE test)
+      target_compile_definitions(rostest_${name} PRIVATE
+        ONESHOT_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
       add_dependencies(rostest_${name} ${PROJECT_NAME}_generate_messages_cpp)
     else()
       add_rostest(${launch})

@@ -13,16 +13,17 @@
 
 #include "oneshot_calib/BoardDetections.h"
 #include "oneshot_calib/detection/board_drawing.h"
-#include "oneshot_calib/detection/detector_option_fields.h"
+#include "oneshot_calib/detection/detector_options_schema.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/ros/board_conversions.h"
 #include "oneshot_calib/ros/grey_image.h"
+#include "oneshot_calib/ros/option_parameters.h"
 
 namespace oneshot_calib {
 
 core::DetectorOptions detectorOptionsFromParams(const ros::NodeHandle& pnh) {
   core::DetectorOptions options;
-  core::forEachDetectorOption(options, [&pnh](const char* name, auto& value) { pnh.param(name, value, value); });
+  readOptionParameters(pnh, &options);
   return options;
 }
 
@@ -33,10 +34,11 @@ core::DetectorOptions detectorOptionsFromConfig(const BoardDetectorConfig& confi
     param->getValue(config, values[param->name]);
   }
   core::DetectorOptions options;
-  core::forEachDetectorOption(options, [&values](const char* name, auto& field) {
-    const auto value = values.find(name);
-    if (value == values.end()) throw core::InvalidInputError(std::string("cfg/BoardDetector.cfg lacks ") + name);
+  core::forEachOption(options, [&values](const core::OptionSpec& spec, auto& field) {
+    const auto value = values.find(spec.name);
+    if (value == values.end()) throw core::InvalidInputError(std::string("cfg/BoardDetector.cfg lacks ") + spec.name);
     field = boost::any_cast<std::decay_t<decltype(field)>>(value->second);
+    core::checkOptionRange(spec, field);
   });
   return options;
 }
