@@ -1,6 +1,6 @@
 // The DetectorOptions schema (forEachOption) and config/detector.yaml must list every
-// DetectorOptions field with the struct's default: this test reads the struct's
-// declaration in board_detector.h and compares. The documentation's table is checked
+// DetectorOptions field (and those of its GridConsistencyOptions) with the struct's
+// default: this test reads the structs' declarations and compares. The documentation's table is checked
 // for every schema by test_option_schema. (Working directory: the package's source
 // folder.)
 #include <gtest/gtest.h>
@@ -26,10 +26,10 @@ struct Field {
   std::string default_text;  ///< as written, e.g. "0.8", "40", "true"
 };
 
-/// The fields of `struct DetectorOptions` as declared in the header.
-std::vector<Field> declaredFields() {
-  const std::string header = slurp("include/oneshot_calib/detection/board_detector.h");
-  const size_t begin = header.find("struct DetectorOptions {");
+/// The number, bool and int fields of `struct NAME` as declared in `path`.
+std::vector<Field> declaredFields(const std::string& path, const std::string& name) {
+  const std::string header = slurp(path);
+  const size_t begin = header.find("struct " + name + " {");
   const size_t end = header.find("\n};", begin);
   if (begin == std::string::npos || end == std::string::npos) return {};
   const std::string body = header.substr(begin, end - begin);
@@ -38,6 +38,14 @@ std::vector<Field> declaredFields() {
   for (auto it = std::sregex_iterator(body.begin(), body.end(), field); it != std::sregex_iterator(); ++it) {
     fields.push_back({(*it)[1], (*it)[2]});
   }
+  return fields;
+}
+
+/// DetectorOptions' own fields, then those of its grid_consistency (GridConsistencyOptions).
+std::vector<Field> declaredFields() {
+  std::vector<Field> fields = declaredFields("include/oneshot_calib/detection/board_detector.h", "DetectorOptions");
+  for (const Field& f : declaredFields("include/oneshot_calib/detection/grid_consistency.h", "GridConsistencyOptions"))
+    fields.push_back(f);
   return fields;
 }
 
@@ -99,7 +107,7 @@ TEST(DetectorOptionsSchema, YamlFileLoadsAsTheDefaults) {
   core::DetectorOptions options;
   options.min_rows = 7;
   options.fit_curvature = false;
-  EXPECT_EQ(core::setOptions(options, core::readOptionFile("config/detector.yaml")), 16);
+  EXPECT_EQ(core::setOptions(options, core::readOptionFile("config/detector.yaml")), 21);
   EXPECT_EQ(options.min_rows, core::DetectorOptions().min_rows);
   EXPECT_TRUE(options.fit_curvature);
   EXPECT_EQ(options.gaussian_sigma_px, core::DetectorOptions().gaussian_sigma_px);
