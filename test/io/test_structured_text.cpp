@@ -35,6 +35,9 @@ TEST(StructuredText, CountsFlowBracketsAndBlockIndentation) {
   EXPECT_EQ(errorOf("a:\n b:\n  c: 1\nd:\n e: [[1]]\n", StructuredFormat::kYaml, limits), "");
   EXPECT_EQ(errorOf(" w:9\ncaM-\no", StructuredFormat::kYaml, limits), "t.yaml:2: indented less than the first line");
   EXPECT_EQ(errorOf("\n\n  a: 1\n  b: 2\n", StructuredFormat::kYaml, limits), "");
+  // Found by fuzz_camera_info_yaml (600 s run), reduced: an endless loop of cv::FileStorage.
+  EXPECT_EQ(errorOf("----a\n%\n\r", StructuredFormat::kYaml, limits), "t.yaml:2: directive after the first line");
+  EXPECT_EQ(errorOf("%YAML:1.0\n---\na: 1\n", StructuredFormat::kYaml, limits), "");
   // JSON: brackets only, indentation is layout.
   EXPECT_EQ(errorOf("{\"a\":\n      [[1]]}", StructuredFormat::kJson, limits), "");
   EXPECT_EQ(errorOf("{\"a\": [[[1]]]}", StructuredFormat::kJson, limits), "t.yaml:1: nested deeper than 3 levels");

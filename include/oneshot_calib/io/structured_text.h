@@ -21,7 +21,7 @@ struct StructuredTextLimits {
 
 /// Throws IoError "`source`: ..." when `text` is larger or nested deeper than `limits`
 /// or holds a control character other than tab, newline and carriage return, or (YAML)
-/// a line indented less than the first.
+/// a line indented less than the first or a '%' directive after the first line.
 /// Depth counts flow brackets outside quoted strings and comments, plus, for YAML, the
 /// open block indentation levels and "- " sequence entries that start a line.
 void checkStructuredText(const std::string& text, StructuredFormat format, const std::string& source,
