@@ -5,6 +5,8 @@
 # Prints executions and findings per target; crash, leak and timeout inputs are kept
 # in build_fuzz/findings/<name>/. Exits 1 when any target found something.
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET (default 600)] [TARGET...]
+# FUZZ_SEED=N fixes libFuzzer's seed (CI: the same mutations on every run, so that a run
+# fails only for a change, not for the luck of the draw); unset: a new seed each run.
 set -euo pipefail
 export PATH=/usr/bin:$PATH
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -16,7 +18,11 @@ if ! command -v clang++-14 > /dev/null || ! compgen -G "/usr/lib/llvm-14/lib/cla
   if [ "$(id -u)" = 0 ]; then apt-get install -y clang-14 libclang-rt-14-dev; else sudo apt-get install -y clang-14 libclang-rt-14-dev; fi
 fi
 LAUNCHER=()
-command -v ccache > /dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+if command -v ccache > /dev/null; then
+  # As in build.sh: paths relative to the checkout's parent, so sibling checkouts share the cache.
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$ROOT")}" CCACHE_NOHASHDIR=true
+  LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 mkdir -p "$BUILD"
 CC=clang-14 CXX=clang++-14 cmake -S "$ROOT/test/fuzz" -B "$BUILD" "${LAUNCHER[@]}" > "$BUILD/configure.log" 2>&1 ||
   { cat "$BUILD/configure.log"; exit 1; }
@@ -42,7 +48,7 @@ for target in "${TARGETS[@]}"; do
   mkdir -p "$corpus" "$findings"
   cp -n "$ROOT/test/fuzz/corpus/$name"/* "$corpus"/ 2> /dev/null || true
   # Each input at most 10 s (a hang is a finding), 2 GB of memory; one process.
-  nice -n 10 "$BUILD/$target" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 \
+  nice -n 10 "$BUILD/$target" -max_total_time="$SECONDS_PER_TARGET" -seed="${FUZZ_SEED:-0}" -timeout=10 -rss_limit_mb=2048 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" > "$log" 2>&1 || true
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   found=$(find "$findings" -type f | wc -l)

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/board_validation.h"
 
 namespace oneshot_calib {
 
@@ -40,6 +41,8 @@ core::Board fromMsg(const oneshot_calib::Board& msg) {
     board.corners_px.emplace_back(msg.corners[i].x, msg.corners[i].y);
     board.covariances_px2.emplace_back(msg.covariances[3 * i], msg.covariances[3 * i + 1], msg.covariances[3 * i + 2]);
   }
+  // Nothing invalid reaches the calibrator: finite corners, positive-definite covariances.
+  core::checkBoard(board);
   return board;
 }
 
