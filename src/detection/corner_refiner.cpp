@@ -30,31 +30,48 @@ struct ModelFit {
   double var_a = 0.0;
 };
 
-bool leastSquares(const std::vector<double>& s, const std::vector<double>& d, const EdgeModel& model, ModelFit* fit) {
+/// Matrices of at most 4x4 on the stack.
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>;
+
+/// Least squares of the model through the points that points(visit) passes to
+/// visit(s, d), by its normal equations; the offset's variance only if with_variance.
+template <typename Points>
+bool leastSquares(const Points& points, const EdgeModel& model, bool with_variance, ModelFit* fit) {
   const int k = model.terms();
-  const int n = static_cast<int>(s.size());
-  if (n < k) return false;
-  Eigen::MatrixXd A(n, k);
-  Eigen::VectorXd y(n);
+  SmallMatrix AtA = SmallMatrix::Zero(k, k);
+  SmallVector Aty = SmallVector::Zero(k);
+  int n = 0;
   double row[4];
-  for (int i = 0; i < n; ++i) {
-    model.basis(s[i], row);
-    for (int j = 0; j < k; ++j) A(i, j) = row[j];
-    y(i) = d[i];
-  }
-  const Eigen::MatrixXd AtA = A.transpose() * A;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt(AtA);
+  points([&](double s, double d) {
+    model.basis(s, row);
+    for (int i = 0; i < k; ++i) {
+      Aty(i) += row[i] * d;
+      for (int j = 0; j < k; ++j) AtA(i, j) += row[i] * row[j];
+    }
+    ++n;
+  });
+  if (n < k) return false;
+  const Eigen::LDLT<SmallMatrix> ldlt(AtA);
   if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) return false;
-  const Eigen::VectorXd x = ldlt.solve(A.transpose() * y);
-  const double rss = (A * x - y).squaredNorm();
+  const SmallVector x = ldlt.solve(Aty);
+  fit->coeffs.setZero();
+  fit->coeffs.head(k) = x;
+  if (!with_variance) return true;
+  double rss = 0.0;
+  points([&](double s, double d) {
+    model.basis(s, row);
+    double predicted = 0.0;
+    for (int j = 0; j < k; ++j) predicted += row[j] * x(j);
+    rss += (predicted - d) * (predicted - d);
+  });
   // With fewer than two degrees of freedom the residuals say little: assume the
   // prior edge noise instead.
   const double floor_px = n - k >= 2 ? kMinResidualSigmaPx : kPriorEdgeSigmaPx;
   const double sigma2 = std::max(n > k ? rss / (n - k) : 0.0, floor_px * floor_px);
-  const Eigen::MatrixXd cov = ldlt.solve(Eigen::MatrixXd::Identity(k, k));
-  fit->coeffs.setZero();
-  fit->coeffs.head(k) = x;
-  fit->var_a = sigma2 * cov(0, 0);
+  SmallVector e0 = SmallVector::Zero(k);
+  e0(0) = 1.0;
+  fit->var_a = sigma2 * ldlt.solve(e0)(0);
   return true;
 }
 
@@ -66,53 +83,73 @@ double evaluate(const ModelFit& fit, const EdgeModel& model, double s) {
   return v;
 }
 
+/// The (s, d) points of one RANSAC trial.
+struct Trial {
+  double s[3], d[3];
+  int count = 0;
+  void add(double s_, double d_) {
+    s[count] = s_;
+    d[count] = d_;
+    ++count;
+  }
+  template <typename Visit>
+  void operator()(Visit&& visit) const {
+    for (int i = 0; i < count; ++i) visit(s[i], d[i]);
+  }
+};
+
 }  // namespace
 
 CornerRefiner::CornerRefiner(const ImageGradients& gradients, const EdgePixels& edges,
                              const std::vector<EdgeSegment>& segments, const DetectorOptions& options)
     : gradients_(gradients), edges_(edges), segments_(segments), options_(options) {}
 
-std::vector<CornerRefiner::Sample> CornerRefiner::collectSamples(int segment, bool before, const cv::Point2d& origin,
-                                                                 const cv::Point2d& t, const cv::Point2d& n) const {
-  std::vector<Sample> samples;
-  if (segment < 0) return samples;
+void CornerRefiner::collectSamples(int segment, bool before, const cv::Point2d& origin, const cv::Point2d& t,
+                                   const cv::Point2d& n, Workspace* ws) const {
+  if (segment < 0) return;
+  std::vector<Sample>& samples = ws->samples.all;
+  const size_t first = samples.size();
   const EdgeSegment& seg = segments_[segment];
   const double far = (before ? seg.start_px - origin : seg.end_px - origin).dot(t);
   const double exclusion = std::clamp(0.3 * seg.length_px, 1.0, options_.corner_exclusion_px);
   // Distance of a point from the nearer end of the usable span: from the corner
   // itself and from the segment's far end (the next corner).
-  std::vector<std::pair<double, Sample>> scored;
+  const auto centrality = [&](double s) { return before ? std::min(-s, s - far) : std::min(s, far - s); };
+  const auto sample = [&](const EdgePixel& p, const cv::Point2d& q, double s) {
+    const double g = std::hypot(p.gradient.x, p.gradient.y);
+    return Sample{s, q.dot(n), cv::Point2d(p.gradient.x / g, p.gradient.y / g)};
+  };
   for (int i : seg.pixels) {
     const EdgePixel& p = edges_.pixels[i];
     const cv::Point2d q = cv::Point2d(p.point_px) - origin;
     const double s = q.dot(t);
-    const double g = std::hypot(p.gradient.x, p.gradient.y);
-    const double centrality = before ? std::min(-s, s - far) : std::min(s, far - s);
-    scored.push_back({centrality, {s, q.dot(n), cv::Point2d(p.gradient.x / g, p.gradient.y / g)}});
+    if (centrality(s) >= exclusion) samples.push_back(sample(p, q, s));
   }
-  for (const auto& [centrality, sample] : scored)
-    if (centrality >= exclusion) samples.push_back(sample);
   // A short segment keeps at least its two most central points.
   constexpr size_t kMinSamples = 2;
-  if (samples.size() < kMinSamples) {
-    const size_t keep = std::min(kMinSamples, scored.size());
-    std::partial_sort(scored.begin(), scored.begin() + keep, scored.end(),
-                      [](const auto& a, const auto& b) { return a.first > b.first; });
-    samples.clear();
-    for (size_t k = 0; k < keep; ++k)
-      if (scored[k].first > 0.0) samples.push_back(scored[k].second);
+  if (samples.size() - first >= kMinSamples) return;
+  samples.resize(first);
+  std::vector<std::pair<double, Sample>>& scored = ws->scored;
+  scored.clear();
+  for (int i : seg.pixels) {
+    const EdgePixel& p = edges_.pixels[i];
+    const cv::Point2d q = cv::Point2d(p.point_px) - origin;
+    const double s = q.dot(t);
+    scored.push_back({centrality(s), sample(p, q, s)});
   }
-  return samples;
+  const size_t keep = std::min(kMinSamples, scored.size());
+  std::partial_sort(scored.begin(), scored.begin() + keep, scored.end(),
+                    [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (size_t k = 0; k < keep; ++k)
+    if (scored[k].first > 0.0) samples.push_back(scored[k].second);
 }
 
-bool CornerRefiner::fitEdge(int before, int after, const cv::Point2d& origin, const cv::Point2d& t,
-                            EdgeFit* fit) const {
+bool CornerRefiner::fitEdge(int before, int after, const cv::Point2d& origin, const cv::Point2d& t, EdgeFit* fit,
+                            Workspace* ws) const {
   const cv::Point2d n(-t.y, t.x);
-  EdgeSamples samples;
-  if (!sampleEdge(before, after, origin, t, n, &samples)) return false;
+  if (!sampleEdge(before, after, origin, t, n, ws)) return false;
   cv::RNG rng(0x5eed + before * 7919 + after);
-  std::vector<bool> inliers;
-  if (!findInliers(samples, t, n, rng, &inliers) || !refitInliers(samples, inliers, fit)) return false;
+  if (!findInliers(t, n, rng, ws) || !refitInliers(*ws, fit)) return false;
   fit->origin = origin;
   fit->t = t;
   fit->n = n;
@@ -120,96 +157,95 @@ bool CornerRefiner::fitEdge(int before, int after, const cv::Point2d& origin, co
 }
 
 bool CornerRefiner::sampleEdge(int before, int after, const cv::Point2d& origin, const cv::Point2d& t,
-                               const cv::Point2d& n, EdgeSamples* samples) const {
-  samples->lo = collectSamples(before, true, origin, t, n);
-  samples->hi = collectSamples(after, false, origin, t, n);
-  samples->one_sided = before < 0 || after < 0;
-  const std::vector<Sample>& lo = samples->lo;
-  const std::vector<Sample>& hi = samples->hi;
-  if ((!samples->one_sided && (lo.empty() || hi.empty())) || lo.size() + hi.size() < 2) return false;
-  samples->all = lo;
-  samples->all.insert(samples->all.end(), hi.begin(), hi.end());
-  return true;
+                               const cv::Point2d& n, Workspace* ws) const {
+  EdgeSamples& samples = ws->samples;
+  samples.all.clear();
+  collectSamples(before, true, origin, t, n, ws);
+  samples.lo_count = samples.all.size();
+  collectSamples(after, false, origin, t, n, ws);
+  samples.one_sided = before < 0 || after < 0;
+  const size_t lo = samples.lo_count, hi = samples.hiCount();
+  return !((!samples.one_sided && (lo == 0 || hi == 0)) || lo + hi < 2);
 }
 
-void CornerRefiner::drawTrial(const EdgeSamples& samples, bool two_from_one_side, cv::RNG& rng, std::vector<double>* ss,
-                              std::vector<double>* dd) {
-  const std::vector<Sample>& lo = samples.lo;
-  const std::vector<Sample>& hi = samples.hi;
-  ss->clear();
-  dd->clear();
-  const bool two_low = samples.one_sided ? !lo.empty() : rng.uniform(0, 2) == 0;
-  const std::vector<Sample>& a = (two_low && lo.size() >= 2) || hi.size() < 2 ? lo : hi;
-  const std::vector<Sample>& b = &a == &lo ? hi : lo;
-  const int i0 = rng.uniform(0, static_cast<int>(a.size()));
-  ss->push_back(a[i0].s);
-  dd->push_back(a[i0].d);
-  if (two_from_one_side) {
-    int i1 = rng.uniform(0, static_cast<int>(a.size()) - 1);
-    if (i1 >= i0) ++i1;
-    ss->push_back(a[i1].s);
-    dd->push_back(a[i1].d);
-  }
-  if (!samples.one_sided) {
-    const int j = rng.uniform(0, static_cast<int>(b.size()));
-    ss->push_back(b[j].s);
-    dd->push_back(b[j].d);
-  }
-}
-
-bool CornerRefiner::findInliers(const EdgeSamples& samples, const cv::Point2d& t, const cv::Point2d& n, cv::RNG& rng,
-                                std::vector<bool>* best_inliers) const {
+bool CornerRefiner::findInliers(const cv::Point2d& t, const cv::Point2d& n, cv::RNG& rng, Workspace* ws) const {
+  const EdgeSamples& samples = ws->samples;
   const std::vector<Sample>& all = samples.all;
+  const size_t lo = samples.lo_count, hi = samples.hiCount();
   // Two points from one side, one from the other (a straight line through two
   // points of one side when one-sided).
   EdgeModel minimal;
-  minimal.step = !samples.one_sided && std::min(samples.lo.size(), samples.hi.size()) >= 2;
+  minimal.step = !samples.one_sided && std::min(lo, hi) >= 2;
   const size_t minimal_size = minimal.terms();
-  const bool sample_two_first = minimal.step || samples.one_sided;
+  const bool two_from_one_side = minimal.step || samples.one_sided;
   const double cos_max = std::cos(options_.max_gradient_angle_deg * CV_PI / 180.0);
   size_t best_count = 0;
-  std::vector<double> ss, dd;
+  ws->inliers.assign(all.size(), 0);
+  ws->trial_inliers.resize(all.size());
   for (int it = 0; it < options_.ransac_iterations; ++it) {
-    drawTrial(samples, sample_two_first, rng, &ss, &dd);
+    // A point of each side and, if two_from_one_side, a second point of one of them
+    // (of the only side when one-sided).
+    Trial trial_points;
+    const bool two_low = samples.one_sided ? lo != 0 : rng.uniform(0, 2) == 0;
+    const bool a_is_lo = (two_low && lo >= 2) || hi < 2;
+    const size_t a_first = a_is_lo ? 0 : lo, a_size = a_is_lo ? lo : hi;
+    const size_t b_first = a_is_lo ? lo : 0, b_size = a_is_lo ? hi : lo;
+    const int i0 = rng.uniform(0, static_cast<int>(a_size));
+    trial_points.add(all[a_first + i0].s, all[a_first + i0].d);
+    if (two_from_one_side) {
+      int i1 = rng.uniform(0, static_cast<int>(a_size) - 1);
+      if (i1 >= i0) ++i1;
+      trial_points.add(all[a_first + i1].s, all[a_first + i1].d);
+    }
+    if (!samples.one_sided) {
+      const int j = rng.uniform(0, static_cast<int>(b_size));
+      trial_points.add(all[b_first + j].s, all[b_first + j].d);
+    }
     ModelFit trial;
-    if (!leastSquares(ss, dd, minimal, &trial)) continue;
+    if (!leastSquares(trial_points, minimal, false, &trial)) continue;
     const cv::Point2d normal = n - trial.coeffs(1) * t;
     const double norm = std::hypot(normal.x, normal.y);
-    std::vector<bool> inliers(all.size());
+    char* const inliers = ws->trial_inliers.data();
     size_t count = 0;
-    for (size_t k = 0; k < all.size(); ++k) {
+    size_t k = 0;
+    // Stops as soon as the trial cannot beat the best one any more.
+    for (; k < all.size() && count + (all.size() - k) > best_count; ++k) {
       const double r = std::fabs(all[k].d - evaluate(trial, minimal, all[k].s));
       const double alignment = std::fabs(all[k].gradient_dir.dot(normal)) / norm;
       inliers[k] = r < options_.ransac_inlier_px && alignment >= cos_max;
       count += inliers[k];
     }
-    if (count > best_count) {
+    if (k == all.size() && count > best_count) {
       best_count = count;
-      best_inliers->swap(inliers);
+      ws->inliers.swap(ws->trial_inliers);
     }
     if (best_count == all.size()) break;
   }
   return best_count >= minimal_size;
 }
 
-bool CornerRefiner::refitInliers(const EdgeSamples& samples, const std::vector<bool>& inliers, EdgeFit* fit) const {
-  std::vector<double> ss, dd;
-  size_t inliers_lo = 0;
-  for (size_t k = 0; k < samples.all.size(); ++k) {
+bool CornerRefiner::refitInliers(const Workspace& ws, EdgeFit* fit) const {
+  const std::vector<Sample>& all = ws.samples.all;
+  const std::vector<char>& inliers = ws.inliers;
+  size_t inliers_lo = 0, inliers_total = 0;
+  for (size_t k = 0; k < all.size(); ++k) {
     if (!inliers[k]) continue;
-    ss.push_back(samples.all[k].s);
-    dd.push_back(samples.all[k].d);
-    inliers_lo += samples.all[k].s < 0;
+    ++inliers_total;
+    inliers_lo += all[k].s < 0;
   }
-  const size_t inliers_min_side = std::min(inliers_lo, ss.size() - inliers_lo);
-  if (inliers_min_side == 0 && !samples.one_sided) return false;
+  const size_t inliers_min_side = std::min(inliers_lo, inliers_total - inliers_lo);
+  if (inliers_min_side == 0 && !ws.samples.one_sided) return false;
   // A step needs two inliers on each side, a bend curvature_min_points.
   EdgeModel model;
-  model.step = !samples.one_sided && inliers_min_side >= 2;
-  model.quadratic = !samples.one_sided && options_.fit_curvature &&
+  model.step = !ws.samples.one_sided && inliers_min_side >= 2;
+  model.quadratic = !ws.samples.one_sided && options_.fit_curvature &&
                     inliers_min_side >= static_cast<size_t>(options_.curvature_min_points);
+  const auto inlier_points = [&](auto&& visit) {
+    for (size_t k = 0; k < all.size(); ++k)
+      if (inliers[k]) visit(all[k].s, all[k].d);
+  };
   ModelFit result;
-  if (!leastSquares(ss, dd, model, &result)) return false;
+  if (!leastSquares(inlier_points, model, true, &result)) return false;
   fit->a = result.coeffs(0);
   fit->b = result.coeffs(1);
   fit->c = model.quadratic ? result.coeffs(2) : 0.0;
@@ -243,7 +279,12 @@ bool CornerRefiner::intersect(const EdgeFit& h, const EdgeFit& v, const cv::Poin
   return p.allFinite();
 }
 
-bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out) const {
+bool CornerRefiner::refine(const CornerCandidate& candidate, RefinedCorner* out) const {
+  Workspace workspace;
+  return refine(candidate, out, &workspace);
+}
+
+bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out, Workspace* ws) const {
   cv::Point2d position = c.position_px;
   cv::Point2d t_h = direction(c.left) + direction(c.right);
   cv::Point2d t_v = direction(c.up) + direction(c.down);
@@ -252,7 +293,8 @@ bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out) const {
   // Two passes: the second re-centres the local frames on the first estimate.
   for (int pass = 0; pass < 2; ++pass) {
     EdgeFit h, v;
-    if (!fitEdge(c.left, c.right, position, t_h, &h) || !fitEdge(c.up, c.down, position, t_v, &v)) return false;
+    if (!fitEdge(c.left, c.right, position, t_h, &h, ws) || !fitEdge(c.up, c.down, position, t_v, &v, ws))
+      return false;
     if (!intersect(h, v, position, out)) return false;
     position = out->position_px;
     t_h = h.t + h.b * h.n;
@@ -265,11 +307,11 @@ bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out) const {
     if (s >= 0) min_length = std::min(min_length, segments_[s].length_px);
   const cv::Point2d moved = out->position_px - c.position_px;
   return std::hypot(moved.x, moved.y) <= std::max(2.0, 0.5 * min_length) &&
-         quadrantsAlternate(c, out->position_px, t_h, t_v);
+         quadrantsAlternate(c, out->position_px, t_h, t_v, &ws->patch);
 }
 
 bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point2d& p, const cv::Point2d& t_h,
-                                       const cv::Point2d& t_v) const {
+                                       const cv::Point2d& t_v, cv::Mat* patch) const {
   // Half a square side along each edge: the mean length of the edge's segments.
   const auto reach = [&](int a, int b) {
     double sum = 0;
@@ -283,9 +325,8 @@ bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point
   };
   const cv::Point2d dh = reach(c.left, c.right) * t_h, dv = reach(c.up, c.down) * t_v;
   const auto at = [&](const cv::Point2d& q) {
-    cv::Mat patch;
-    cv::getRectSubPix(gradients_.smoothed, cv::Size(1, 1), cv::Point2f(q), patch);
-    return static_cast<double>(patch.at<float>(0, 0));
+    cv::getRectSubPix(gradients_.smoothed, cv::Size(1, 1), cv::Point2f(q), *patch);
+    return static_cast<double>(patch->at<float>(0, 0));
   };
   const double tl = at(p - dh - dv), tr = at(p + dh - dv), bl = at(p - dh + dv), br = at(p + dh + dv);
   // positive: the top-left quadrant is dark, so TL and BR are dark, TR and BL bright.

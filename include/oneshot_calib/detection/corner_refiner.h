@@ -11,6 +11,7 @@
 /// over-exposure (white squares grow into black ones on both sides of the corner);
 /// the corner lies on the mean curve a + b s + c s^2. Inliers must be near the
 /// model and have a gradient perpendicular to the edge.
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -29,7 +30,31 @@ struct RefinedCorner {
 };
 
 class CornerRefiner {
+ private:
+  /// An edge point in the local frame: s along the edge, d across it.
+  struct Sample {
+    double s, d;
+    cv::Point2d gradient_dir;
+  };
+  /// The edge points of an edge's two segments, on either side of the corner: those
+  /// of the segment before the corner (s < 0) first, then those of the one after it.
+  struct EdgeSamples {
+    std::vector<Sample> all;
+    size_t lo_count = 0;      ///< all[0, lo_count) lie before the corner
+    bool one_sided = false;   ///< one of the two segments is missing
+    size_t hiCount() const { return all.size() - lo_count; }
+  };
+
  public:
+  /// Scratch buffers of refine(), kept between calls so that refining allocates
+  /// nothing once they have grown; one per thread.
+  struct Workspace {
+    EdgeSamples samples;
+    std::vector<std::pair<double, Sample>> scored;
+    std::vector<char> inliers, trial_inliers;
+    cv::Mat patch;
+  };
+
   CornerRefiner(const ImageGradients& gradients, const EdgePixels& edges, const std::vector<EdgeSegment>& segments,
                 const DetectorOptions& options);
 
@@ -37,6 +62,8 @@ class CornerRefiner {
   /// far from its candidate position, or its four quadrants do not alternate
   /// dark / bright as the corner's edge signs say. A corner with a missing segment
   /// fits that edge from one side only, as a straight line.
+  bool refine(const CornerCandidate& candidate, RefinedCorner* out, Workspace* workspace) const;
+  /// The same with buffers of its own.
   bool refine(const CornerCandidate& candidate, RefinedCorner* out) const;
 
  private:
@@ -46,41 +73,27 @@ class CornerRefiner {
     double a = 0, b = 0, c = 0;
     double var_a = 0;
   };
-  /// An edge point in the local frame: s along the edge, d across it.
-  struct Sample {
-    double s, d;
-    cv::Point2d gradient_dir;
-  };
-  /// The edge points of an edge's two segments, on either side of the corner.
-  struct EdgeSamples {
-    std::vector<Sample> lo;   ///< of the segment before the corner (s < 0)
-    std::vector<Sample> hi;   ///< of the segment after it (s > 0)
-    std::vector<Sample> all;  ///< lo, then hi
-    bool one_sided = false;   ///< one of the two segments is missing
-  };
-  std::vector<Sample> collectSamples(int segment, bool before, const cv::Point2d& origin, const cv::Point2d& t,
-                                     const cv::Point2d& n) const;
+  /// Appends the usable points of `segment` (none if -1) to samples->all.
+  void collectSamples(int segment, bool before, const cv::Point2d& origin, const cv::Point2d& t, const cv::Point2d& n,
+                      Workspace* ws) const;
   /// Fits the edge through segments `before` and `after` (either may be -1) in the
   /// frame at `origin` along `t`: sampleEdge, findInliers, refitInliers.
-  bool fitEdge(int before, int after, const cv::Point2d& origin, const cv::Point2d& t, EdgeFit* fit) const;
+  bool fitEdge(int before, int after, const cv::Point2d& origin, const cv::Point2d& t, EdgeFit* fit,
+               Workspace* ws) const;
   /// Step 1: the two segments' usable points; false if too few for a fit.
   bool sampleEdge(int before, int after, const cv::Point2d& origin, const cv::Point2d& t, const cv::Point2d& n,
-                  EdgeSamples* samples) const;
+                  Workspace* ws) const;
   /// Step 2: RANSAC on the straight model (with a step when both sides have two
   /// points); false if no trial gathers as many inliers as the model has terms.
-  /// One RANSAC trial: a point of each side and, if two_from_one_side, a second
-  /// point of one of them (of the only side when one-sided), as (s, d) pairs.
-  static void drawTrial(const EdgeSamples& samples, bool two_from_one_side, cv::RNG& rng, std::vector<double>* ss,
-                        std::vector<double>* dd);
-  bool findInliers(const EdgeSamples& samples, const cv::Point2d& t, const cv::Point2d& n, cv::RNG& rng,
-                   std::vector<bool>* inliers) const;
+  /// The best trial's inliers are left in ws->inliers.
+  bool findInliers(const cv::Point2d& t, const cv::Point2d& n, cv::RNG& rng, Workspace* ws) const;
   /// Step 3: least squares through the inliers with the full model (step, bend) that
   /// they support; false if one side has no inlier left or the fit is degenerate.
-  bool refitInliers(const EdgeSamples& samples, const std::vector<bool>& inliers, EdgeFit* fit) const;
+  bool refitInliers(const Workspace& ws, EdgeFit* fit) const;
   static bool intersect(const EdgeFit& h, const EdgeFit& v, const cv::Point2d& start, RefinedCorner* out);
   cv::Point2d direction(int segment) const;
   bool quadrantsAlternate(const CornerCandidate& c, const cv::Point2d& p, const cv::Point2d& t_h,
-                          const cv::Point2d& t_v) const;
+                          const cv::Point2d& t_v, cv::Mat* patch) const;
 
   const ImageGradients& gradients_;
   const EdgePixels& edges_;
