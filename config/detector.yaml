@@ -34,3 +34,5 @@ repair_grid_outliers: true
 # Smallest board returned [inner corners].
 min_rows: 3
 min_cols: 3
+# Threads refining the corner candidates; 0: one per core (same output for any number) [-].
+num_threads: 0

@@ -1,6 +1,9 @@
 #include "oneshot_calib/detection/board_detector.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
 
 #include "oneshot_calib/detection/corner_graph.h"
 #include "oneshot_calib/detection/corner_refiner.h"
@@ -17,19 +20,57 @@ BoardDetector::BoardDetector(const DetectorOptions& options) : options_(options)
   if (options.min_rows < 2 || options.min_cols < 2) throw InvalidInputError("min_rows and min_cols must be at least 2");
   if (options.gaussian_sigma_px <= 0.0) throw InvalidInputError("gaussian_sigma_px must be positive");
   if (options.ransac_iterations < 1) throw InvalidInputError("ransac_iterations must be at least 1");
+  if (options.num_threads < 0) throw InvalidInputError("num_threads must be 0 (one per core) or positive");
 }
 
-std::vector<Board> BoardDetector::detect(const cv::Mat& grey) const {
-  const ImageGradients gradients = computeImageGradients(grey, options_.gaussian_sigma_px);
-  const EdgePixels edges = extractEdgePixels(gradients, options_.min_gradient);
-  const std::vector<EdgeSegment> segments = groupEdgeSegments(edges, options_.min_segment_length_px);
-  std::vector<CornerCandidate> candidates = findCornerCandidates(segments, options_);
+namespace {
 
+/// Milliseconds since *start; resets *start to now.
+double lapMs(std::chrono::steady_clock::time_point* start) {
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - *start).count();
+  *start = now;
+  return ms;
+}
+
+int threadCount(int requested, size_t jobs) {
+  const int cores = std::max(1u, std::thread::hardware_concurrency());
+  const int wanted = requested > 0 ? requested : cores;
+  return static_cast<int>(std::min<size_t>(static_cast<size_t>(wanted), std::max<size_t>(jobs, 1)));
+}
+
+}  // namespace
+
+std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* timings) const {
+  DetectorTimings local;
+  DetectorTimings& t = timings != nullptr ? *timings : local;
+  auto clock = std::chrono::steady_clock::now();
+  const ImageGradients gradients = computeImageGradients(grey, options_.gaussian_sigma_px);
+  t.gradients_ms = lapMs(&clock);
+  const EdgePixels edges = extractEdgePixels(gradients, options_.min_gradient);
+  t.edge_pixels_ms = lapMs(&clock);
+  const std::vector<EdgeSegment> segments = groupEdgeSegments(edges, options_.min_segment_length_px);
+  t.segments_ms = lapMs(&clock);
+  std::vector<CornerCandidate> candidates = findCornerCandidates(segments, options_);
+  t.candidates_ms = lapMs(&clock);
+
+  // Each candidate refines on its own: the threads take the next one in turn and the
+  // result does not depend on which thread refined it.
   const CornerRefiner refiner(gradients, edges, segments, options_);
   std::vector<RefinedCorner> refined(candidates.size());
-  std::vector<bool> dropped(candidates.size());
-  for (size_t i = 0; i < candidates.size(); ++i) dropped[i] = !refiner.refine(candidates[i], &refined[i]);
-  linkCornerCandidates(&candidates, dropped, segments.size());
+  std::vector<char> dropped(candidates.size());
+  std::atomic<size_t> next{0};
+  const auto work = [&] {
+    CornerRefiner::Workspace workspace;
+    for (size_t i = next++; i < candidates.size(); i = next++)
+      dropped[i] = !refiner.refine(candidates[i], &refined[i], &workspace);
+  };
+  std::vector<std::thread> helpers;
+  for (int k = 1; k < threadCount(options_.num_threads, candidates.size()); ++k) helpers.emplace_back(work);
+  work();
+  for (std::thread& helper : helpers) helper.join();
+  t.refine_ms = lapMs(&clock);
+  linkCornerCandidates(&candidates, std::vector<bool>(dropped.begin(), dropped.end()), segments.size());
 
   std::vector<Board> boards;
   for (const CornerGrid& grid : assembleGrids(candidates, options_.min_rows, options_.min_cols)) {
@@ -45,6 +86,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey) const {
   }
   std::sort(boards.begin(), boards.end(), [](const Board& a, const Board& b) { return a.centroid().x < b.centroid().x; });
   for (size_t i = 0; i < boards.size(); ++i) boards[i].id = static_cast<int>(i);
+  t.boards_ms = lapMs(&clock);
   return boards;
 }
 

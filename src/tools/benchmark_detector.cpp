@@ -5,7 +5,10 @@
 // gradient pass, and the real KITTI frame: its boards and a one-shot mono calibration.
 //
 //   benchmark_detector [--seeds N] [--quick] [--conditions a,b,...] [--csv OUT.csv]
-//                      [--kitti PATH]
+//                      [--kitti PATH] [--speed-only]
+//
+// --speed-only: only the speed table (real frame and one synthetic frame, 1 and 2
+// threads: first call, warm median, page faults, stages) and the speed targets.
 //
 // Prints markdown tables (docs/benchmarks.md). Exit codes: 0 every target met,
 // 1 a target missed (or another failure), 2 bad arguments.
@@ -24,6 +27,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sys/resource.h>
 
 #include "oneshot_calib/detection/board_detector.h"
 #include "oneshot_calib/evaluation/detection_evaluation.h"
@@ -41,7 +45,7 @@ namespace {
 
 const char* const kUsage =
     "benchmark_detector [--seeds N] [--quick] [--conditions nominal,blurred,overexposed,rolled] "
-    "[--csv OUT.csv] [--kitti PATH]";
+    "[--csv OUT.csv] [--kitti PATH] [--speed-only]";
 
 constexpr int kDefaultSeeds = 5;
 constexpr int kQuickSeeds = 2;
@@ -56,7 +60,11 @@ constexpr double kSubPixStartOffsetPx = 1.0;
 /// A false board "lies on a true board" if its corners are this close to that board's [px].
 constexpr double kOnBoardPx = 1.0;
 constexpr int kSpeedRuns = 21;
-constexpr double kTargetSpeedRatio = 10.0;
+constexpr double kTargetSpeedRatio = 10.0;  ///< synthetic frame, one thread, warm
+/// Real frame (issue 9): warm with one and two threads, first call against warm.
+constexpr double kTargetRealRatio1 = 6.0;
+constexpr double kTargetRealRatio2 = 4.0;
+constexpr double kTargetColdOverWarm = 2.0;
 constexpr double kTargetKittiRmsPx = 0.10;
 constexpr double kKittiSquareM = 0.1;
 
@@ -146,15 +154,13 @@ struct ConditionResult {
   tools::RegionErrorGrid regions;    ///< ours
 };
 
-ConditionResult runCondition(const Condition& condition, int seeds, const core::BoardDetector& detector,
-                             cv::Mat* first_image) {
+ConditionResult runCondition(const Condition& condition, int seeds, const core::BoardDetector& detector) {
   const core::CameraModel& left = core::StereoRig::kitti_2011_09_26().left;
   ConditionResult result{condition,
                          {MethodTally("ours"), MethodTally("OpenCV SB"), MethodTally("OpenCV cornerSubPix")},
                          tools::RegionErrorGrid(cv::Size(left.width_px, left.height_px), {left.cx, left.cy})};
   for (int seed = 1; seed <= seeds; ++seed) {
     for (const tools::SyntheticFrame& frame : tools::renderStereoFrames(condition.imaging, seed)) {
-      if (first_image->empty()) *first_image = frame.image;
       std::vector<core::Board> ours;
       const double ours_ms = elapsedMs([&] { ours = detector.detect(frame.image); });
       const core::DetectionEvaluation ours_eval = core::evaluateDetections(frame.truth, ours);
@@ -242,25 +248,84 @@ void printRegions(const ConditionResult& r) {
   std::printf("\n");
 }
 
-/// Median times of the gradient pass and of our detection on one image, interleaved
-/// so that load on the machine hits both alike. Returns the ratio.
-double printSpeed(const cv::Mat& image, const core::BoardDetector& detector) {
+/// Page faults (minor and major) of this process so far.
+long pageFaults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt + usage.ru_majflt;
+}
+
+/// Speed of a fresh detector with `threads` threads on one image: its first call, then
+/// kSpeedRuns calls interleaved with the gradient pass so that load hits both alike.
+struct SpeedRow {
+  std::string image;
+  int threads = 1;
+  double cold_ms = 0.0, warm_ms = 0.0, pass_ms = 0.0;
+  long cold_faults = 0;
+  double warm_faults = 0.0;  ///< per call
+  core::DetectorTimings stages;  ///< medians of the warm calls
+  double ratio() const { return warm_ms / pass_ms; }
+};
+
+SpeedRow measureSpeed(const std::string& name, const cv::Mat& image, int threads) {
+  core::DetectorOptions options;
+  options.num_threads = threads;
+  const core::BoardDetector detector(options);
+  SpeedRow row;
+  row.image = name;
+  row.threads = threads;
+  long faults = pageFaults();
+  row.cold_ms = elapsedMs([&] { detector.detect(image); });
+  row.cold_faults = pageFaults() - faults;
   std::vector<double> pass_ms, detect_ms;
+  std::vector<core::DetectorTimings> stages(kSpeedRuns);
+  long warm_faults = 0;
   for (int i = 0; i < kSpeedRuns; ++i) {
     pass_ms.push_back(elapsedMs([&] { tools::gradientPass(image); }));
-    detect_ms.push_back(elapsedMs([&] { detector.detect(image); }));
+    faults = pageFaults();
+    detect_ms.push_back(elapsedMs([&] { detector.detect(image, &stages[i]); }));
+    warm_faults += pageFaults() - faults;
   }
-  const double ratio = median(detect_ms) / median(pass_ms);
+  row.pass_ms = median(pass_ms);
+  row.warm_ms = median(detect_ms);
+  row.warm_faults = static_cast<double>(warm_faults) / kSpeedRuns;
+  const auto stage = [&](double core::DetectorTimings::*field) {
+    std::vector<double> v;
+    for (const core::DetectorTimings& t : stages) v.push_back(t.*field);
+    row.stages.*field = median(v);
+  };
+  for (auto field : {&core::DetectorTimings::gradients_ms, &core::DetectorTimings::edge_pixels_ms,
+                     &core::DetectorTimings::segments_ms, &core::DetectorTimings::candidates_ms,
+                     &core::DetectorTimings::refine_ms, &core::DetectorTimings::boards_ms})
+    stage(field);
+  return row;
+}
+
+/// Speed on each image with 1 and 2 threads, the first row the first detection of the
+/// process (cold); printed as a table.
+std::vector<SpeedRow> printSpeed(const std::vector<std::pair<std::string, cv::Mat>>& images) {
+  std::vector<SpeedRow> rows;
+  for (const auto& [name, image] : images)
+    for (const int threads : {1, 2}) rows.push_back(measureSpeed(name, image, threads));
   std::printf(
-      "### Speed (%dx%d, first frame of the first condition, median of %d interleaved runs, "
-      "%d OpenCV thread(s))\n\n",
-      image.cols, image.rows, kSpeedRuns, cv::getNumThreads());
-  std::printf(
-      "| float conversion + GaussianBlur 5x5 + Sobel x, y + magnitude + phase | BoardDetector::detect | "
-      "ratio (target <= %.0f) |\n| --- | --- | --- |\n",
-      kTargetSpeedRatio);
-  std::printf("| %.2f ms | %.2f ms | %.2f |\n\n", median(pass_ms), median(detect_ms), ratio);
-  return ratio;
+      "### Speed (first call of a fresh detector, then the median of %d calls interleaved with the gradient "
+      "pass: float conversion + GaussianBlur 5x5 + Sobel x, y + magnitude + phase)\n\n"
+      "| image | threads | gradient pass | first call | faults | warm median | faults / call | warm / pass | "
+      "first / warm | gradients | edge pixels | segments | candidates | refine | boards |\n"
+      "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
+      kSpeedRuns);
+  for (const SpeedRow& r : rows) {
+    const core::DetectorTimings& t = r.stages;
+    std::printf(
+        "| %s | %d | %.2f ms | %.2f ms | %ld | %.2f ms | %.1f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | "
+        "%.2f |\n",
+        r.image.c_str(), r.threads, r.pass_ms, r.cold_ms, r.cold_faults, r.warm_ms, r.warm_faults, r.ratio(),
+        r.cold_ms / r.warm_ms, t.gradients_ms, t.edge_pixels_ms, t.segments_ms, t.candidates_ms, t.refine_ms,
+        t.boards_ms);
+  }
+  std::printf("\nThe first row's first call is the first detection of the process; later first calls reuse "
+              "memory the process already has.\n\n");
+  return rows;
 }
 
 void writeCsv(const std::string& path, const std::vector<ConditionResult>& results) {
@@ -412,22 +477,31 @@ std::vector<Condition> selectConditions(const tools::CommandLine& args) {
 }
 
 int run(int argc, char** argv) {
-  const tools::CommandLine args(argc, argv, {"seeds", "conditions", "csv", "kitti"}, {"quick"});
+  const tools::CommandLine args(argc, argv, {"seeds", "conditions", "csv", "kitti"}, {"quick", "speed-only"});
   const int seeds = static_cast<int>(args.number("seeds", args.has("quick") ? kQuickSeeds : kDefaultSeeds));
   if (seeds < 1) throw tools::UsageError("--seeds must be at least 1");
   const std::vector<Condition> conditions = selectConditions(args);
   cv::setNumThreads(1);
-  std::printf("benchmark_detector: OpenCV %s, cv::setNumThreads(1): %d thread(s), everything single-threaded\n\n",
+  std::printf("benchmark_detector: OpenCV %s, cv::setNumThreads(1): %d thread(s); the detector refines corners in "
+              "the threads its num_threads says (speed table: 1 and 2, elsewhere one per core)\n\n",
               CV_VERSION, cv::getNumThreads());
 
+  // Speed first, so that the first call on the real frame is the process's first detection.
+  const std::string kitti_path = args.valueOr("kitti", defaultKittiPath());
+  std::vector<std::pair<std::string, cv::Mat>> speed_images;
+  const cv::Mat kitti = cv::imread(kitti_path, cv::IMREAD_GRAYSCALE);
+  if (!kitti.empty()) speed_images.emplace_back("real KITTI frame", kitti);
+  speed_images.emplace_back("synthetic (" + conditions.front().imaging.name + ", seed 1)",
+                            tools::renderStereoFrames(conditions.front().imaging, 1).front().image);
+  const std::vector<SpeedRow> speed = printSpeed(speed_images);
   const core::BoardDetector detector;
   std::vector<ConditionResult> results;
-  cv::Mat speed_image;
-  for (const Condition& c : conditions) results.push_back(runCondition(c, seeds, detector, &speed_image));
-  printSummary(results, seeds);
-  for (const ConditionResult& r : results) printRegions(r);
-  const double ratio = printSpeed(speed_image, detector);
-  const std::optional<bool> kitti_ok = runKitti(args.valueOr("kitti", defaultKittiPath()), detector);
+  if (!args.has("speed-only")) {
+    for (const Condition& c : conditions) results.push_back(runCondition(c, seeds, detector));
+    printSummary(results, seeds);
+    for (const ConditionResult& r : results) printRegions(r);
+  }
+  const std::optional<bool> kitti_ok = args.has("speed-only") ? std::nullopt : runKitti(kitti_path, detector);
   if (args.has("csv")) writeCsv(args.value("csv"), results);
 
   std::printf("### Targets (ours)\n\n");
@@ -445,14 +519,26 @@ int run(int argc, char** argv) {
       all = target(rms <= r.condition.target_rms_px, text) && all;
     }
   }
-  char text[120];
-  std::snprintf(text, sizeof text, "speed ratio %.2f <= %.0f", ratio, kTargetSpeedRatio);
-  all = target(ratio <= kTargetSpeedRatio, text) && all;
+  for (const SpeedRow& r : speed) {
+    const bool real = r.image == "real KITTI frame";
+    const double ratio_target = !real ? kTargetSpeedRatio : r.threads == 1 ? kTargetRealRatio1 : kTargetRealRatio2;
+    if (!real && r.threads != 1) continue;
+    char text[160];
+    std::snprintf(text, sizeof text, "%s, %d thread(s): warm / gradient pass %.2f <= %.0f", r.image.c_str(), r.threads,
+                  r.ratio(), ratio_target);
+    all = target(r.ratio() <= ratio_target, text) && all;
+  }
+  if (!kitti.empty()) {
+    char text[160];
+    std::snprintf(text, sizeof text, "real KITTI frame: first call / warm %.2f <= %.0f", speed.front().cold_ms /
+                  speed.front().warm_ms, kTargetColdOverWarm);
+    all = target(speed.front().cold_ms / speed.front().warm_ms <= kTargetColdOverWarm, text) && all;
+  }
   const char* const kitti_target = "KITTI frame: 12 boards of the README's sizes, mono RMS <= 0.10 px (staged start)";
   if (kitti_ok) {
     all = target(*kitti_ok, kitti_target) && all;
   } else {
-    std::printf("- %s: skipped (frame not found)\n", kitti_target);
+    std::printf("- %s: skipped (%s)\n", kitti_target, args.has("speed-only") ? "--speed-only" : "frame not found");
   }
   return all ? 0 : 1;
 }

@@ -104,20 +104,28 @@ void expectSameBoards(const std::string& what, const std::vector<Board>& actual,
   }
 }
 
-TEST(BoardDetectorOutput, BoardsAndCornersArePinned) {
-  const std::map<std::string, cv::Mat> images = pinnedImages();
+std::map<std::string, std::vector<Board>> detectAll(const std::map<std::string, cv::Mat>& images, int threads) {
+  DetectorOptions options;
+  options.num_threads = threads;
+  const BoardDetector detector(options);
   std::map<std::string, std::vector<Board>> outputs;
-  const BoardDetector detector;
   for (const auto& [name, image] : images) outputs[name] = detector.detect(image);
-  if (std::getenv("ONESHOT_CALIB_WRITE_PINNED") != nullptr) writePinned(outputs);
+  return outputs;
+}
+
+TEST(BoardDetectorOutput, BoardsAndCornersArePinnedForAnyThreadCount) {
+  const std::map<std::string, cv::Mat> images = pinnedImages();
+  if (std::getenv("ONESHOT_CALIB_WRITE_PINNED") != nullptr) writePinned(detectAll(images, 1));
   const std::map<std::string, std::vector<Board>> pinned = readPinned();
   ASSERT_EQ(pinned.count("kitti_like_seed1"), 1u) << kPinnedFile << " missing or incomplete";
   if (images.count("kitti_garage_left") == 0)
     std::printf("[ skipped  ] kitti_garage_left: ../shared/data/kitti_garage_left.png is absent\n");
-  for (const auto& [name, boards] : outputs) {
-    ASSERT_EQ(pinned.count(name), 1u) << name << " not pinned";
-    std::printf("[ measured ] %s: %zu boards\n", name.c_str(), boards.size());
-    expectSameBoards(name, boards, pinned.at(name));
+  for (const int threads : {1, 2, 3}) {
+    for (const auto& [name, boards] : detectAll(images, threads)) {
+      ASSERT_EQ(pinned.count(name), 1u) << name << " not pinned";
+      std::printf("[ measured ] %s, %d thread(s): %zu boards\n", name.c_str(), threads, boards.size());
+      expectSameBoards(name + " (" + std::to_string(threads) + " threads)", boards, pinned.at(name));
+    }
   }
 }
 

@@ -74,11 +74,34 @@ TEST_F(DetectBoardsCli, UnreadableInputIsOneLineNamingTheFileAndExitCode2) {
   }
 }
 
+TEST_F(DetectBoardsCli, JsonDirWritesOneJsonPerImageEachWithItsOwnTime) {
+  const auto a = oneshot_calib::test::drawCheckerboard(cv::Size(200, 160), cv::Point(40, 30), 3, 4, 20, 0.8);
+  const auto b = oneshot_calib::test::drawCheckerboard(cv::Size(320, 240), cv::Point(70, 60), 5, 7, 20, 0.8);
+  ASSERT_TRUE(cv::imwrite(path("first.png"), a.image));
+  ASSERT_TRUE(cv::imwrite(path("second.png"), b.image));
+  const ToolRun r = run(path("first.png") + " " + path("second.png") + " --json-dir " + path("") + " --num-threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  const core::ImageDetections first = core::readDetectionsJson(path("first.json"));
+  const core::ImageDetections second = core::readDetectionsJson(path("second.json"));
+  EXPECT_EQ(first.image, path("first.png"));
+  EXPECT_EQ(second.image, path("second.png"));
+  ASSERT_EQ(first.boards.size(), 1u);
+  ASSERT_EQ(second.boards.size(), 1u);
+  EXPECT_EQ(first.boards[0].cols, 4);
+  EXPECT_EQ(second.boards[0].cols, 7);
+  EXPECT_GT(first.detect_ms, 0.0);
+  EXPECT_GT(second.detect_ms, 0.0);
+  EXPECT_EQ(run(path("first.png") + " " + path("sub/first.png") + " --json-dir " + path("")).exit_code, 1);
+}
+
 TEST_F(DetectBoardsCli, BadArgumentsExitWith1) {
   EXPECT_EQ(run("").exit_code, 1);
   EXPECT_EQ(run("a.png --json").exit_code, 1);
   EXPECT_EQ(run("a.png --frobnicate").exit_code, 1);
   EXPECT_EQ(run("a.png b.png").exit_code, 1);
+  EXPECT_EQ(run("a.png --num-threads -1").exit_code, 1);
+  EXPECT_EQ(run("a.png --json-dir d --json d.json").exit_code, 1);
   EXPECT_EQ(run("--help").exit_code, 0);
 }
 

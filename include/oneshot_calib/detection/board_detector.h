@@ -55,6 +55,19 @@ struct DetectorOptions {
   /// Smallest board returned [inner corners].
   int min_rows = 3;
   int min_cols = 3;
+  /// Threads refining the corner candidates; 0: one per core. The output is the same
+  /// for any number of threads.
+  int num_threads = 0;
+};
+
+/// Wall time of each stage of one detect() call [ms].
+struct DetectorTimings {
+  double gradients_ms = 0.0;   ///< stage 1
+  double edge_pixels_ms = 0.0; ///< stage 2
+  double segments_ms = 0.0;    ///< stage 3
+  double candidates_ms = 0.0;  ///< stage 4: corner candidates
+  double refine_ms = 0.0;      ///< stage 6
+  double boards_ms = 0.0;      ///< linking, stage 5 and stage 7
 };
 
 class BoardDetector {
@@ -64,7 +77,8 @@ class BoardDetector {
   /// Detects every board in a grey image (CV_8UC1, CV_16UC1 or CV_32FC1).
   /// Boards are sorted by centroid u and numbered from 0 in that order.
   /// Throws InvalidInputError on an empty image or an unsupported type.
-  std::vector<Board> detect(const cv::Mat& grey) const;
+  /// With `timings`, the wall time of each stage.
+  std::vector<Board> detect(const cv::Mat& grey, DetectorTimings* timings = nullptr) const;
 
   const DetectorOptions& options() const { return options_; }
 

@@ -26,6 +26,7 @@ void forEachDetectorOption(Options& options, Visitor&& visit) {
   visit("repair_grid_outliers", options.repair_grid_outliers);
   visit("min_rows", options.min_rows);
   visit("min_cols", options.min_cols);
+  visit("num_threads", options.num_threads);
 }
 
 }  // namespace oneshot_calib::core
