@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace oneshot_calib::core {
 namespace {
@@ -15,28 +14,52 @@ struct Junction {
   double min_length_px = 0.0;
 };
 
-/// Buckets points on a coarse grid for neighbourhood queries.
+/// Buckets points on a coarse grid for neighbourhood queries: add() every point, then
+/// finish(), then forEachNear(). The grid is dense (cells in one array, each cell's
+/// points contiguous, in the order they were added) and covers the points' bounding box.
 class PointBuckets {
  public:
   explicit PointBuckets(double cell_px) : cell_(cell_px) {}
-  void add(const cv::Point2d& p, int id) { buckets_[key(cellOf(p.x), cellOf(p.y))].push_back(id); }
+  void add(const cv::Point2d& p, int id) { points_.push_back({cellOf(p.x), cellOf(p.y), id}); }
+  void finish() {
+    if (points_.empty()) return;
+    x0_ = x1_ = points_[0].x;
+    y0_ = y1_ = points_[0].y;
+    for (const Entry& e : points_) {
+      x0_ = std::min(x0_, e.x), x1_ = std::max(x1_, e.x);
+      y0_ = std::min(y0_, e.y), y1_ = std::max(y1_, e.y);
+    }
+    width_ = x1_ - x0_ + 1;
+    first_.assign(static_cast<size_t>(width_) * (y1_ - y0_ + 1) + 1, 0);
+    for (const Entry& e : points_) ++first_[cell(e.x, e.y) + 1];
+    for (size_t c = 1; c < first_.size(); ++c) first_[c] += first_[c - 1];
+    ids_.resize(points_.size());
+    std::vector<int> fill(first_.begin(), first_.end() - 1);
+    for (const Entry& e : points_) ids_[fill[cell(e.x, e.y)]++] = e.id;
+  }
   template <typename F>
   void forEachNear(const cv::Point2d& p, double radius, F f) const {
+    if (ids_.empty()) return;
     const int r = static_cast<int>(std::ceil(radius / cell_));
     const int cx = cellOf(p.x), cy = cellOf(p.y);
-    for (int y = cy - r; y <= cy + r; ++y)
-      for (int x = cx - r; x <= cx + r; ++x) {
-        const auto it = buckets_.find(key(x, y));
-        if (it == buckets_.end()) continue;
-        for (int id : it->second) f(id);
+    for (int y = std::max(cy - r, y0_); y <= std::min(cy + r, y1_); ++y)
+      for (int x = std::max(cx - r, x0_); x <= std::min(cx + r, x1_); ++x) {
+        const size_t c = cell(x, y);
+        for (int k = first_[c]; k < first_[c + 1]; ++k) f(ids_[k]);
       }
   }
 
  private:
+  struct Entry {
+    int x, y, id;
+  };
   int cellOf(double v) const { return static_cast<int>(std::floor(v / cell_)); }
-  static long long key(int x, int y) { return (static_cast<long long>(x) << 32) ^ static_cast<unsigned int>(y); }
+  size_t cell(int x, int y) const { return static_cast<size_t>(y - y0_) * width_ + (x - x0_); }
   double cell_;
-  std::unordered_map<long long, std::vector<int>> buckets_;
+  std::vector<Entry> points_;
+  int x0_ = 0, x1_ = -1, y0_ = 0, y1_ = -1, width_ = 0;
+  std::vector<int> first_;  ///< cell c's points are ids_[first_[c], first_[c + 1])
+  std::vector<int> ids_;
 };
 
 double cross(const cv::Point2d& a, const cv::Point2d& b) { return a.x * b.y - a.y * b.x; }
@@ -53,6 +76,7 @@ std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool h
       starts.add(segs[i].start_px, static_cast<int>(i));
       max_length = std::max(max_length, segs[i].length_px);
     }
+  starts.finish();
   const double cos_max = std::cos(o.max_collinear_angle_deg * CV_PI / 180.0);
   struct Pair {
     double score;
@@ -114,6 +138,7 @@ void addThreeSegmentCorners(const std::vector<EdgeSegment>& segs, const std::vec
       ends.add(segs[i].start_px, static_cast<int>(2 * i));
       ends.add(segs[i].end_px, static_cast<int>(2 * i + 1));
     }
+  ends.finish();
   for (size_t ij = 0; ij < junctions.size(); ++ij) {
     if (junction_used[ij]) continue;
     const Junction& j = junctions[ij];
@@ -166,6 +191,7 @@ std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>
   const std::vector<Junction> v = findJunctions(segments, false, options);
   PointBuckets v_points(kBucketCell);
   for (size_t i = 0; i < v.size(); ++i) v_points.add(v[i].point_px, static_cast<int>(i));
+  v_points.finish();
   struct Match {
     double distance;
     int h, v;

@@ -34,14 +34,15 @@ void principalAxis(const EdgePixels& edges, const std::vector<int>& pixels, cv::
 /// Fits the segment's line. Pixels near a corner, where the perpendicular edge bends
 /// the gradient, would tilt the axis: a second fit leaves out the pixels whose
 /// gradient is not perpendicular to the first axis or which lie off it.
-void fitSegment(const EdgePixels& edges, EdgeSegment* s) {
+void fitSegment(const EdgePixels& edges, EdgeSegment* s, std::vector<int>* core_pixels) {
   constexpr double kMaxGradientTiltDeg = 20.0;
   constexpr double kMaxOffAxisPx = 0.75;
   cv::Point2d mean, dir;
   principalAxis(edges, s->pixels, &mean, &dir);
   if (s->pixels.size() >= 4) {
     const double cos_max = std::cos(kMaxGradientTiltDeg * CV_PI / 180.0);
-    std::vector<int> core;
+    std::vector<int>& core = *core_pixels;
+    core.clear();
     for (int i : s->pixels) {
       const EdgePixel& p = edges.pixels[i];
       const cv::Point2d g(p.gradient);
@@ -84,21 +85,26 @@ std::vector<EdgeSegment> groupEdgeSegments(const EdgePixels& edges, double min_l
       if (ri != rj) parent[ri] = rj;
     }
   }
+  // Groups of two pixels or more, in the order of their first pixel, each sized once.
+  std::vector<int> size_of_root(n, 0);
+  for (int i = 0; i < n; ++i) ++size_of_root[findRoot(parent, i)];
   std::vector<int> segment_of_root(n, -1);
   std::vector<EdgeSegment> groups;
   for (int i = 0; i < n; ++i) {
     const int r = findRoot(parent, i);
+    if (size_of_root[r] < 2) continue;
     if (segment_of_root[r] < 0) {
       segment_of_root[r] = static_cast<int>(groups.size());
       groups.emplace_back();
       groups.back().edge_class = edges.pixels[i].edge_class;
+      groups.back().pixels.reserve(static_cast<size_t>(size_of_root[r]));
     }
     groups[segment_of_root[r]].pixels.push_back(i);
   }
   std::vector<EdgeSegment> segments;
+  std::vector<int> core_pixels;
   for (EdgeSegment& s : groups) {
-    if (s.pixels.size() < 2) continue;
-    fitSegment(edges, &s);
+    fitSegment(edges, &s, &core_pixels);
     if (s.length_px >= min_length_px) segments.push_back(std::move(s));
   }
   return segments;
