@@ -290,6 +290,9 @@ bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out, Workspa
   cv::Point2d t_v = direction(c.up) + direction(c.down);
   t_h *= 1.0 / std::hypot(t_h.x, t_h.y);
   t_v *= 1.0 / std::hypot(t_v.x, t_v.y);
+  // Candidates whose quadrants contradict their sign already at the start (most
+  // candidates that are no corner) are dropped before any fit.
+  if (!quadrantsAlternate(c, position, t_h, t_v, false, &ws->patch)) return false;
   // Two passes: the second re-centres the local frames on the first estimate.
   for (int pass = 0; pass < 2; ++pass) {
     EdgeFit h, v;
@@ -307,11 +310,11 @@ bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out, Workspa
     if (s >= 0) min_length = std::min(min_length, segments_[s].length_px);
   const cv::Point2d moved = out->position_px - c.position_px;
   return std::hypot(moved.x, moved.y) <= std::max(2.0, 0.5 * min_length) &&
-         quadrantsAlternate(c, out->position_px, t_h, t_v, &ws->patch);
+         quadrantsAlternate(c, out->position_px, t_h, t_v, true, &ws->patch);
 }
 
 bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point2d& p, const cv::Point2d& t_h,
-                                       const cv::Point2d& t_v, cv::Mat* patch) const {
+                                       const cv::Point2d& t_v, bool with_margin, cv::Mat* patch) const {
   // Half a square side along each edge: the mean length of the edge's segments.
   const auto reach = [&](int a, int b) {
     double sum = 0;
@@ -333,7 +336,7 @@ bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point
   const double dark = c.positive ? std::max(tl, br) : std::max(tr, bl);
   const double bright = c.positive ? std::min(tr, bl) : std::min(tl, br);
   const double range = std::max({tl, tr, bl, br}) - std::min({tl, tr, bl, br});
-  return bright - dark > std::max(options_.min_gradient, 0.25 * range);
+  return bright - dark > (with_margin ? std::max(options_.min_gradient, 0.25 * range) : 0.0);
 }
 
 cv::Point2d CornerRefiner::direction(int segment) const {

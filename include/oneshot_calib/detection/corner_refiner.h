@@ -92,8 +92,11 @@ class CornerRefiner {
   bool refitInliers(const Workspace& ws, EdgeFit* fit) const;
   static bool intersect(const EdgeFit& h, const EdgeFit& v, const cv::Point2d& start, RefinedCorner* out);
   cv::Point2d direction(int segment) const;
+  /// Whether the quadrants around p, half a square side along t_h and t_v, are dark
+  /// and bright as the candidate's sign says: by a margin (min_gradient, a quarter of
+  /// their range) if with_margin, else at all.
   bool quadrantsAlternate(const CornerCandidate& c, const cv::Point2d& p, const cv::Point2d& t_h,
-                          const cv::Point2d& t_v, cv::Mat* patch) const;
+                          const cv::Point2d& t_v, bool with_margin, cv::Mat* patch) const;
 
   const ImageGradients& gradients_;
   const EdgePixels& edges_;
