@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <mutex>
 #include <thread>
 
 #include "oneshot_calib/detection/corner_graph.h"
@@ -16,7 +17,15 @@
 
 namespace oneshot_calib::core {
 
-BoardDetector::BoardDetector(const DetectorOptions& options) : options_(options) {
+struct DetectorWorkspace {
+  std::mutex in_use;
+  ImageGradients gradients;
+  EdgePixels edges;
+  std::vector<CornerRefiner::Workspace> refiners;  ///< one per thread
+};
+
+BoardDetector::BoardDetector(const DetectorOptions& options)
+    : options_(options), workspace_(std::make_shared<DetectorWorkspace>()) {
   if (options.min_rows < 2 || options.min_cols < 2) throw InvalidInputError("min_rows and min_cols must be at least 2");
   if (options.gaussian_sigma_px <= 0.0) throw InvalidInputError("gaussian_sigma_px must be positive");
   if (options.ransac_iterations < 1) throw InvalidInputError("ransac_iterations must be at least 1");
@@ -45,9 +54,14 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   DetectorTimings local;
   DetectorTimings& t = timings != nullptr ? *timings : local;
   auto clock = std::chrono::steady_clock::now();
-  const ImageGradients gradients = computeImageGradients(grey, options_.gaussian_sigma_px);
+  std::unique_lock<std::mutex> kept(workspace_->in_use, std::try_to_lock);
+  DetectorWorkspace own;
+  DetectorWorkspace& ws = kept.owns_lock() ? *workspace_ : own;
+  const ImageGradients& gradients = ws.gradients;
+  computeImageGradients(grey, options_.gaussian_sigma_px, &ws.gradients);
   t.gradients_ms = lapMs(&clock);
-  const EdgePixels edges = extractEdgePixels(gradients, options_.min_gradient);
+  const EdgePixels& edges = ws.edges;
+  extractEdgePixels(gradients, options_.min_gradient, &ws.edges);
   t.edge_pixels_ms = lapMs(&clock);
   const std::vector<EdgeSegment> segments = groupEdgeSegments(edges, options_.min_segment_length_px);
   t.segments_ms = lapMs(&clock);
@@ -60,14 +74,15 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   std::vector<RefinedCorner> refined(candidates.size());
   std::vector<char> dropped(candidates.size());
   std::atomic<size_t> next{0};
-  const auto work = [&] {
-    CornerRefiner::Workspace workspace;
+  const int threads = threadCount(options_.num_threads, candidates.size());
+  if (ws.refiners.size() < static_cast<size_t>(threads)) ws.refiners.resize(threads);
+  const auto work = [&](CornerRefiner::Workspace* workspace) {
     for (size_t i = next++; i < candidates.size(); i = next++)
-      dropped[i] = !refiner.refine(candidates[i], &refined[i], &workspace);
+      dropped[i] = !refiner.refine(candidates[i], &refined[i], workspace);
   };
   std::vector<std::thread> helpers;
-  for (int k = 1; k < threadCount(options_.num_threads, candidates.size()); ++k) helpers.emplace_back(work);
-  work();
+  for (int k = 1; k < threads; ++k) helpers.emplace_back(work, &ws.refiners[k]);
+  work(&ws.refiners[0]);
   for (std::thread& helper : helpers) helper.join();
   t.refine_ms = lapMs(&clock);
   linkCornerCandidates(&candidates, std::vector<bool>(dropped.begin(), dropped.end()), segments.size());

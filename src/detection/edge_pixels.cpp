@@ -19,9 +19,17 @@ float logParabolaPeak(float a, float b, float c) {
 }  // namespace
 
 EdgePixels extractEdgePixels(const ImageGradients& gradients, double min_gradient) {
-  const cv::Mat& mag = gradients.magnitude;
   EdgePixels out;
-  out.index = cv::Mat(mag.size(), CV_32SC1, cv::Scalar(-1));
+  extractEdgePixels(gradients, min_gradient, &out);
+  return out;
+}
+
+void extractEdgePixels(const ImageGradients& gradients, double min_gradient, EdgePixels* edges) {
+  const cv::Mat& mag = gradients.magnitude;
+  EdgePixels& out = *edges;
+  out.pixels.clear();
+  out.index.create(mag.size(), CV_32SC1);
+  out.index.setTo(cv::Scalar(-1));
   const float threshold = static_cast<float>(min_gradient);
   for (int y = 1; y < mag.rows - 1; ++y) {
     const float* m_prev = mag.ptr<float>(y - 1);
@@ -50,7 +58,6 @@ EdgePixels extractEdgePixels(const ImageGradients& gradients, double min_gradien
       out.pixels.push_back(p);
     }
   }
-  return out;
 }
 
 }  // namespace oneshot_calib::core

@@ -280,8 +280,10 @@ SpeedRow measureSpeed(const std::string& name, const cv::Mat& image, int threads
   std::vector<double> pass_ms, detect_ms;
   std::vector<core::DetectorTimings> stages(kSpeedRuns);
   long warm_faults = 0;
+  tools::GradientPassImages pass_images;
+  tools::gradientPass(image, &pass_images);
   for (int i = 0; i < kSpeedRuns; ++i) {
-    pass_ms.push_back(elapsedMs([&] { tools::gradientPass(image); }));
+    pass_ms.push_back(elapsedMs([&] { tools::gradientPass(image, &pass_images); }));
     faults = pageFaults();
     detect_ms.push_back(elapsedMs([&] { detector.detect(image, &stages[i]); }));
     warm_faults += pageFaults() - faults;
@@ -309,7 +311,7 @@ std::vector<SpeedRow> printSpeed(const std::vector<std::pair<std::string, cv::Ma
     for (const int threads : {1, 2}) rows.push_back(measureSpeed(name, image, threads));
   std::printf(
       "### Speed (first call of a fresh detector, then the median of %d calls interleaved with the gradient "
-      "pass: float conversion + GaussianBlur 5x5 + Sobel x, y + magnitude + phase)\n\n"
+      "pass: float conversion + GaussianBlur 5x5 + Sobel x, y + magnitude + phase, into images kept between passes)\n\n"
       "| image | threads | gradient pass | first call | faults | warm median | faults / call | warm / pass | "
       "first / warm | gradients | edge pixels | segments | candidates | refine | boards |\n"
       "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",

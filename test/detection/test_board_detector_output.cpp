@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
@@ -127,6 +128,31 @@ TEST(BoardDetectorOutput, BoardsAndCornersArePinnedForAnyThreadCount) {
       expectSameBoards(name + " (" + std::to_string(threads) + " threads)", boards, pinned.at(name));
     }
   }
+}
+
+// A detector keeps its buffers between calls: reused on images of other sizes, and
+// called from two threads at once (one of them then uses buffers of its own), it must
+// give what a fresh one gives.
+TEST(BoardDetectorOutput, AReusedDetectorCalledFromTwoThreadsGivesThePinnedOutput) {
+  const std::map<std::string, cv::Mat> images = pinnedImages();
+  const std::map<std::string, std::vector<Board>> pinned = readPinned();
+  ASSERT_EQ(pinned.count("kitti_like_seed1"), 1u) << kPinnedFile << " missing or incomplete";
+  const BoardDetector detector;
+  const cv::Mat small = images.at("kitti_like_seed1")(cv::Rect(0, 0, 640, 300)).clone();
+  std::vector<std::map<std::string, std::vector<Board>>> outputs(2);
+  const auto run = [&](std::map<std::string, std::vector<Board>>* out) {
+    for (int round = 0; round < 2; ++round) {
+      for (const auto& [name, image] : images) {
+        detector.detect(small);
+        (*out)[name] = detector.detect(image);
+      }
+    }
+  };
+  std::thread other(run, &outputs[1]);
+  run(&outputs[0]);
+  other.join();
+  for (const auto& output : outputs)
+    for (const auto& [name, boards] : output) expectSameBoards(name + " (reused)", boards, pinned.at(name));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 ///   grid_assembler   -> integer grid coordinates, consistency checks, full rectangles
 ///   corner_refiner   -> RANSAC fit of each corner's two lines (local, curvature-aware),
 ///                       intersection and its covariance
+#include <memory>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -70,6 +71,9 @@ struct DetectorTimings {
   double boards_ms = 0.0;      ///< linking, stage 5 and stage 7
 };
 
+/// Buffers a detector keeps between calls (board_detector.cpp).
+struct DetectorWorkspace;
+
 class BoardDetector {
  public:
   explicit BoardDetector(const DetectorOptions& options = DetectorOptions());
@@ -77,6 +81,9 @@ class BoardDetector {
   /// Detects every board in a grey image (CV_8UC1, CV_16UC1 or CV_32FC1).
   /// Boards are sorted by centroid u and numbered from 0 in that order.
   /// Throws InvalidInputError on an empty image or an unsupported type.
+  /// The full-size images and the refiner's buffers are kept for the next call, so a
+  /// detector reused on images of one size allocates no new image; a call made while
+  /// another is running (other thread, or a copy of this detector) uses buffers of its own.
   /// With `timings`, the wall time of each stage.
   std::vector<Board> detect(const cv::Mat& grey, DetectorTimings* timings = nullptr) const;
 
@@ -84,6 +91,7 @@ class BoardDetector {
 
  private:
   DetectorOptions options_;
+  std::shared_ptr<DetectorWorkspace> workspace_;
 };
 
 }  // namespace oneshot_calib::core

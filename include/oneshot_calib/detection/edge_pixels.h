@@ -36,5 +36,7 @@ struct EdgePixels {
 /// closest to the gradient; sub-pixel offset from a parabola through the log of
 /// the three magnitudes (exact for a Gaussian-blurred step edge).
 EdgePixels extractEdgePixels(const ImageGradients& gradients, double min_gradient);
+/// The same into *out, reusing its pixel list and index image.
+void extractEdgePixels(const ImageGradients& gradients, double min_gradient, EdgePixels* out);
 
 }  // namespace oneshot_calib::core

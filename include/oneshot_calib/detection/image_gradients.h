@@ -17,5 +17,9 @@ struct ImageGradients {
 /// CV_32FC1 taken as grey levels) to float, applies a 5x5 Gaussian of the given
 /// sigma and the 3x3 Sobel operator. Throws InvalidInputError on other types.
 ImageGradients computeImageGradients(const cv::Mat& grey, double gaussian_sigma_px);
+/// The same into *out, reusing its images when they already have the size: no image
+/// is allocated on a call with an image of the previous call's size. The float
+/// conversion borrows `magnitude`, so no fifth full-size image exists.
+void computeImageGradients(const cv::Mat& grey, double gaussian_sigma_px, ImageGradients* out);
 
 }  // namespace oneshot_calib::core

@@ -64,14 +64,13 @@ core::Board refineWithCornerSubPix(const cv::Mat& grey, const core::Board& start
   return refined;
 }
 
-void gradientPass(const cv::Mat& grey) {
-  cv::Mat image, smoothed, gx, gy, magnitude, direction;
-  grey.convertTo(image, CV_32F);
-  cv::GaussianBlur(image, smoothed, cv::Size(5, 5), 0.8, 0.8, cv::BORDER_REPLICATE);
-  cv::Sobel(smoothed, gx, CV_32F, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
-  cv::Sobel(smoothed, gy, CV_32F, 0, 1, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
-  cv::magnitude(gx, gy, magnitude);
-  cv::phase(gx, gy, direction);
+void gradientPass(const cv::Mat& grey, GradientPassImages* m) {
+  grey.convertTo(m->image, CV_32F);
+  cv::GaussianBlur(m->image, m->smoothed, cv::Size(5, 5), 0.8, 0.8, cv::BORDER_REPLICATE);
+  cv::Sobel(m->smoothed, m->gx, CV_32F, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
+  cv::Sobel(m->smoothed, m->gy, CV_32F, 0, 1, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
+  cv::magnitude(m->gx, m->gy, m->magnitude);
+  cv::phase(m->gx, m->gy, m->direction);
 }
 
 }  // namespace oneshot_calib::tools

@@ -31,8 +31,15 @@ core::Board perturbCorners(const core::Board& board, double max_offset_px, core:
 /// (2 half_window_px + 1)^2, no dead zone, at most 100 iterations or 1e-4 px steps.
 core::Board refineWithCornerSubPix(const cv::Mat& grey, const core::Board& start, int half_window_px);
 
+/// The images of gradientPass, kept between passes.
+struct GradientPassImages {
+  cv::Mat image, smoothed, gx, gy, magnitude, direction;
+};
+
 /// One pass of the detector's front end as plain OpenCV calls: 8-bit -> float,
-/// 5x5 Gaussian (sigma 0.8 px), Sobel x and y, cv::magnitude, cv::phase.
-void gradientPass(const cv::Mat& grey);
+/// 5x5 Gaussian (sigma 0.8 px), Sobel x and y, cv::magnitude, cv::phase; into
+/// *images, which are reused when they already have the size (a warm pass allocates
+/// nothing, as the detector's own buffers are reused).
+void gradientPass(const cv::Mat& grey, GradientPassImages* images);
 
 }  // namespace oneshot_calib::tools
