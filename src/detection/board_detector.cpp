@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
+#include <new>
+#include <utility>
+
+#include <sys/mman.h>
 #include <chrono>
 #include <mutex>
 #include <thread>
@@ -17,8 +22,48 @@
 
 namespace oneshot_calib::core {
 
+namespace {
+
+/// One block of memory for the full-size images of one image size, aligned to and
+/// advised for transparent huge pages: a first call then takes one page fault per
+/// 2 MB instead of one per 4 kB (where the kernel has no huge pages, as many as before).
+class ImageBlock {
+ public:
+  ImageBlock() = default;
+  ImageBlock(const ImageBlock&) = delete;
+  ImageBlock& operator=(const ImageBlock&) = delete;
+  ~ImageBlock() { std::free(data_); }
+  /// Points each of `images` at its own part of the block, sized `size` with 4-byte
+  /// pixels of the given types; reallocates only when the size changes.
+  void assign(const cv::Size& size, const std::vector<std::pair<cv::Mat*, int>>& images) {
+    constexpr size_t kHugePage = size_t{2} << 20;
+    const size_t image_bytes = static_cast<size_t>(size.area()) * 4;
+    const size_t bytes = (image_bytes * images.size() + kHugePage - 1) / kHugePage * kHugePage;
+    if (size != size_ || bytes != bytes_) {
+      std::free(data_);
+      data_ = static_cast<unsigned char*>(std::aligned_alloc(kHugePage, bytes));
+      if (data_ == nullptr) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+      madvise(data_, bytes, MADV_HUGEPAGE);
+#endif
+      size_ = size;
+      bytes_ = bytes;
+    }
+    for (size_t k = 0; k < images.size(); ++k)
+      *images[k].first = cv::Mat(size, images[k].second, data_ + k * image_bytes);
+  }
+
+ private:
+  unsigned char* data_ = nullptr;
+  size_t bytes_ = 0;
+  cv::Size size_;
+};
+
+}  // namespace
+
 struct DetectorWorkspace {
   std::mutex in_use;
+  ImageBlock block;  ///< holds the images of gradients and edges.index
   ImageGradients gradients;
   EdgePixels edges;
   std::vector<CornerRefiner::Workspace> refiners;  ///< one per thread
@@ -57,6 +102,12 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   std::unique_lock<std::mutex> kept(workspace_->in_use, std::try_to_lock);
   DetectorWorkspace own;
   DetectorWorkspace& ws = kept.owns_lock() ? *workspace_ : own;
+  if (!grey.empty())
+    ws.block.assign(grey.size(), {{&ws.gradients.smoothed, CV_32FC1},
+                                  {&ws.gradients.gx, CV_32FC1},
+                                  {&ws.gradients.gy, CV_32FC1},
+                                  {&ws.gradients.magnitude, CV_32FC1},
+                                  {&ws.edges.index, CV_32SC1}});
   const ImageGradients& gradients = ws.gradients;
   computeImageGradients(grey, options_.gaussian_sigma_px, &ws.gradients);
   t.gradients_ms = lapMs(&clock);

@@ -263,7 +263,8 @@ struct SpeedRow {
   double cold_ms = 0.0, warm_ms = 0.0, pass_ms = 0.0;
   long cold_faults = 0;
   double warm_faults = 0.0;  ///< per call
-  core::DetectorTimings stages;  ///< medians of the warm calls
+  core::DetectorTimings cold_stages;  ///< of the first call
+  core::DetectorTimings stages;       ///< medians of the warm calls
   double ratio() const { return warm_ms / pass_ms; }
 };
 
@@ -275,7 +276,7 @@ SpeedRow measureSpeed(const std::string& name, const cv::Mat& image, int threads
   row.image = name;
   row.threads = threads;
   long faults = pageFaults();
-  row.cold_ms = elapsedMs([&] { detector.detect(image); });
+  row.cold_ms = elapsedMs([&] { detector.detect(image, &row.cold_stages); });
   row.cold_faults = pageFaults() - faults;
   std::vector<double> pass_ms, detect_ms;
   std::vector<core::DetectorTimings> stages(kSpeedRuns);
@@ -316,15 +317,20 @@ std::vector<SpeedRow> printSpeed(const std::vector<std::pair<std::string, cv::Ma
       "first / warm | gradients | edge pixels | segments | candidates | refine | boards |\n"
       "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
       kSpeedRuns);
-  for (const SpeedRow& r : rows) {
-    const core::DetectorTimings& t = r.stages;
-    std::printf(
-        "| %s | %d | %.2f ms | %.2f ms | %ld | %.2f ms | %.1f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | "
-        "%.2f |\n",
-        r.image.c_str(), r.threads, r.pass_ms, r.cold_ms, r.cold_faults, r.warm_ms, r.warm_faults, r.ratio(),
-        r.cold_ms / r.warm_ms, t.gradients_ms, t.edge_pixels_ms, t.segments_ms, t.candidates_ms, t.refine_ms,
-        t.boards_ms);
-  }
+  const auto stage_columns = [](const core::DetectorTimings& t) {
+    char text[120];
+    std::snprintf(text, sizeof text, "%.2f | %.2f | %.2f | %.2f | %.2f | %.2f", t.gradients_ms, t.edge_pixels_ms,
+                  t.segments_ms, t.candidates_ms, t.refine_ms, t.boards_ms);
+    return std::string(text);
+  };
+  for (const SpeedRow& r : rows)
+    std::printf("| %s | %d | %.2f ms | %.2f ms | %ld | %.2f ms | %.1f | %.2f | %.2f | %s |\n", r.image.c_str(),
+                r.threads, r.pass_ms, r.cold_ms, r.cold_faults, r.warm_ms, r.warm_faults, r.ratio(),
+                r.cold_ms / r.warm_ms, stage_columns(r.stages).c_str());
+  std::printf("\nFirst calls by stage [ms]:\n\n| image | threads | gradients | edge pixels | segments | candidates | "
+              "refine | boards |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  for (const SpeedRow& r : rows)
+    std::printf("| %s | %d | %s |\n", r.image.c_str(), r.threads, stage_columns(r.cold_stages).c_str());
   std::printf("\nThe first row's first call is the first detection of the process; later first calls reuse "
               "memory the process already has.\n\n");
   return rows;
