@@ -74,7 +74,7 @@ BoardDetector::BoardDetector(const DetectorOptions& options)
   if (options.min_rows < 2 || options.min_cols < 2) throw InvalidInputError("min_rows and min_cols must be at least 2");
   if (options.gaussian_sigma_px <= 0.0) throw InvalidInputError("gaussian_sigma_px must be positive");
   if (options.ransac_iterations < 1) throw InvalidInputError("ransac_iterations must be at least 1");
-  if (options.num_threads < 0) throw InvalidInputError("num_threads must be 0 (one per core) or positive");
+  if (options.detector_threads < 0) throw InvalidInputError("detector_threads must be 0 (one per core) or positive");
 }
 
 namespace {
@@ -125,7 +125,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   std::vector<RefinedCorner> refined(candidates.size());
   std::vector<char> dropped(candidates.size());
   std::atomic<size_t> next{0};
-  const int threads = threadCount(options_.num_threads, candidates.size());
+  const int threads = threadCount(options_.detector_threads, candidates.size());
   if (ws.refiners.size() < static_cast<size_t>(threads)) ws.refiners.resize(threads);
   const auto work = [&](CornerRefiner::Workspace* workspace) {
     for (size_t i = next++; i < candidates.size(); i = next++)
@@ -147,7 +147,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
       board.corners_px.push_back(refined[index].position_px);
       board.covariances_px2.push_back(refined[index].covariance_px2);
     }
-    if (options_.repair_grid_outliers) repairGridOutliers(&board, GridConsistencyOptions());
+    if (options_.repair_grid_outliers) repairGridOutliers(&board, options_.grid_consistency);
     boards.push_back(std::move(board));
   }
   std::sort(boards.begin(), boards.end(), [](const Board& a, const Board& b) { return a.centroid().x < b.centroid().x; });

@@ -43,9 +43,19 @@ using namespace oneshot_calib;
 
 namespace {
 
-const char* const kUsage =
-    "benchmark_detector [--seeds N] [--quick] [--conditions nominal,blurred,overexposed,rolled] "
-    "[--csv OUT.csv] [--kitti PATH] [--speed-only]";
+tools::ToolUsage usage() {
+  tools::ToolUsage usage("benchmark_detector [--seeds N] [--quick] [--conditions LIST] [--csv OUT.csv] [--kitti PATH] "
+                         "[--speed-only]",
+                         "The detector benchmark (docs/benchmarks.md): ours against OpenCV on rendered scenes and the\n"
+                         "real KITTI frame; markdown tables. Exit code 3: a target missed.");
+  usage.option("seeds", "N", "scenes 1 to N per condition", "5")
+      .flag("quick", "2 seeds instead of 5")
+      .option("conditions", "LIST", "comma-separated subset of nominal,blurred,overexposed,rolled", "all")
+      .option("csv", "OUT.csv", "also write the summary table as CSV")
+      .option("kitti", "PATH", "the real frame", "../shared/data/kitti_garage_left.png beside the checkout")
+      .flag("speed-only", "only the speed table (first call, warm, page faults, stages, 1 and 2 threads) and its targets");
+  return usage;
+}
 
 constexpr int kDefaultSeeds = 5;
 constexpr int kQuickSeeds = 2;
@@ -270,7 +280,7 @@ struct SpeedRow {
 
 SpeedRow measureSpeed(const std::string& name, const cv::Mat& image, int threads) {
   core::DetectorOptions options;
-  options.num_threads = threads;
+  options.detector_threads = threads;
   const core::BoardDetector detector(options);
   SpeedRow row;
   row.image = name;
@@ -484,14 +494,13 @@ std::vector<Condition> selectConditions(const tools::CommandLine& args) {
   return selected;
 }
 
-int run(int argc, char** argv) {
-  const tools::CommandLine args(argc, argv, {"seeds", "conditions", "csv", "kitti"}, {"quick", "speed-only"});
+int run(const tools::CommandLine& args) {
   const int seeds = static_cast<int>(args.number("seeds", args.has("quick") ? kQuickSeeds : kDefaultSeeds));
   if (seeds < 1) throw tools::UsageError("--seeds must be at least 1");
   const std::vector<Condition> conditions = selectConditions(args);
   cv::setNumThreads(1);
   std::printf("benchmark_detector: OpenCV %s, cv::setNumThreads(1): %d thread(s); the detector refines corners in "
-              "the threads its num_threads says (speed table: 1 and 2, elsewhere one per core)\n\n",
+              "the threads its detector_threads says (speed table: 1 and 2, elsewhere one per core)\n\n",
               CV_VERSION, cv::getNumThreads());
 
   // Speed first, so that the first call on the real frame is the process's first detection.
@@ -548,11 +557,9 @@ int run(int argc, char** argv) {
   } else {
     std::printf("- %s: skipped (%s)\n", kitti_target, args.has("speed-only") ? "--speed-only" : "frame not found");
   }
-  return all ? 0 : 1;
+  return all ? tools::kExitSuccess : tools::kExitFailed;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return tools::runTool(kUsage, [&] { return run(argc, argv); });
-}
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

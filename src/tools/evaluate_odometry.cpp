@@ -14,6 +14,7 @@
 #include "oneshot_calib/odometry/devkit_files.h"
 #include "oneshot_calib/odometry/odometry_metric.h"
 #include "support/command_line.h"
+#include "support/image_sources.h"
 #include "support/line_plot.h"
 
 using namespace oneshot_calib;
@@ -21,8 +22,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kUsage =
-    "evaluate_odometry --gt GT_DIR_OR_FILE --result RESULT_DIR_OR_FILE [--sequences 00,05] [--out DIR]";
+tools::ToolUsage usage() {
+  tools::ToolUsage usage(
+      "evaluate_odometry --gt GT_DIR_OR_FILE --result RESULT_DIR_OR_FILE [--sequences 00,05] [--out DIR]",
+      "The KITTI odometry metric as the devkit computes it: t_err [%] and r_err [deg/100 m] per sequence and\n"
+      "pooled; with --out the devkit's errors/, plot_error/, stats.txt and PNG plots.");
+  usage.option("gt", "GT_DIR_OR_FILE", "ground-truth poses: a file, or a folder of NN.txt (required)")
+      .option("result", "RESULT_DIR_OR_FILE", "estimated poses: a file, or a folder of NN.txt (required)")
+      .option("sequences", "00,05", "the sequences of the folders to evaluate", "every NN.txt of --result")
+      .option("out", "DIR", "write the devkit's files and plots there");
+  return usage;
+}
 
 struct Sequence {
   std::string name;  ///< e.g. "00"
@@ -86,7 +96,7 @@ void writePlots(const fs::path& out, const std::string& name, const core::PoseSe
     truth_path.points.emplace_back(truth[i](0, 3), truth[i](2, 3));
     estimate_path.points.emplace_back(estimate[i](0, 3), estimate[i](2, 3));
   }
-  tools::writePng((out / "plot_path" / (name + ".png")).string(),
+  tools::writeImageFile((out / "plot_path" / (name + ".png")).string(),
                   tools::drawLinePlot({truth_path, estimate_path}, {"Sequence " + name, "x [m]", "z [m]"}, size, true,
                                       {0.0, 0.0}));
   const std::vector<core::BinnedError> by_length = core::errorsByLength(errors);
@@ -106,13 +116,12 @@ void writePlots(const fs::path& out, const std::string& name, const core::PoseSe
       for (cv::Point2d& point : series.points) point.x *= 3.6;  // the devkit plots km/h
     }
     const std::string y_label = figure.rotation ? "Rotation error [deg/100 m]" : "Translation error [%]";
-    tools::writePng((out / "plot_error" / (name + "_" + figure.suffix + ".png")).string(),
+    tools::writeImageFile((out / "plot_error" / (name + "_" + figure.suffix + ".png")).string(),
                     tools::drawLinePlot({series}, {"Sequence " + name, figure.x_label, y_label}, size));
   }
 }
 
-int run(int argc, char** argv) {
-  const tools::CommandLine args(argc, argv, {"gt", "result", "sequences", "out"});
+int run(const tools::CommandLine& args) {
   const std::vector<Sequence> list = sequences(args);
   const fs::path out = args.valueOr("out", "");
   // Every file is read and checked before anything is printed or written.
@@ -168,9 +177,9 @@ int run(int argc, char** argv) {
     core::writeStats((out / "stats.txt").string(), all);
     std::printf("\nwrote %s: errors/, plot_error/, plot_path/, stats.txt\n", out.string().c_str());
   }
-  return 0;
+  return tools::kExitSuccess;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return tools::runTool(kUsage, [&] { return run(argc, argv); }); }
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }

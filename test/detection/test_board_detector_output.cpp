@@ -107,7 +107,7 @@ void expectSameBoards(const std::string& what, const std::vector<Board>& actual,
 
 std::map<std::string, std::vector<Board>> detectAll(const std::map<std::string, cv::Mat>& images, int threads) {
   DetectorOptions options;
-  options.num_threads = threads;
+  options.detector_threads = threads;
   const BoardDetector detector(options);
   std::map<std::string, std::vector<Board>> outputs;
   for (const auto& [name, image] : images) outputs[name] = detector.detect(image);

@@ -1,6 +1,6 @@
 // cfg/BoardDetector.cfg (dynamic_reconfigure) against core::DetectorOptions: the same
-// names, types and defaults, so that the list in the cfg file cannot drift from the
-// struct (forEachDetectorOption), and a reconfiguration sets every field.
+// names, types, defaults and ranges, so that the list in the cfg file cannot drift from
+// the struct's schema (detector_options_schema.h), and a reconfiguration sets every field.
 #include <gtest/gtest.h>
 
 #include <boost/any.hpp>
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "oneshot_calib/BoardDetectorConfig.h"
-#include "oneshot_calib/detection/detector_option_fields.h"
+#include "oneshot_calib/detection/detector_options_schema.h"
 #include "oneshot_calib/ros/board_detector_node.h"
 
 namespace oneshot_calib {
@@ -25,13 +25,21 @@ TEST(BoardDetectorConfig, HasEveryDetectorOptionWithItsTypeAndDefault) {
   const std::map<std::string, boost::any> defaults = configValues(BoardDetectorConfig::__getDefault__());
   std::set<std::string> fields;
   core::DetectorOptions options;
-  core::forEachDetectorOption(options, [&](const char* name, auto& field) {
+  const std::map<std::string, boost::any> minima = configValues(BoardDetectorConfig::__getMin__());
+  const std::map<std::string, boost::any> maxima = configValues(BoardDetectorConfig::__getMax__());
+  core::forEachOption(options, [&](const core::OptionSpec& spec, auto& field) {
     using Field = std::decay_t<decltype(field)>;
+    const std::string name = spec.name;
     fields.insert(name);
     const auto value = defaults.find(name);
     ASSERT_NE(value, defaults.end()) << "cfg/BoardDetector.cfg lacks " << name;
     ASSERT_EQ(value->second.type(), typeid(Field)) << name << ": another type in the cfg file";
     EXPECT_EQ(boost::any_cast<Field>(value->second), field) << name << ": another default in the cfg file";
+    if constexpr (!std::is_same_v<Field, bool>) {
+      // The slider's range lies inside the schema's range (it may be narrower).
+      EXPECT_GE(static_cast<double>(boost::any_cast<Field>(minima.at(name))), spec.min) << name << ": cfg minimum";
+      EXPECT_LE(static_cast<double>(boost::any_cast<Field>(maxima.at(name))), spec.max) << name << ": cfg maximum";
+    }
   });
   for (const auto& [name, value] : defaults) EXPECT_EQ(fields.count(name), 1U) << name << " is no DetectorOptions field";
 }

@@ -19,6 +19,7 @@
 #include <opencv2/core.hpp>
 
 #include "oneshot_calib/detection/board.h"
+#include "oneshot_calib/detection/grid_consistency.h"
 
 namespace oneshot_calib::core {
 
@@ -58,7 +59,9 @@ struct DetectorOptions {
   int min_cols = 3;
   /// Threads refining the corner candidates; 0: one per core. The output is the same
   /// for any number of threads.
-  int num_threads = 0;
+  int detector_threads = 0;
+  /// The grid-consistency stage (with repair_grid_outliers).
+  GridConsistencyOptions grid_consistency;
 };
 
 /// Wall time of each stage of one detect() call [ms].

@@ -73,7 +73,9 @@ class CornerRefiner {
     double a = 0, b = 0, c = 0;
     double var_a = 0;
   };
-  /// Appends the usable points of `segment` (none if -1) to samples->all.
+  /// Appends the points of `segment` (none if -1) in the local frame to samples->all,
+  /// those nearer than the exclusion to either end of its span left out (a short
+  /// segment keeps its two most central).
   void collectSamples(int segment, bool before, const cv::Point2d& origin, const cv::Point2d& t, const cv::Point2d& n,
                       Workspace* ws) const;
   /// Fits the edge through segments `before` and `after` (either may be -1) in the

@@ -16,12 +16,13 @@
 ///                                         outcome of the last finished solve
 /// Calls       left/set_camera_info, right/set_camera_info  (sensor_msgs/SetCameraInfo,
 ///                                         only with ~commit_to_driver) after each solve
-/// Parameters  ~square_size      0.0995    checkerboard square [m]
+/// Parameters  ~<field>          one per field of core::CalibrationOptions and
+///                                         core::CalibrationOutputOptions (their schemas;
+///                                         e.g. ~square_m, ~fixed, ~size_rect_px)
 ///             ~min_frames       1         solve by itself once this many frames came in
 ///                                         (0: only on ~calibrate)
 ///             ~max_frames       100       frames kept; beyond, the oldest is dropped
 ///                                         (throttled warning)
-///             ~rect_width, ~rect_height   1242, 375: rectified size [px]
 ///             ~output_dir       ""        when set, calib_cam_to_cam.txt, left.yaml,
 ///                                         right.yaml and report.yaml are written there
 ///             ~left_frame_id    camera_gray_left
@@ -70,6 +71,9 @@ class StereoCalibratorNode {
 
  private:
   using DetectionsPtr = oneshot_calib::BoardDetectionsConstPtr;
+
+  /// Every private parameter: the options' schema fields and the node's own.
+  void readParameters();
 
   void onPair(const DetectionsPtr& left, const DetectionsPtr& right);
   void onUnpaired(const DetectionsPtr& msg, core::CameraId camera);

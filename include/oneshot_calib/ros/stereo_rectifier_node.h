@@ -14,16 +14,18 @@
 ///                       right/camera_info (as the calibrator publishes them) and is
 ///                       replaced whenever a different one arrives; camera_info with
 ///                       binning or an ROI is rejected (throttled error)
-///   ~rect_width, ~rect_height  size of the rectified images [px]; 0 (default): the
+///   ~size_rect_px       size of the rectified images, WIDTHxHEIGHT [px]; 0x0 (default): the
 ///                       calibration's, i.e. a file's S_rect, a camera_info's image size
 ///                       (the raw size, as image_proc does). The calibrator's P_rect is
-///                       made for its own ~rect_width/~rect_height (KITTI: 1242x375):
+///                       made for its own ~size_rect_px (KITTI: 1242x375):
 ///                       give the rectifier the same
 ///   ~input_calibration  if set, the input images were rectified with this
 ///                       calibration (same formats) and are re-rectified through
 ///                       one composed map
 ///   ~interpolation      nearest | linear (default) | cubic | lanczos; also a
 ///                       dynamic_reconfigure parameter (cfg/StereoRectifier.cfg)
+///   ~border_value       grey level of pixels with no source (default 0); both are
+///                       the core::RectifierOptions fields (their schema)
 ///   ~image_transport    transport of the input images (default raw)
 ///   ~approximate_sync   false: pair images of the same stamp; true: the closest stamps
 ///   ~queue_size         10: images per side waiting for a partner
@@ -80,6 +82,9 @@ class StereoRectifierNode {
     std::optional<Calibration> calibration;
   };
 
+  /// Every private parameter (the RectifierOptions schema's fields and the node's own);
+  /// reads ~input_calibration.
+  void readParameters();
   void setUpCamera(Camera& camera, core::CameraId side);
   void updateSubscriptions();
   void onCameraInfo(Camera& camera, const sensor_msgs::CameraInfoConstPtr& msg);
@@ -87,7 +92,7 @@ class StereoRectifierNode {
   void rectify(Camera& camera, const sensor_msgs::ImageConstPtr& msg);
   void publishRowLines(Camera& camera, const cv_bridge::CvImageConstPtr& rectified);
   void onReconfigure(const StereoRectifierConfig& config, uint32_t level);
-  /// Builds the camera's rectifier for `target` at ~rect_width x ~rect_height (if set),
+  /// Builds the camera's rectifier for `target` at ~size_rect_px (if set),
   /// from ~input_calibration's rectified images if set. Locks mutex_.
   void setCalibration(Camera& camera, const core::RectifiedCamera& target);
   Calibration makeCalibration(const Camera& camera, const core::RectifiedCamera& target) const;
@@ -100,6 +105,7 @@ class StereoRectifierNode {
   int row_lines_px_ = 0;
   cv::Size rect_size_px_{0, 0};
   StereoSyncOptions sync_options_;
+  std::string calibration_file_;
   std::optional<core::StereoCalibration> input_calibration_;
   CallbackGuard guard_{"stereo_rectifier"};
   mutable std::mutex mutex_;  ///< guards options_ and the cameras' calibration
