@@ -21,6 +21,16 @@ void expectSameInfo(const CameraInfoCalibration& a, const CameraInfoCalibration&
   EXPECT_LT((a.P - b.P).cwiseAbs().maxCoeff(), tolerance * 1e3);
 }
 
+/// readCameraInfoYaml(path) throws IoError with `fragment` in the message.
+void expectRejected(const std::string& path, const std::string& fragment) {
+  try {
+    readCameraInfoYaml(path);
+    ADD_FAILURE() << "accepted " << path;
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
 TEST(CameraInfoYaml, WriteThenReadGivesTheSameNumbers) {
   const StereoCalibration calibration = test::kittiRigCalibration();
   for (const CameraId side : kStereoCameras) {
@@ -93,6 +103,90 @@ TEST(CameraInfoYaml, MissingOrMalformedKeysNameFileAndKey) {
   expectError(head + K + "distortion_model: equidistant\n", "distortion_model");
   expectError(head + K + "distortion_model: plumb_bob\n", "distortion_coefficients");
   expectError("image_width: [1\n", path);
+  std::remove(path.c_str());
+}
+
+TEST(CameraInfoYaml, RejectsNonFiniteOrImpossibleNumbersAndAbsurdSizesNamingTheKey) {
+  const std::string path = test::temporaryPath("invalid.yaml");
+  const auto matrix = [](const std::string& key, int rows, int cols, const std::string& data) {
+    return key + ":\n  rows: " + std::to_string(rows) + "\n  cols: " + std::to_string(cols) + "\n  data: [" + data + "]\n";
+  };
+  const std::string K = matrix("camera_matrix", 3, 3, "500, 0, 320, 0, 500, 240, 0, 0, 1");
+  const std::string D = "distortion_model: plumb_bob\n" + matrix("distortion_coefficients", 1, 5, "-0.1, 0.01, 0, 0, 0");
+  const std::string R = matrix("rectification_matrix", 3, 3, "1, 0, 0, 0, 1, 0, 0, 0, 1");
+  const std::string P = matrix("projection_matrix", 3, 4, "480, 0, 321, 0, 0, 480, 241, 0, 0, 0, 1, 0");
+  const std::string head = "image_width: 640\nimage_height: 480\ncamera_name: left\n";
+  std::ofstream(path) << head + K + D + R + P;
+  EXPECT_NO_THROW(readCameraInfoYaml(path));
+  const auto expectError = [&](const std::string& contents, const std::string& key, const std::string& fragment) {
+    std::ofstream(path) << contents;
+    try {
+      readCameraInfoYaml(path);
+      ADD_FAILURE() << "accepted " << fragment << " in " << key;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(path + ": key " + key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  const std::string tail = K + D + R + P;
+  expectError("image_width: 65535\nimage_height: 65535\ncamera_name: left\n" + tail, "image_width", "pixels");
+  expectError("image_width: 0\nimage_height: 480\ncamera_name: left\n" + tail, "image_width", "not an image size");
+  expectError(head + matrix("camera_matrix", 3, 3, ".nan, 0, 320, 0, 500, 240, 0, 0, 1") + D + R + P, "camera_matrix",
+              "not finite");
+  expectError(head + matrix("camera_matrix", 3, 3, "-980, 0, 320, 0, 500, 240, 0, 0, 1") + D + R + P, "camera_matrix",
+              "focal length not positive");
+  expectError(head + K + "distortion_model: plumb_bob\n" + matrix("distortion_coefficients", 1, 5, "1e30, 0, 0, 0, 0") +
+                  R + P,
+              "distortion_coefficients", "distortion coefficient");
+  expectError(head + K + "distortion_model: plumb_bob\n" + matrix("distortion_coefficients", 1, 5, "0, .inf, 0, 0, 0") +
+                  R + P,
+              "distortion_coefficients", "not finite");
+  expectError(head + K + D + matrix("rectification_matrix", 3, 3, "0, 0, 0, 0, 0, 0, 0, 0, 0") + P,
+              "rectification_matrix", "not a rotation");
+  expectError(head + K + D + R + matrix("projection_matrix", 3, 4, "0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0"),
+              "projection_matrix", "focal length not positive");
+  std::remove(path.c_str());
+}
+
+TEST(CameraInfoYaml, DeeplyNestedYamlIsRejectedBeforeTheParser) {
+  // Without the guard, cv::FileStorage overflows the stack on this (issue 12).
+  const std::string path = test::temporaryPath("deep.yaml");
+  std::ofstream(path) << "image_width: " << std::string(100000, '[') << "\n";
+  expectRejected(path, path + ":1: nested deeper than 64 levels");
+  std::remove(path.c_str());
+}
+
+TEST(CameraInfoYaml, ParserErrorsOtherThanCvExceptionBecomeIoError) {
+  // Found by fuzz_camera_info_yaml: an empty key ("  :") made cv::FileStorage throw
+  // std::length_error, which escaped the reader.
+  const std::string path = "test/data/fuzz_camera_info_length_error.yaml";
+  expectRejected(path, path + ": not a YAML file");
+}
+
+TEST(CameraInfoYaml, ControlCharactersAreRejectedBeforeTheParser) {
+  // Found by fuzz_camera_info_yaml: this file (a vertical tab among other bytes) kept
+  // cv::FileStorage's YAML parser busy without end.
+  const std::string path = "test/data/fuzz_camera_info_parser_hang.yaml";
+  // Its line 2 is also indented less than line 1: either check stops it.
+  expectRejected(path, path + ":2: ");
+  const std::string vertical_tab = test::temporaryPath("vt.yaml");
+  std::ofstream(vertical_tab) << "image_width: 640\nimage_height: 480\x0b\n";
+  expectRejected(vertical_tab, vertical_tab + ":2: control character 11");
+  std::remove(vertical_tab.c_str());
+}
+
+TEST(CameraInfoYaml, ALineIndentedLessThanTheFirstIsRejectedBeforeTheParser) {
+  // Found by fuzz_camera_info_yaml: another endless loop of cv::FileStorage's YAML parser
+  // (reduced, " w:9\ncaM-\no": a first line indented more than the next).
+  const std::string path = "test/data/fuzz_camera_info_parser_hang_indent.yaml";
+  expectRejected(path, path + ":2: indented less than the first line");
+}
+
+TEST(CameraInfoYaml, AKeyOfAListIsAnIoErrorNotACvException) {
+  // cv::FileNode::operator[] asserts (cv::Exception) on a node that is not a map.
+  const std::string path = test::temporaryPath("list.yaml");
+  std::ofstream(path) << "image_width: 640\nimage_height: 480\ncamera_name: left\ncamera_matrix: [1, 2]\n";
+  expectRejected(path, path + ": unexpected structure");
   std::remove(path.c_str());
 }
 

@@ -11,6 +11,7 @@
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/odometry/devkit_files.h"
 #include "oneshot_calib/odometry/odometry_metric.h"
+#include "support/temp_dir.h"
 
 using namespace oneshot_calib::core;
 namespace fs = std::filesystem;
@@ -40,18 +41,7 @@ PoseSequence drive(int frames, double step_m, double yaw_rad_per_frame = 0.0) {
   return poses;
 }
 
-class TempDir : public ::testing::Test {
- protected:
-  void SetUp() override {
-    char pattern[] = "/tmp/oneshot_odometry_XXXXXX";
-    ASSERT_NE(mkdtemp(pattern), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
-
-using DevkitEquality = TempDir;
+using DevkitEquality = oneshot_calib::test::TempDirTest;
 
 // Our errors/NN.txt and plot_error files equal the devkit's shipped ones, line for line.
 TEST_F(DevkitEquality, ErrorFilesEqualTheDevkitsOnEveryPublishedTrajectory) {
@@ -149,7 +139,7 @@ TEST(OdometryMetric, BinsNeedThreeSegments) {
   EXPECT_FLOAT_EQ(errorsBySpeed(errors)[0].bin, 10.0f);
 }
 
-using PoseFiles = TempDir;
+using PoseFiles = oneshot_calib::test::TempDirTest;
 
 TEST_F(PoseFiles, RoundTrip) {
   const PoseSequence poses = drive(20, 0.7, 0.01);
@@ -161,6 +151,17 @@ TEST_F(PoseFiles, RoundTrip) {
   for (size_t i = 0; i < poses.size(); ++i) {
     for (int k = 0; k < 16; ++k) EXPECT_NEAR(read[i](k), poses[i](k), 1e-6 * std::max(1.0, std::abs(poses[i](k))));
   }
+}
+
+TEST_F(PoseFiles, SubnormalAndOverflowingNumbers) {
+  // Its own "%e" output of a subnormal number is read back; 1e999 is not finite.
+  PoseSequence poses(1, Eigen::Matrix4d::Identity());
+  poses[0](0, 3) = 5e-320;
+  const std::string path = (dir_ / "tiny.txt").string();
+  writePoseFile(path, poses);
+  EXPECT_NEAR(readPoseFile(path)[0](0, 3), 5e-320, 1e-322);
+  std::ofstream(path) << "1 0 0 1e999 0 1 0 0 0 0 1 0\n";
+  EXPECT_THROW(readPoseFile(path), IoError);
 }
 
 TEST_F(PoseFiles, BadLinesAreErrorsNamingFileAndLine) {
