@@ -34,6 +34,8 @@ repair_grid_outliers: true
 # Smallest board returned [inner corners].
 min_rows: 3
 min_cols: 3
+# Threads refining the corner candidates; 0: one per core (same output for any number) [-].
+detector_threads: 0
 # Grid consistency (with repair_grid_outliers): a corner outlier_sigma [-] standard
 # deviations (and at least min_outlier_px [px]) from its grid prediction is replaced by
 # it, one beyond gross_error_px [px] whatever its variance; at most max_replaced_fraction

@@ -1,6 +1,15 @@
 #include "oneshot_calib/detection/board_detector.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <utility>
+
+#include <sys/mman.h>
+#include <chrono>
+#include <mutex>
+#include <thread>
 
 #include "oneshot_calib/detection/corner_graph.h"
 #include "oneshot_calib/detection/corner_refiner.h"
@@ -13,23 +22,121 @@
 
 namespace oneshot_calib::core {
 
-BoardDetector::BoardDetector(const DetectorOptions& options) : options_(options) {
+namespace {
+
+/// One block of memory for the full-size images of one image size, aligned to and
+/// advised for transparent huge pages: a first call then takes one page fault per
+/// 2 MB instead of one per 4 kB (where the kernel has no huge pages, as many as before).
+class ImageBlock {
+ public:
+  ImageBlock() = default;
+  ImageBlock(const ImageBlock&) = delete;
+  ImageBlock& operator=(const ImageBlock&) = delete;
+  ~ImageBlock() { std::free(data_); }
+  /// Points each of `images` at its own part of the block, sized `size` with 4-byte
+  /// pixels of the given types; reallocates only when the size changes.
+  void assign(const cv::Size& size, const std::vector<std::pair<cv::Mat*, int>>& images) {
+    constexpr size_t kHugePage = size_t{2} << 20;
+    const size_t image_bytes = static_cast<size_t>(size.area()) * 4;
+    const size_t bytes = (image_bytes * images.size() + kHugePage - 1) / kHugePage * kHugePage;
+    if (size != size_ || bytes != bytes_) {
+      std::free(data_);
+      data_ = static_cast<unsigned char*>(std::aligned_alloc(kHugePage, bytes));
+      if (data_ == nullptr) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+      madvise(data_, bytes, MADV_HUGEPAGE);
+#endif
+      size_ = size;
+      bytes_ = bytes;
+    }
+    for (size_t k = 0; k < images.size(); ++k)
+      *images[k].first = cv::Mat(size, images[k].second, data_ + k * image_bytes);
+  }
+
+ private:
+  unsigned char* data_ = nullptr;
+  size_t bytes_ = 0;
+  cv::Size size_;
+};
+
+}  // namespace
+
+struct DetectorWorkspace {
+  std::mutex in_use;
+  ImageBlock block;  ///< holds the images of gradients and edges.index
+  ImageGradients gradients;
+  EdgePixels edges;
+  std::vector<CornerRefiner::Workspace> refiners;  ///< one per thread
+};
+
+BoardDetector::BoardDetector(const DetectorOptions& options)
+    : options_(options), workspace_(std::make_shared<DetectorWorkspace>()) {
   if (options.min_rows < 2 || options.min_cols < 2) throw InvalidInputError("min_rows and min_cols must be at least 2");
   if (options.gaussian_sigma_px <= 0.0) throw InvalidInputError("gaussian_sigma_px must be positive");
   if (options.ransac_iterations < 1) throw InvalidInputError("ransac_iterations must be at least 1");
+  if (options.detector_threads < 0) throw InvalidInputError("detector_threads must be 0 (one per core) or positive");
 }
 
-std::vector<Board> BoardDetector::detect(const cv::Mat& grey) const {
-  const ImageGradients gradients = computeImageGradients(grey, options_.gaussian_sigma_px);
-  const EdgePixels edges = extractEdgePixels(gradients, options_.min_gradient);
-  const std::vector<EdgeSegment> segments = groupEdgeSegments(edges, options_.min_segment_length_px);
-  std::vector<CornerCandidate> candidates = findCornerCandidates(segments, options_);
+namespace {
 
+/// Milliseconds since *start; resets *start to now.
+double lapMs(std::chrono::steady_clock::time_point* start) {
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - *start).count();
+  *start = now;
+  return ms;
+}
+
+int threadCount(int requested, size_t jobs) {
+  const int cores = std::max(1u, std::thread::hardware_concurrency());
+  const int wanted = requested > 0 ? requested : cores;
+  return static_cast<int>(std::min<size_t>(static_cast<size_t>(wanted), std::max<size_t>(jobs, 1)));
+}
+
+}  // namespace
+
+std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* timings) const {
+  DetectorTimings local;
+  DetectorTimings& t = timings != nullptr ? *timings : local;
+  auto clock = std::chrono::steady_clock::now();
+  std::unique_lock<std::mutex> kept(workspace_->in_use, std::try_to_lock);
+  DetectorWorkspace own;
+  DetectorWorkspace& ws = kept.owns_lock() ? *workspace_ : own;
+  if (!grey.empty())
+    ws.block.assign(grey.size(), {{&ws.gradients.smoothed, CV_32FC1},
+                                  {&ws.gradients.gx, CV_32FC1},
+                                  {&ws.gradients.gy, CV_32FC1},
+                                  {&ws.gradients.magnitude, CV_32FC1},
+                                  {&ws.edges.index, CV_32SC1}});
+  const ImageGradients& gradients = ws.gradients;
+  computeImageGradients(grey, options_.gaussian_sigma_px, &ws.gradients);
+  t.gradients_ms = lapMs(&clock);
+  const EdgePixels& edges = ws.edges;
+  extractEdgePixels(gradients, options_.min_gradient, &ws.edges);
+  t.edge_pixels_ms = lapMs(&clock);
+  const std::vector<EdgeSegment> segments = groupEdgeSegments(edges, options_.min_segment_length_px);
+  t.segments_ms = lapMs(&clock);
+  std::vector<CornerCandidate> candidates = findCornerCandidates(segments, options_);
+  t.candidates_ms = lapMs(&clock);
+
+  // Each candidate refines on its own: the threads take the next one in turn and the
+  // result does not depend on which thread refined it.
   const CornerRefiner refiner(gradients, edges, segments, options_);
   std::vector<RefinedCorner> refined(candidates.size());
-  std::vector<bool> dropped(candidates.size());
-  for (size_t i = 0; i < candidates.size(); ++i) dropped[i] = !refiner.refine(candidates[i], &refined[i]);
-  linkCornerCandidates(&candidates, dropped, segments.size());
+  std::vector<char> dropped(candidates.size());
+  std::atomic<size_t> next{0};
+  const int threads = threadCount(options_.detector_threads, candidates.size());
+  if (ws.refiners.size() < static_cast<size_t>(threads)) ws.refiners.resize(threads);
+  const auto work = [&](CornerRefiner::Workspace* workspace) {
+    for (size_t i = next++; i < candidates.size(); i = next++)
+      dropped[i] = !refiner.refine(candidates[i], &refined[i], workspace);
+  };
+  std::vector<std::thread> helpers;
+  for (int k = 1; k < threads; ++k) helpers.emplace_back(work, &ws.refiners[k]);
+  work(&ws.refiners[0]);
+  for (std::thread& helper : helpers) helper.join();
+  t.refine_ms = lapMs(&clock);
+  linkCornerCandidates(&candidates, std::vector<bool>(dropped.begin(), dropped.end()), segments.size());
 
   std::vector<Board> boards;
   for (const CornerGrid& grid : assembleGrids(candidates, options_.min_rows, options_.min_cols)) {
@@ -45,6 +152,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey) const {
   }
   std::sort(boards.begin(), boards.end(), [](const Board& a, const Board& b) { return a.centroid().x < b.centroid().x; });
   for (size_t i = 0; i < boards.size(); ++i) boards[i].id = static_cast<int>(i);
+  t.boards_ms = lapMs(&clock);
   return boards;
 }
 

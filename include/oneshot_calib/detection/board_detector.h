@@ -13,6 +13,7 @@
 ///   grid_assembler   -> integer grid coordinates, consistency checks, full rectangles
 ///   corner_refiner   -> RANSAC fit of each corner's two lines (local, curvature-aware),
 ///                       intersection and its covariance
+#include <memory>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -56,9 +57,25 @@ struct DetectorOptions {
   /// Smallest board returned [inner corners].
   int min_rows = 3;
   int min_cols = 3;
+  /// Threads refining the corner candidates; 0: one per core. The output is the same
+  /// for any number of threads.
+  int detector_threads = 0;
   /// The grid-consistency stage (with repair_grid_outliers).
   GridConsistencyOptions grid_consistency;
 };
+
+/// Wall time of each stage of one detect() call [ms].
+struct DetectorTimings {
+  double gradients_ms = 0.0;   ///< stage 1
+  double edge_pixels_ms = 0.0; ///< stage 2
+  double segments_ms = 0.0;    ///< stage 3
+  double candidates_ms = 0.0;  ///< stage 4: corner candidates
+  double refine_ms = 0.0;      ///< stage 6
+  double boards_ms = 0.0;      ///< linking, stage 5 and stage 7
+};
+
+/// Buffers a detector keeps between calls (board_detector.cpp).
+struct DetectorWorkspace;
 
 class BoardDetector {
  public:
@@ -67,12 +84,17 @@ class BoardDetector {
   /// Detects every board in a grey image (CV_8UC1, CV_16UC1 or CV_32FC1).
   /// Boards are sorted by centroid u and numbered from 0 in that order.
   /// Throws InvalidInputError on an empty image or an unsupported type.
-  std::vector<Board> detect(const cv::Mat& grey) const;
+  /// The full-size images and the refiner's buffers are kept for the next call, so a
+  /// detector reused on images of one size allocates no new image; a call made while
+  /// another is running (other thread, or a copy of this detector) uses buffers of its own.
+  /// With `timings`, the wall time of each stage.
+  std::vector<Board> detect(const cv::Mat& grey, DetectorTimings* timings = nullptr) const;
 
   const DetectorOptions& options() const { return options_; }
 
  private:
   DetectorOptions options_;
+  std::shared_ptr<DetectorWorkspace> workspace_;
 };
 
 }  // namespace oneshot_calib::core
