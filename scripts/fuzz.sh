@@ -5,8 +5,9 @@
 # Prints executions and findings per target; crash, leak and timeout inputs are kept
 # in build_fuzz/findings/<name>/. Exits 1 when any target found something.
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET (default 600)] [TARGET...]
-# FUZZ_SEED=N fixes libFuzzer's seed (CI: the same mutations on every run, so that a run
-# fails only for a change, not for the luck of the draw); unset: a new seed each run.
+# FUZZ_SEED=N fixes libFuzzer's seed and FUZZ_RUNS=N stops each target after N inputs:
+# together the same inputs on every run (CI: a run fails for a change, not for the luck of
+# the draw; SECONDS_PER_TARGET still caps the time). Unset: a new seed, runs until the time.
 set -euo pipefail
 export PATH=/usr/bin:$PATH
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -48,7 +49,7 @@ for target in "${TARGETS[@]}"; do
   mkdir -p "$corpus" "$findings"
   cp -n "$ROOT/test/fuzz/corpus/$name"/* "$corpus"/ 2> /dev/null || true
   # Each input at most 10 s (a hang is a finding), 2 GB of memory; one process.
-  nice -n 10 "$BUILD/$target" -max_total_time="$SECONDS_PER_TARGET" -seed="${FUZZ_SEED:-0}" -timeout=10 -rss_limit_mb=2048 \
+  nice -n 10 "$BUILD/$target" -max_total_time="$SECONDS_PER_TARGET" -seed="${FUZZ_SEED:-0}" -runs="${FUZZ_RUNS:--1}" -timeout=10 -rss_limit_mb=2048 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" > "$log" 2>&1 || true
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   found=$(find "$findings" -type f | wc -l)

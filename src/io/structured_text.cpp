@@ -94,9 +94,12 @@ void checkStructuredText(const std::string& text, StructuredFormat format, const
     if (format == StructuredFormat::kYaml && (i == 0 || text[i - 1] == '\n')) {
       block = blockDepth(text, i, &indents);
       if (block < 0) throw IoError(where(i) + ": indented less than the first line");
-      // A directive belongs before the document; one further down ("----a\n%\n\r") is
-      // another endless loop of OpenCV's parser.
-      if (i > 0 && text[i] == '%') throw IoError(where(i) + ": directive after the first line");
+      // A directive belongs before the document; one further down, indented or not
+      // ("----a\n%\n\r", "---a{: 3\n  %Y0-,\n "), is another endless loop of OpenCV's parser.
+      const size_t first = text.find_first_not_of(" \t", i);
+      if (i > 0 && first < text.size() && text[first] == '%') {
+        throw IoError(where(i) + ": directive after the first line");
+      }
     }
     if (block + flow.feed(text[i]) > limits.max_depth) {
       throw IoError(where(i) + ": nested deeper than " + std::to_string(limits.max_depth) + " levels");

@@ -37,6 +37,9 @@ TEST(StructuredText, CountsFlowBracketsAndBlockIndentation) {
   EXPECT_EQ(errorOf("\n\n  a: 1\n  b: 2\n", StructuredFormat::kYaml, limits), "");
   // Found by fuzz_camera_info_yaml (600 s run), reduced: an endless loop of cv::FileStorage.
   EXPECT_EQ(errorOf("----a\n%\n\r", StructuredFormat::kYaml, limits), "t.yaml:2: directive after the first line");
+  // Found by CI's 30 s fuzz run (fuzz_camera_info_yaml, seed 1): an indented directive.
+  EXPECT_EQ(errorOf("%YAML:1.0\n---igamol{: 3\n  %Y0-,\n ", StructuredFormat::kYaml, limits),
+            "t.yaml:3: directive after the first line");
   EXPECT_EQ(errorOf("%YAML:1.0\n---\na: 1\n", StructuredFormat::kYaml, limits), "");
   // JSON: brackets only, indentation is layout.
   EXPECT_EQ(errorOf("{\"a\":\n      [[1]]}", StructuredFormat::kJson, limits), "");
