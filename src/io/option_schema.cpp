@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "oneshot_calib/io/structured_text.h"
 
 namespace oneshot_calib::core {
 
@@ -131,19 +131,7 @@ std::string markdownOptionTable(const std::vector<OptionDoc>& docs) {
 
 std::map<std::string, std::string> readOptionFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw IoError(path + ": no such file");
-  std::ifstream stream(path);
-  std::ostringstream text;
-  text << stream.rdbuf();
-  if (!stream) throw IoError(path + ": cannot read");
-  // OpenCV's YAML reader needs the directive that plain YAML files (ROS's) leave out.
-  const std::string yaml = text.str().rfind("%YAML", 0) == 0 ? text.str() : "%YAML:1.0\n" + text.str();
-  cv::FileStorage file;
-  try {
-    file.open(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-  } catch (const cv::Exception& e) {
-    throw IoError(path + ": not a YAML file of options (" + e.msg + ")");
-  }
-  if (!file.isOpened()) throw IoError(path + ": cannot read");
+  const cv::FileStorage file = openStructuredFile(path, StructuredFormat::kYaml);
   const cv::FileNode root = file.root();
   if (!root.isMap()) throw IoError(path + ": not a map of option names to values");
   std::map<std::string, std::string> values;

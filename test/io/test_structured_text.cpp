@@ -22,34 +22,38 @@ std::string errorOf(const std::string& text, StructuredFormat format, const Stru
   return "";
 }
 
-TEST(StructuredText, CountsFlowBracketsAndBlockIndentation) {
+TEST(StructuredText, CountsJsonBrackets) {
   StructuredTextLimits limits;
   limits.max_depth = 3;
-  EXPECT_EQ(errorOf("a: [[[1]]]\n", StructuredFormat::kYaml, limits), "");
-  EXPECT_EQ(errorOf("a: [[[[1]]]]\n", StructuredFormat::kYaml, limits), "t.yaml:1: nested deeper than 3 levels");
-  EXPECT_EQ(errorOf("a:\n b:\n  c:\n   d: 1\n", StructuredFormat::kYaml, limits), "");
-  EXPECT_EQ(errorOf("a:\n b:\n  c:\n   d:\n    e: 1\n", StructuredFormat::kYaml, limits),
-            "t.yaml:5: nested deeper than 3 levels");
-  EXPECT_EQ(errorOf("a:\n - - - 1\n", StructuredFormat::kYaml, limits), "t.yaml:2: nested deeper than 3 levels");
-  // Closed levels no longer count.
-  EXPECT_EQ(errorOf("a:\n b:\n  c: 1\nd:\n e: [[1]]\n", StructuredFormat::kYaml, limits), "");
-  EXPECT_EQ(errorOf(" w:9\ncaM-\no", StructuredFormat::kYaml, limits), "t.yaml:2: indented less than the first line");
-  EXPECT_EQ(errorOf("\n\n  a: 1\n  b: 2\n", StructuredFormat::kYaml, limits), "");
-  // Found by fuzz_camera_info_yaml (600 s run), reduced: an endless loop of cv::FileStorage.
-  EXPECT_EQ(errorOf("----a\n%\n\r", StructuredFormat::kYaml, limits), "t.yaml:2: directive after the first line");
-  // Found by CI's 30 s fuzz run (fuzz_camera_info_yaml, seed 1): an indented directive.
-  EXPECT_EQ(errorOf("%YAML:1.0\n---igamol{: 3\n  %Y0-,\n ", StructuredFormat::kYaml, limits),
-            "t.yaml:3: directive after the first line");
-  EXPECT_EQ(errorOf("%YAML:1.0\n---\na: 1\n", StructuredFormat::kYaml, limits), "");
-  // JSON: brackets only, indentation is layout.
+  // JSON: brackets only, indentation is layout (YAML: test_yaml_subset_parser).
   EXPECT_EQ(errorOf("{\"a\":\n      [[1]]}", StructuredFormat::kJson, limits), "");
   EXPECT_EQ(errorOf("{\"a\": [[[1]]]}", StructuredFormat::kJson, limits), "t.yaml:1: nested deeper than 3 levels");
+}
+
+TEST(StructuredText, OpensYamlThroughTheProjectsParser) {
+  // What cv::FileStorage writes reads back through the parser, matrices included.
+  cv::FileStorage out(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  const cv::Mat K = (cv::Mat_<double>(3, 3) << 984.2439, 0, 690.0, 0, 980.8141, 233.1966, 0, 0, 1);
+  out << "camera_matrix" << K << "name" << "camera_gray_left" << "size" << 1392;
+  const std::string text = out.releaseAndGetString();
+  const cv::FileStorage in = openStructuredText(text, StructuredFormat::kYaml, "t.yaml");
+  cv::Mat K_read;
+  in["camera_matrix"] >> K_read;
+  EXPECT_EQ(cv::norm(K_read, K, cv::NORM_INF), 0.0);
+  EXPECT_EQ(static_cast<std::string>(in["name"]), "camera_gray_left");
+  EXPECT_EQ(static_cast<int>(in["size"]), 1392);
+  try {
+    openStructuredText("a: 1\nb: &x 2\n", StructuredFormat::kYaml, "t.yaml");
+    FAIL() << "accepted an anchor";
+  } catch (const IoError& e) {
+    EXPECT_STREQ(e.what(), "t.yaml:2: unsupported YAML (a plain value starting with '&')");
+  }
 }
 
 TEST(StructuredText, BracketsInStringsAndCommentsDoNotCount) {
   StructuredTextLimits limits;
   limits.max_depth = 2;
-  EXPECT_EQ(errorOf("a: '[[[[['\nb: \"{{{{\"  # [[[[[\n", StructuredFormat::kYaml, limits), "");
+  EXPECT_NO_THROW(openStructuredText("a: '[[[[['\nb: \"{{{{\"  # [[[[[\n", StructuredFormat::kYaml, "t.yaml", limits));
   EXPECT_EQ(errorOf("{\"a\": \"[[[[\\\"[[[\"}", StructuredFormat::kJson, limits), "");
 }
 
@@ -67,7 +71,7 @@ TEST(StructuredText, RejectsTextAndFilesAboveTheSizeLimit) {
 
 TEST(StructuredText, GroundTruthAndReportReadersAreGuarded) {
   const std::string path = test::temporaryPath("deep_truth.yaml");
-  std::ofstream(path) << "%YAML:1.0\nformat: " << std::string(100000, '{') << "\n";
+  std::ofstream(path) << "%YAML:1.0\nformat: " << std::string(100000, '[') << "\n";
   try {
     readGroundTruth(path);
     FAIL() << "accepted";

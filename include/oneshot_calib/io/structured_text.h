@@ -1,7 +1,9 @@
 #pragma once
-/// The guard in front of cv::FileStorage for untrusted YAML and JSON: OpenCV's parser
-/// recurses once per nesting level and overflows the stack on a deeply nested file, so
-/// every reader of YAML or JSON checks the text's size and nesting depth first.
+/// The guard in front of cv::FileStorage for untrusted YAML and JSON. OpenCV's parsers
+/// recurse once per nesting level (a deeply nested file overflows the stack) and its YAML
+/// parser loops for ever on some malformed texts: every reader checks the text's size,
+/// characters and nesting first, and YAML is parsed by the project's own parser
+/// (yaml_subset_parser.h) and handed to OpenCV as JSON.
 #include <cstddef>
 #include <string>
 
@@ -16,19 +18,17 @@ enum class StructuredFormat { kYaml, kJson };
 /// Bounds on a YAML or JSON text; generous for every file the project reads or writes.
 struct StructuredTextLimits {
   std::size_t max_bytes = 64u << 20;  ///< file size [bytes]
-  int max_depth = 64;                 ///< nesting of [ ] { } and of YAML block indentation
+  int max_depth = 64;                 ///< nesting of collections (JSON: [ ] and { })
 };
 
-/// Throws IoError "`source`: ..." when `text` is larger or nested deeper than `limits`
-/// or holds a control character other than tab, newline and carriage return, or (YAML)
-/// a line indented less than the first or a '%' directive after the first line.
-/// Depth counts flow brackets outside quoted strings and comments, plus, for YAML, the
-/// open block indentation levels and "- " sequence entries that start a line.
+/// Throws IoError "`source`: ..." when `text` is larger than `limits` or holds a control
+/// character other than tab, newline and carriage return, or (JSON) is nested deeper than
+/// `limits` in brackets outside strings. (YAML's nesting is checked by its parser.)
 void checkStructuredText(const std::string& text, StructuredFormat format, const std::string& source,
                          const StructuredTextLimits& limits = StructuredTextLimits());
 
-/// Opens `text` for reading after checkStructuredText (a YAML text without a %YAML
-/// directive gets one, as cv::FileStorage needs it). Throws IoError naming `source`.
+/// Opens `text` for reading after checkStructuredText; YAML through yamlToJson (the
+/// subset it documents). Throws IoError naming `source` (and the line, for YAML).
 cv::FileStorage openStructuredText(const std::string& text, StructuredFormat format, const std::string& source,
                                    const StructuredTextLimits& limits = StructuredTextLimits());
 
