@@ -158,9 +158,9 @@ TEST(CameraInfoYaml, DeeplyNestedYamlIsRejectedBeforeTheParser) {
 
 TEST(CameraInfoYaml, ParserErrorsOtherThanCvExceptionBecomeIoError) {
   // Found by fuzz_camera_info_yaml: an empty key ("  :") made cv::FileStorage throw
-  // std::length_error, which escaped the reader.
+  // std::length_error, which escaped the reader; now our own parser stops at the line.
   const std::string path = "test/data/fuzz_camera_info_length_error.yaml";
-  expectRejected(path, path + ": not a YAML file");
+  expectRejected(path, path + ":19: expected \"key: value\"");
 }
 
 TEST(CameraInfoYaml, ControlCharactersAreRejectedBeforeTheParser) {
