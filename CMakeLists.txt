@@ -74,6 +74,9 @@ target_link_libraries(oneshot_calib_tool_support PUBLIC oneshot_calib_core)
 # oneshot_calib_tool_bag: stereo pairs in rosbags (rosbag API, no master).
 add_library(oneshot_calib_tool_bag src/tools/support/stereo_bag.cpp)
 target_link_libraries(oneshot_calib_tool_bag PUBLIC oneshot_calib_ros)
+# oneshot_calib_tool_synthetic: the files of synthetic board scenes (synth_scene, synth_drive).
+add_library(oneshot_calib_tool_synthetic src/tools/support/synthetic_scene_files.cpp)
+target_link_libraries(oneshot_calib_tool_synthetic PUBLIC oneshot_calib_tool_support oneshot_calib_sim)
 # oneshot_calib_benchmark_support: OpenCV baselines and synthetic frames of the benchmarks.
 add_library(oneshot_calib_benchmark_support
   src/tools/support/one_shot_mono_calibration.cpp src/tools/support/opencv_corner_baselines.cpp
@@ -93,7 +96,8 @@ endforeach()
 # Every tool links oneshot_calib_tool_support; TOOL_LIBS_<name> adds the rest.
 # Benchmarks (benchmark_*) are built for developers and not installed.
 set(TOOL_LIBS_calibrate oneshot_calib_tool_bag)
-set(TOOL_LIBS_synth_scene oneshot_calib_sim oneshot_calib_tool_bag)
+set(TOOL_LIBS_synth_scene oneshot_calib_tool_synthetic oneshot_calib_tool_bag)
+set(TOOL_LIBS_synth_drive oneshot_calib_tool_synthetic oneshot_calib_tool_bag)
 set(TOOL_LIBS_evaluate_detections oneshot_calib_sim)
 set(TOOL_LIBS_compare_calibration oneshot_calib_sim)
 set(TOOL_LIBS_rectification_error oneshot_calib_sim)
@@ -110,7 +114,7 @@ foreach(src ${TOOL_SOURCES})
 endforeach()
 
 install(TARGETS oneshot_calib_core oneshot_calib_sim oneshot_calib_ros oneshot_calib_nodelets
-                oneshot_calib_tool_support oneshot_calib_tool_bag
+                oneshot_calib_tool_support oneshot_calib_tool_bag oneshot_calib_tool_synthetic
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY ${REAL_SOURCE_DIR}/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include <Eigen/Dense>
-#include <opencv2/imgproc.hpp>
 
 #include "oneshot_calib/simulation/deterministic_rng.h"
+#include "oneshot_calib/simulation/sensor_model.h"
 #include "oneshot_calib/errors.h"
 
 namespace oneshot_calib::core {
@@ -77,16 +77,6 @@ std::vector<BoardRaster> rasterBoards(const Scene& scene, CameraId camera) {
     if (!r.box.empty()) rasters.push_back(r);
   }
   return rasters;
-}
-
-/// Sub-sample offsets from the pixel centre [px], row-major over the N x N cells.
-std::vector<Eigen::Vector2d> subSampleOffsets(int n) {
-  std::vector<Eigen::Vector2d> offsets;
-  const double n2 = static_cast<double>(n) * n;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-      offsets.emplace_back((i * n + j + 0.5) / n2 - 0.5, (j * n + i + 0.5) / n2 - 0.5);
-  return offsets;
 }
 
 /// Inverts the camera's distortion for the sub-samples of one pixel: the pixel
@@ -316,23 +306,9 @@ cv::Mat renderView(const Scene& scene, CameraId camera, const RenderOptions& opt
   const CameraModel& model = rigCamera(scene.rig, camera);
   if (model.width_px <= 0 || model.height_px <= 0)
     throw InvalidInputError(std::string("renderView: camera ") + cameraName(camera) + " has no image size");
-  cv::Mat1f image = renderRadiance(scene, camera, options);
-  if (options.blur_sigma_px > 0.0) {
-    const int half = static_cast<int>(std::ceil(4.0 * options.blur_sigma_px));
-    cv::GaussianBlur(image, image, cv::Size(2 * half + 1, 2 * half + 1), options.blur_sigma_px,
-                     options.blur_sigma_px, cv::BORDER_REFLECT);
-  }
-  DeterministicRng noise(DeterministicRng::deriveSeed(options.seed, 2 + static_cast<std::uint64_t>(camera)));
-  cv::Mat out(image.size(), CV_8UC1);
-  for (int v = 0; v < image.rows; ++v) {
-    const float* in = image.ptr<float>(v);
-    unsigned char* row = out.ptr<unsigned char>(v);
-    for (int u = 0; u < image.cols; ++u) {
-      const double value = options.gain * in[u] + options.noise_sigma * noise.normal();
-      row[u] = static_cast<unsigned char>(std::lround(std::clamp(value, 0.0, 255.0)));
-    }
-  }
-  return out;
+  return exposeRadiance(renderRadiance(scene, camera, options), options.blur_sigma_px, options.gain,
+                        options.noise_sigma,
+                        DeterministicRng::deriveSeed(options.seed, 2 + static_cast<std::uint64_t>(camera)));
 }
 
 }  // namespace oneshot_calib::core

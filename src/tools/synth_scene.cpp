@@ -13,23 +13,15 @@
 #include <filesystem>
 #include <string>
 
-
-#include "oneshot_calib/errors.h"
-#include "oneshot_calib/evaluation/ground_truth.h"
-#include "oneshot_calib/io/kitti_calibration.h"
 #include "oneshot_calib/simulation/scene_layout.h"
-#include "oneshot_calib/simulation/scene_renderer.h"
 #include "support/command_line.h"
-#include "support/image_sources.h"
 #include "support/stereo_bag.h"
+#include "support/synthetic_scene_files.h"
 
 using namespace oneshot_calib;
 
 namespace {
 
-/// Header stamp and bag time of the first frame: 2011-09-26 00:00:00 UTC (KITTI's
-/// recording day), fixed so that the same seed gives the same bag.
-constexpr std::uint32_t kStampSec = 1316995200;
 /// Time between the bag's frames [s] (KITTI's 10 Hz).
 constexpr double kBagPeriodS = 0.1;
 
@@ -84,15 +76,6 @@ Arguments parseArguments(const tools::CommandLine& args) {
   return a;
 }
 
-/// The scene's true rig with its rectification at KITTI's rectified size.
-void writeTrueCalibration(const std::filesystem::path& path, const core::StereoRig& rig) {
-  core::KittiCalibration calibration;
-  calibration.calib_time = "synthetic scene (true rig)";
-  calibration.stereo.rig = rig;
-  calibration.stereo.rectification = core::computeRectification(rig);
-  core::writeKittiCalibration(path.string(), calibration);
-}
-
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -102,21 +85,12 @@ int run(const tools::CommandLine& command_line) {
   const auto start = std::chrono::steady_clock::now();
   const core::Scene scene = core::makeKittiLikeScene(args.layout);
   const double layout_s = secondsSince(start);
-  const auto render_start = std::chrono::steady_clock::now();
-  const cv::Mat left = core::renderView(scene, core::CameraId::kLeft, args.render);
-  const cv::Mat right = core::renderView(scene, core::CameraId::kRight, args.render);
-  const double render_s = secondsSince(render_start);
-  const core::GroundTruth truth = core::makeGroundTruth(scene, args.render);
-
   const std::filesystem::path dir(args.out_dir);
-  tools::makeDirectories(dir.string());
-  tools::writeImageFile((dir / "left.png").string(), left);
-  tools::writeImageFile((dir / "right.png").string(), right);
-  core::writeGroundTruth((dir / "ground_truth.yaml").string(), truth);
-  writeTrueCalibration(dir / "true_calib_cam_to_cam.txt", scene.rig);
+  const tools::SceneFiles files = tools::writeSceneFiles(dir.string(), scene, args.render);
+  const core::GroundTruth& truth = files.truth;
   if (args.bag) {
-    tools::writeStereoBag((dir / "scene.bag").string(), left, right, ros::Time(kStampSec, 0), args.bag_frames,
-                          kBagPeriodS);
+    tools::writeStereoBag((dir / "scene.bag").string(), files.left, files.right, ros::Time(tools::kSyntheticFirstStampSec, 0),
+                          args.bag_frames, kBagPeriodS);
   }
 
   int corners = 0;
@@ -125,7 +99,7 @@ int run(const tools::CommandLine& command_line) {
               "layout %.2f s, render %.2f s (2 views, %dx%d samples), wrote %s\n",
               static_cast<unsigned long long>(args.render.seed), scene.boards.size(), corners,
               truth.cornersInImage(core::CameraId::kLeft), truth.cornersInImage(core::CameraId::kRight),
-              layout_s, render_s, args.render.supersampling, args.render.supersampling,
+              layout_s, files.render_s, args.render.supersampling, args.render.supersampling,
               dir.string().c_str());
   return tools::kExitSuccess;
 }

@@ -16,7 +16,7 @@ const std::vector<std::string> kTools = {
     "benchmark_calibration", "benchmark_detector",  "benchmark_rectify",   "benchmark_stereo_opencv",
     "calibrate",             "compare_calibration", "convert_points",      "detect_boards",
     "evaluate_detections",   "evaluate_odometry",   "rectification_error", "rectify",
-    "synth_scene"};
+    "synth_drive",           "synth_scene"};
 
 class EveryToolCli : public oneshot_calib::testing_support::ToolTest {};
 
@@ -66,6 +66,7 @@ TEST_F(EveryToolCli, UnreadableInputExitsWith2) {
       {"evaluate_odometry", "--gt " + missing + ".txt --result " + missing + ".txt"},
       {"rectification_error", "--truth " + missing + ".yaml --calib " + missing + ".txt"},
       {"rectify", "--calib " + missing + ".txt --left a.png --right b.png --out " + path("out")},
+      {"synth_drive", "--out " + path("out") + " --rig " + missing + ".txt"},
   };
   for (const auto& [tool, args] : runs) {
     const ToolRun r = run(tool, args);
@@ -84,6 +85,8 @@ TEST_F(EveryToolCli, BadOptionValuesExitWith1) {
   EXPECT_EQ(run("rectify", "--calib c.txt --left a.png --right b.png --out o --interpolation bicubic").exit_code, 1);
   EXPECT_EQ(run("rectify", "--calib c.txt --left a.png --right b.png --out o --alpha 2").exit_code, 1);
   EXPECT_EQ(run("synth_scene", "--out " + path("s") + " --boards 0").exit_code, 1);
+  EXPECT_EQ(run("synth_drive", "--out " + path("s") + " --length-m 0").exit_code, 1);
+  EXPECT_EQ(run("synth_drive", "--out " + path("s") + " --supersampling 0").exit_code, 1);
   EXPECT_EQ(run("evaluate_detections", "only_one.yaml").exit_code, 1);
   EXPECT_EQ(run("benchmark_detector", "--seeds 0").exit_code, 1);
 }

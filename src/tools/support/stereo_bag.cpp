@@ -40,19 +40,42 @@ std::map<ros::Time, cv::Mat> topicImages(rosbag::Bag& bag, const std::string& pa
 
 }  // namespace
 
-void writeStereoBag(const std::string& path, const cv::Mat& left, const cv::Mat& right,
-                    const ros::Time& first_stamp, int frames, double period_s) {
+struct StereoBagWriter::Bag {
+  rosbag::Bag bag;
+};
+
+StereoBagWriter::StereoBagWriter(const std::string& path) : path_(path), bag_(std::make_unique<Bag>()) {
   try {
-    rosbag::Bag bag(path, rosbag::bagmode::Write);
-    for (int k = 0; k < frames; ++k) {
-      const ros::Time stamp = first_stamp + ros::Duration(k * period_s);
-      bag.write(kLeftImageTopic, stamp, monoMessage(left, kLeftFrameId, stamp));
-      bag.write(kRightImageTopic, stamp, monoMessage(right, kRightFrameId, stamp));
-    }
-    bag.close();
+    bag_->bag.open(path, rosbag::bagmode::Write);
   } catch (const rosbag::BagException& e) {
     throw core::IoError("cannot write bag " + path + ": " + e.what());
   }
+}
+
+StereoBagWriter::~StereoBagWriter() = default;
+
+void StereoBagWriter::write(const cv::Mat& left, const cv::Mat& right, const ros::Time& stamp) {
+  try {
+    bag_->bag.write(kLeftImageTopic, stamp, monoMessage(left, kLeftFrameId, stamp));
+    bag_->bag.write(kRightImageTopic, stamp, monoMessage(right, kRightFrameId, stamp));
+  } catch (const rosbag::BagException& e) {
+    throw core::IoError("cannot write bag " + path_ + ": " + e.what());
+  }
+}
+
+void StereoBagWriter::close() {
+  try {
+    bag_->bag.close();
+  } catch (const rosbag::BagException& e) {
+    throw core::IoError("cannot write bag " + path_ + ": " + e.what());
+  }
+}
+
+void writeStereoBag(const std::string& path, const cv::Mat& left, const cv::Mat& right,
+                    const ros::Time& first_stamp, int frames, double period_s) {
+  StereoBagWriter writer(path);
+  for (int k = 0; k < frames; ++k) writer.write(left, right, first_stamp + ros::Duration(k * period_s));
+  writer.close();
 }
 
 BagImages readBagImages(const std::string& path, const std::string& left_topic, const std::string& right_topic) {

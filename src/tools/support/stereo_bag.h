@@ -1,6 +1,8 @@
 #pragma once
 /// Stereo image pairs in rosbags: written on kitti2bag's grey-camera topics, read
 /// from any two topics (rosbag C++ API, no ROS master needed).
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,11 +15,32 @@ constexpr const char* kLeftImageTopic = "/kitti/camera_gray_left/image_raw";
 constexpr const char* kRightImageTopic = "/kitti/camera_gray_right/image_raw";
 constexpr const char* kLeftFrameId = "camera_gray_left";
 constexpr const char* kRightFrameId = "camera_gray_right";
+/// Header stamp and bag time of the first frame of the synthetic bags (synth_scene,
+/// synth_drive): 2011-09-26 00:00:00 UTC, KITTI's recording day, fixed so that the same
+/// seed gives the same bag.
+constexpr std::uint32_t kSyntheticFirstStampSec = 1316995200;
+
+/// Writes stereo pairs one at a time, as writeStereoBag does (a drive's frames).
+class StereoBagWriter {
+ public:
+  /// Opens path for writing; throws core::IoError naming the file on failure.
+  explicit StereoBagWriter(const std::string& path);
+  ~StereoBagWriter();
+  /// left and right (CV_8UC1) as mono8 images with header stamp and bag time `stamp`.
+  void write(const cv::Mat& left, const cv::Mat& right, const ros::Time& stamp);
+  /// Flushes and closes the bag; throws core::IoError on failure.
+  void close();
+
+ private:
+  struct Bag;
+  std::string path_;
+  std::unique_ptr<Bag> bag_;
+};
 
 /// Writes left and right (CV_8UC1) as sensor_msgs/Image mono8, frame ids
 /// camera_gray_left / camera_gray_right, `frames` times (a static scene), frame k
 /// with header stamp and bag time first_stamp + k * period_s, the same in both
-/// images. Throws std::runtime_error naming the file on failure.
+/// images. Throws core::IoError naming the file on failure.
 void writeStereoBag(const std::string& path, const cv::Mat& left, const cv::Mat& right,
                     const ros::Time& first_stamp, int frames = 1, double period_s = 0.1);
 

@@ -1,0 +1,41 @@
+#include "oneshot_calib/simulation/sensor_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "oneshot_calib/simulation/deterministic_rng.h"
+
+namespace oneshot_calib::core {
+
+std::vector<Eigen::Vector2d> subSampleOffsets(int n) {
+  std::vector<Eigen::Vector2d> offsets;
+  const double n2 = static_cast<double>(n) * n;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      offsets.emplace_back((i * n + j + 0.5) / n2 - 0.5, (j * n + i + 0.5) / n2 - 0.5);
+  return offsets;
+}
+
+cv::Mat exposeRadiance(cv::Mat1f radiance, double blur_sigma_px, double gain, double noise_sigma,
+                       std::uint64_t noise_seed) {
+  if (blur_sigma_px > 0.0) {
+    const int half = static_cast<int>(std::ceil(4.0 * blur_sigma_px));
+    cv::GaussianBlur(radiance, radiance, cv::Size(2 * half + 1, 2 * half + 1), blur_sigma_px, blur_sigma_px,
+                     cv::BORDER_REFLECT);
+  }
+  DeterministicRng noise(noise_seed);
+  cv::Mat out(radiance.size(), CV_8UC1);
+  for (int v = 0; v < radiance.rows; ++v) {
+    const float* in = radiance.ptr<float>(v);
+    unsigned char* row = out.ptr<unsigned char>(v);
+    for (int u = 0; u < radiance.cols; ++u) {
+      const double value = gain * in[u] + noise_sigma * noise.normal();
+      row[u] = static_cast<unsigned char>(std::lround(std::clamp(value, 0.0, 255.0)));
+    }
+  }
+  return out;
+}
+
+}  // namespace oneshot_calib::core

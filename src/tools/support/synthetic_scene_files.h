@@ -1,0 +1,25 @@
+#pragma once
+/// The files of a synthetic board scene (synth_scene, and synth_drive's calibration
+/// scene): both rendered views, the ground truth and the true rig as a KITTI calibration.
+#include <string>
+
+#include "oneshot_calib/evaluation/ground_truth.h"
+#include "oneshot_calib/simulation/scene_renderer.h"
+
+namespace oneshot_calib::tools {
+
+/// The rig and its rectification at KITTI's rectified size (computeRectification's
+/// defaults) as a calib_cam_to_cam.txt, calib_time "synthetic scene (true rig)".
+void writeTrueCalibration(const std::string& path, const core::StereoRig& rig);
+
+/// The scene's views and truth, written into dir (created if missing).
+struct SceneFiles {
+  cv::Mat left, right;       ///< the rendered views
+  core::GroundTruth truth;
+  double render_s = 0.0;     ///< time spent rendering both views [s]
+};
+/// Renders and writes dir/left.png, dir/right.png, dir/ground_truth.yaml and
+/// dir/true_calib_cam_to_cam.txt. Throws core::IoError when a file cannot be written.
+SceneFiles writeSceneFiles(const std::string& dir, const core::Scene& scene, const core::RenderOptions& render);
+
+}  // namespace oneshot_calib::tools
