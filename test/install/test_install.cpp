@@ -52,12 +52,13 @@ int InstallTest::install_status_ = -1;
 
 TEST_F(InstallTest, InstallsToolsLibrariesHeadersAndShareFilesButNoBenchmarks) {
   ASSERT_EQ(exitCode(install_status_), 0) << readFile(destdir_ / "install.log");
-  for (const char* tool : {"detect_boards", "calibrate", "rectify", "convert_points", "synth_scene",
+  for (const char* tool : {"detect_boards", "calibrate", "rectify", "convert_points", "synth_scene", "synth_drive",
                            "board_detector_node", "stereo_calibrator_node", "stereo_rectifier_node"}) {
     EXPECT_TRUE(fs::exists(prefix_ / "lib/oneshot_calib" / tool)) << tool;
   }
   for (const char* library : {"liboneshot_calib_core.so", "liboneshot_calib_sim.so", "liboneshot_calib_ros.so",
                               "liboneshot_calib_tool_support.so", "liboneshot_calib_tool_bag.so",
+                              "liboneshot_calib_tool_synthetic.so",
                               "liboneshot_calib_nodelets.so"}) {
     EXPECT_TRUE(fs::exists(prefix_ / "lib" / library)) << library;
   }
