@@ -66,7 +66,7 @@ struct StreetWorldOptions {
   double building_gap_probability = 0.3;    ///< a gap of 4-15 m after a facade (else 0-1.5 m)
   double min_setback_m = 10.0;              ///< front row facades from the centre line [m]
   double max_setback_m = 13.0;
-  double back_row_probability = 0.6;        ///< per slot of the back row, 25-50 m from the centre line
+  double back_row_probability = 0.6;        ///< per slot of the back row (front faces 25-40 m from the centre line)
   double parked_car_probability = 0.55;     ///< per 6 m parking slot
   double min_tree_spacing_m = 8.0;          ///< trees on the sidewalks [m]
   double max_tree_spacing_m = 25.0;
