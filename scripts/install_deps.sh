@@ -11,6 +11,7 @@ PACKAGES=(
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
   libceres-dev libopencv-dev libeigen3-dev libgtest-dev rosbash python3-roslaunch
+  python3-rospy python3-rosnode python3-std-srvs
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
