@@ -82,8 +82,10 @@ target_link_libraries(oneshot_calib_benchmark_support PUBLIC oneshot_calib_sim)
 
 # --- nodes (src/nodes/<name>.cpp): the ROS layer only ---------------------------
 file(GLOB NODE_SOURCES CONFIGURE_DEPENDS src/nodes/*.cpp)
+set(NODE_NAMES)
 foreach(src ${NODE_SOURCES})
   get_filename_component(name ${src} NAME_WE)
+  list(APPEND NODE_NAMES ${name})
   add_executable(${name} ${src})
   target_link_libraries(${name} oneshot_calib_ros)
   install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -139,7 +141,8 @@ if(CATKIN_ENABLE_TESTING)
     endforeach()
   endforeach()
   # Tool tests: one gtest per test/tools/test_<name>.cpp running the tools' binaries
-  # (from the devel space, ONESHOT_TOOL_DIR) without a master.
+  # (from the devel space, ONESHOT_TOOL_DIR) without a master, or a script of scripts/
+  # (ONESHOT_SOURCE_DIR; test_soak runs scripts/soak.sh, which starts a master and the nodes).
   file(GLOB TOOL_TESTS CONFIGURE_DEPENDS test/tools/test_*.cpp)
   set(TOOL_NAMES)
   foreach(src ${TOOL_SOURCES})
@@ -152,8 +155,9 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(tools_${name} oneshot_calib_core GTest::gtest_main)
     target_include_directories(tools_${name} PRIVATE test)
     target_compile_definitions(tools_${name} PRIVATE
-      ONESHOT_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
-    add_dependencies(tools_${name} ${TOOL_NAMES})
+      ONESHOT_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}"
+      ONESHOT_DEVEL_DIR="${CATKIN_DEVEL_PREFIX}" ONESHOT_SOURCE_DIR="${REAL_SOURCE_DIR}")
+    add_dependencies(tools_${name} ${TOOL_NAMES} ${NODE_NAMES})
   endforeach()
   # ROS-library tests without a master: one gtest per test/ros_gtest/test_<name>.cpp.
   file(GLOB ROS_GTESTS CONFIGURE_DEPENDS test/ros_gtest/test_*.cpp)

@@ -13,7 +13,12 @@
   <!-- Frames the calibrator keeps (each ~calibrate solves with these). -->
   <arg name="max_frames" default="5"/>
 
-  <node pkg="rosbag" type="play" name="bag_player" args="--loop --quiet $(arg bag)" required="true"/>
+  <!-- The player with malloc keeping its freed memory, as the nodes do (node_main.h):
+       with glibc's defaults it maps and faults in every image it publishes. -->
+  <node pkg="rosbag" type="play" name="bag_player" args="--loop --quiet $(arg bag)" required="true">
+    <env name="MALLOC_MMAP_THRESHOLD_" value="33554432"/>
+    <env name="MALLOC_TRIM_THRESHOLD_" value="268435456"/>
+  </node>
   <include file="$(find oneshot_calib)/launch/kitti_calibration.launch">
     <arg name="square_size" value="$(arg square_size)"/>
     <arg name="max_frames" value="$(arg max_frames)"/>

@@ -8,18 +8,20 @@
 # Environment: SOAK_WARMUP_S (not counted at the start; default a quarter of SECONDS, at
 # most 30), SOAK_CALIBRATE_PERIOD_S (a ~calibrate call every; default 30), SOAK_SEEDS
 # (the scenes one after the other in the bag, 10 frames each; default "1 2 3"),
-# SOAK_MAX_FRAMES (the calibrator's ~max_frames; default 5).
+# SOAK_MAX_FRAMES (the calibrator's ~max_frames; default 5), SOAK_DEVEL (the catkin
+# devel space; default build_ws/devel).
 # Needs the nodes and synth_scene built (scripts/build.sh). Runs its own master on a
 # free port, so it does not meet another master on the machine. Exit code: the monitor's
 # (0 measured, 3 a node died, 2 a node never came up).
 set -euo pipefail
 export PATH=/usr/bin:$PATH
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+ROOT="$(cd -P "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 DURATION_S="${1:-600}"
 OUT="$(mkdir -p "${2:-$ROOT/out/soak}" && cd "${2:-$ROOT/out/soak}" && pwd)"
 WARMUP_S="${SOAK_WARMUP_S:-$(( DURATION_S / 4 < 30 ? DURATION_S / 4 : 30 ))}"
-set +u; source "$ROOT/build_ws/devel/setup.bash"; set -u
-TOOLS="$ROOT/build_ws/devel/lib/oneshot_calib"
+DEVEL="${SOAK_DEVEL:-$ROOT/build_ws/devel}"
+set +u; source "$DEVEL/setup.bash"; set -u
+TOOLS="$DEVEL/lib/oneshot_calib"
 
 bags=()
 for seed in ${SOAK_SEEDS:-1 2 3}; do
@@ -41,6 +43,8 @@ stop_launch() {
 }
 trap 'stop_launch; rm -f "$OUT/soak.bag"' EXIT
 status=0
-/usr/bin/python3 "$ROOT/scripts/soak_monitor.py" --duration-s "$DURATION_S" --warmup-s "$WARMUP_S" \
+# The monitor keeps its freed memory like the nodes (node_main.h) and the player
+# (soak.launch): it receives every raw and rectified image.
+MALLOC_MMAP_THRESHOLD_=33554432 MALLOC_TRIM_THRESHOLD_=268435456 /usr/bin/python3 "$ROOT/scripts/soak_monitor.py" --duration-s "$DURATION_S" --warmup-s "$WARMUP_S" \
   --calibrate-period-s "${SOAK_CALIBRATE_PERIOD_S:-30}" --out "$OUT" || status=$?
 exit "$status"

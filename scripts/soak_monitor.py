@@ -215,7 +215,7 @@ def main():
     monitor = Monitor(start + args.warmup_s, start + args.duration_s)
     topics = [LEFT_RAW, RIGHT_RAW] + [t for _, outputs in STREAM_NODES.values() for t in outputs]
     subscribers = [rospy.Subscriber(t, rospy.AnyMsg, lambda m, t=t: monitor.on_message(t, m), queue_size=10,
-                                    buff_size=1 << 24, tcp_nodelay=True) for t in topics]
+                                    buff_size=1 << 21, tcp_nodelay=True) for t in topics]
     subscribers.append(rospy.Subscriber("/left/camera_info", rospy.AnyMsg, monitor.on_camera_info))
     rospy.wait_for_service(f"/{CALIBRATOR}/calibrate", timeout=30.0)
     calibrate = rospy.ServiceProxy(f"/{CALIBRATOR}/calibrate", Trigger)

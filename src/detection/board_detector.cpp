@@ -67,6 +67,11 @@ struct DetectorWorkspace {
   ImageGradients gradients;
   EdgePixels edges;
   std::vector<CornerRefiner::Workspace> refiners;  ///< one per thread
+  std::vector<RefinedCorner> refined;              ///< per candidate
+  std::vector<char> dropped;                       ///< per candidate, written by the threads
+  std::vector<bool> dropped_flags;                 ///< the same for linkCornerCandidates
+  GridAssemblerBuffers grid_buffers;
+  std::vector<CornerGrid> grids;
 };
 
 BoardDetector::BoardDetector(const DetectorOptions& options)
@@ -122,8 +127,10 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   // Each candidate refines on its own: the threads take the next one in turn and the
   // result does not depend on which thread refined it.
   const CornerRefiner refiner(gradients, edges, segments, options_);
-  std::vector<RefinedCorner> refined(candidates.size());
-  std::vector<char> dropped(candidates.size());
+  std::vector<RefinedCorner>& refined = ws.refined;
+  std::vector<char>& dropped = ws.dropped;
+  refined.resize(candidates.size());
+  dropped.assign(candidates.size(), 0);
   std::atomic<size_t> next{0};
   const int threads = threadCount(options_.detector_threads, candidates.size());
   if (ws.refiners.size() < static_cast<size_t>(threads)) ws.refiners.resize(threads);
@@ -136,13 +143,18 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   work(&ws.refiners[0]);
   for (std::thread& helper : helpers) helper.join();
   t.refine_ms = lapMs(&clock);
-  linkCornerCandidates(&candidates, std::vector<bool>(dropped.begin(), dropped.end()), segments.size());
+  ws.dropped_flags.assign(dropped.begin(), dropped.end());
+  linkCornerCandidates(&candidates, ws.dropped_flags, segments.size());
 
+  assembleGrids(candidates, options_.min_rows, options_.min_cols, &ws.grid_buffers, &ws.grids);
   std::vector<Board> boards;
-  for (const CornerGrid& grid : assembleGrids(candidates, options_.min_rows, options_.min_cols)) {
+  boards.reserve(ws.grids.size());
+  for (const CornerGrid& grid : ws.grids) {
     Board board;
     board.rows = grid.rows;
     board.cols = grid.cols;
+    board.corners_px.reserve(grid.corners.size());
+    board.covariances_px2.reserve(grid.corners.size());
     for (int index : grid.corners) {
       board.corners_px.push_back(refined[index].position_px);
       board.covariances_px2.push_back(refined[index].covariance_px2);
