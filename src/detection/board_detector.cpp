@@ -66,6 +66,8 @@ struct DetectorWorkspace {
   ImageBlock block;  ///< holds the images of gradients and edges.index
   ImageGradients gradients;
   EdgePixels edges;
+  EdgeSegmentBuffers segment_buffers;
+  std::vector<EdgeSegment> segments;
   std::vector<CornerRefiner::Workspace> refiners;  ///< one per thread
   std::vector<RefinedCorner> refined;              ///< per candidate
   std::vector<char> dropped;                       ///< per candidate, written by the threads
@@ -119,7 +121,8 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   const EdgePixels& edges = ws.edges;
   extractEdgePixels(gradients, options_.min_gradient, &ws.edges);
   t.edge_pixels_ms = lapMs(&clock);
-  const std::vector<EdgeSegment> segments = groupEdgeSegments(edges, options_.min_segment_length_px);
+  groupEdgeSegments(edges, options_.min_segment_length_px, &ws.segment_buffers, &ws.segments);
+  const std::vector<EdgeSegment>& segments = ws.segments;
   t.segments_ms = lapMs(&clock);
   std::vector<CornerCandidate> candidates = findCornerCandidates(segments, options_);
   t.candidates_ms = lapMs(&clock);

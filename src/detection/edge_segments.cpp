@@ -69,8 +69,17 @@ void fitSegment(const EdgePixels& edges, EdgeSegment* s, std::vector<int>* core_
 }  // namespace
 
 std::vector<EdgeSegment> groupEdgeSegments(const EdgePixels& edges, double min_length_px) {
+  EdgeSegmentBuffers buffers;
+  std::vector<EdgeSegment> segments;
+  groupEdgeSegments(edges, min_length_px, &buffers, &segments);
+  return segments;
+}
+
+void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmentBuffers* b,
+                       std::vector<EdgeSegment>* segments) {
   const int n = static_cast<int>(edges.pixels.size());
-  std::vector<int> parent(n);
+  std::vector<int>& parent = b->parent;
+  parent.resize(static_cast<size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
   const cv::Mat& index = edges.index;
   for (int i = 0; i < n; ++i) {
@@ -85,29 +94,43 @@ std::vector<EdgeSegment> groupEdgeSegments(const EdgePixels& edges, double min_l
       if (ri != rj) parent[ri] = rj;
     }
   }
-  // Groups of two pixels or more, in the order of their first pixel, each sized once.
-  std::vector<int> size_of_root(n, 0);
+  // Groups of two pixels or more, in the order of their first pixel, each sized once;
+  // each group in an element of *segments or of the spares, whose pixel list keeps its memory.
+  std::vector<int>& size_of_root = b->size_of_root;
+  size_of_root.assign(static_cast<size_t>(n), 0);
   for (int i = 0; i < n; ++i) ++size_of_root[findRoot(parent, i)];
-  std::vector<int> segment_of_root(n, -1);
-  std::vector<EdgeSegment> groups;
+  std::vector<int>& segment_of_root = b->segment_of_root;
+  segment_of_root.assign(static_cast<size_t>(n), -1);
+  std::vector<EdgeSegment>& groups = *segments;
+  size_t group_count = 0;
   for (int i = 0; i < n; ++i) {
     const int r = findRoot(parent, i);
     if (size_of_root[r] < 2) continue;
     if (segment_of_root[r] < 0) {
-      segment_of_root[r] = static_cast<int>(groups.size());
-      groups.emplace_back();
-      groups.back().edge_class = edges.pixels[i].edge_class;
-      groups.back().pixels.reserve(static_cast<size_t>(size_of_root[r]));
+      segment_of_root[r] = static_cast<int>(group_count);
+      if (group_count == groups.size()) {
+        if (b->spare.empty()) {
+          groups.emplace_back();
+        } else {
+          groups.push_back(std::move(b->spare.back()));
+          b->spare.pop_back();
+        }
+      }
+      EdgeSegment& group = groups[group_count++];
+      group.edge_class = edges.pixels[i].edge_class;
+      group.pixels.clear();
+      group.pixels.reserve(static_cast<size_t>(size_of_root[r]));
     }
     groups[segment_of_root[r]].pixels.push_back(i);
   }
-  std::vector<EdgeSegment> segments;
-  std::vector<int> core_pixels;
-  for (EdgeSegment& s : groups) {
-    fitSegment(edges, &s, &core_pixels);
-    if (s.length_px >= min_length_px) segments.push_back(std::move(s));
+  // The segments long enough to the front, in order; the rest become spares.
+  size_t kept = 0;
+  for (size_t g = 0; g < group_count; ++g) {
+    fitSegment(edges, &groups[g], &b->core_pixels);
+    if (groups[g].length_px >= min_length_px) std::swap(groups[kept++], groups[g]);
   }
-  return segments;
+  for (size_t g = kept; g < groups.size(); ++g) b->spare.push_back(std::move(groups[g]));
+  groups.resize(kept);
 }
 
 }  // namespace oneshot_calib::core

@@ -1,8 +1,9 @@
 #include "oneshot_calib/detection/grid_consistency.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <vector>
+#include <initializer_list>
 
 namespace oneshot_calib::core {
 namespace {
@@ -19,26 +20,31 @@ double isotropicVariance(const cv::Vec3d& c) { return 0.5 * (c[0] + c[2]); }
 /// Predicts element i of a line of n corners (accessor at(k)) from its neighbours.
 template <typename At, typename Var>
 Prediction predictAlongLine(int i, int n, At at, Var var) {
-  std::vector<int> offsets;
+  std::array<int, 4> offsets{};
+  int count = 0;
+  const auto use = [&](std::initializer_list<int> ks) {
+    for (int k : ks) offsets[count++] = k;
+  };
   if (i >= 2 && i + 2 < n) {
-    offsets = {-2, -1, 1, 2};
+    use({-2, -1, 1, 2});
   } else if (i + 3 < n && i < 1) {
-    offsets = {1, 2, 3};
+    use({1, 2, 3});
   } else if (i >= 3 && i + 1 >= n) {
-    offsets = {-3, -2, -1};
+    use({-3, -2, -1});
   } else if (i >= 1 && i + 2 < n) {
-    offsets = {-1, 1, 2};
+    use({-1, 1, 2});
   } else if (i >= 2 && i + 1 < n) {
-    offsets = {-2, -1, 1};
+    use({-2, -1, 1});
   } else {
     return {};
   }
   Prediction p;
   p.position_px = {0, 0};
-  for (int k : offsets) {
+  for (int a = 0; a < count; ++a) {
+    const int k = offsets[a];
     double weight = 1.0;  // Lagrange basis polynomial of node k evaluated at 0
-    for (int m : offsets)
-      if (m != k) weight *= (0.0 - m) / static_cast<double>(k - m);
+    for (int b = 0; b < count; ++b)
+      if (offsets[b] != k) weight *= (0.0 - offsets[b]) / static_cast<double>(k - offsets[b]);
     p.position_px += weight * at(i + k);
     p.variance_px2 += weight * weight * var(i + k);
   }

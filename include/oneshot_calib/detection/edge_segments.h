@@ -24,4 +24,16 @@ struct EdgeSegment {
 /// principal components. Groups shorter than min_length_px are dropped.
 std::vector<EdgeSegment> groupEdgeSegments(const EdgePixels& edges, double min_length_px);
 
+/// What groupEdgeSegments works in, kept between calls by a detector: the union-find
+/// arrays and the segments of earlier calls that are not in the output now (with
+/// their pixel lists' memory), so that a call on a similar image allocates nothing.
+struct EdgeSegmentBuffers {
+  std::vector<int> parent, size_of_root, segment_of_root, core_pixels;
+  std::vector<EdgeSegment> spare;
+};
+/// The same into *segments (replacing its contents; its elements' memory is reused),
+/// in the given buffers.
+void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmentBuffers* buffers,
+                       std::vector<EdgeSegment>* segments);
+
 }  // namespace oneshot_calib::core
