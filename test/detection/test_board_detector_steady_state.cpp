@@ -1,0 +1,114 @@
+// A reused BoardDetector in steady state (issue 9): on a stream of frames like the
+// nodes' it takes no page fault per call and allocates only what its output and
+// OpenCV's filters need. This binary counts every heap allocation of the process
+// (malloc and its siblings replaced by counting wrappers around glibc's).
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <vector>
+
+#include "support/detector_fixtures.h"
+#include "oneshot_calib/detection/board_detector.h"
+#include "oneshot_calib/simulation/scene_layout.h"
+
+extern "C" {
+void* __libc_malloc(size_t size);
+void* __libc_calloc(size_t count, size_t size);
+void* __libc_realloc(void* p, size_t size);
+void* __libc_memalign(size_t alignment, size_t size);
+}
+
+namespace {
+std::atomic<long> allocations{0};
+}  // namespace
+
+extern "C" {
+void* malloc(size_t size) {
+  ++allocations;
+  return __libc_malloc(size);
+}
+void* calloc(size_t count, size_t size) {
+  ++allocations;
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, size_t size) {
+  ++allocations;
+  return __libc_realloc(p, size);
+}
+void* memalign(size_t alignment, size_t size) {
+  ++allocations;
+  return __libc_memalign(alignment, size);
+}
+void* aligned_alloc(size_t alignment, size_t size) {
+  ++allocations;
+  return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** p, size_t alignment, size_t size) {
+  ++allocations;
+  *p = __libc_memalign(alignment, size);
+  return *p != nullptr ? 0 : ENOMEM;
+}
+}
+
+namespace oneshot_calib::core::test {
+namespace {
+
+/// Calls before the steady state: the kept buffers grow to the largest frame's needs
+/// (the segments' pixel lists change hands between calls, so they take a while).
+constexpr int kWarmUpCalls = 30;
+constexpr int kMeasuredCalls = 6;
+/// What a steady-state call still allocates on these frames (measured: 317 with one
+/// thread, 319 with two):
+/// OpenCV's Gaussian and Sobel filters (about 50), the corner candidates' search (about
+/// 150), the returned boards (three per board) and, with two threads, the helper thread.
+/// Before the buffers were kept it was about 8,000 (std::map per graph component, a
+/// vector per segment).
+constexpr long kMaxAllocationsPerCall = 400;
+
+long minorFaults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
+/// The left views of three rendered KITTI-like scenes, as a node sees a looped bag.
+std::vector<cv::Mat> frames() {
+  std::vector<cv::Mat> images;
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    LayoutOptions layout;
+    layout.seed = seed;
+    images.push_back(renderView(makeKittiLikeScene(layout), CameraId::kLeft, kittiRender(seed)));
+  }
+  return images;
+}
+
+class BoardDetectorSteadyState : public testing::TestWithParam<int> {};
+
+TEST_P(BoardDetectorSteadyState, NoPageFaultAndFewAllocationsPerCallAfterTheWarmUp) {
+  const std::vector<cv::Mat> images = frames();
+  DetectorOptions options;
+  options.detector_threads = GetParam();
+  const BoardDetector detector(options);
+  for (int k = 0; k < kWarmUpCalls; ++k) ASSERT_FALSE(detector.detect(images[k % images.size()]).empty());
+  const long faults_before = minorFaults();
+  const long allocations_before = allocations.load();
+  size_t found = 0;
+  for (int k = 0; k < kMeasuredCalls; ++k) found += detector.detect(images[k % images.size()]).size();
+  const long allocations_per_call = (allocations.load() - allocations_before) / kMeasuredCalls;
+  const long faults = minorFaults() - faults_before;
+  std::printf("[ measured ] %d thread(s): %ld allocations per call, %ld page faults in %d calls, %zu boards\n",
+              GetParam(), allocations_per_call, faults, kMeasuredCalls, found);
+  EXPECT_GT(found, 0u);
+  EXPECT_EQ(faults, 0) << "page faults in " << kMeasuredCalls << " steady-state calls";
+  EXPECT_LE(allocations_per_call, kMaxAllocationsPerCall);
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, BoardDetectorSteadyState, testing::Values(1, 2));
+
+}  // namespace
+}  // namespace oneshot_calib::core::test
