@@ -23,11 +23,13 @@ DEVEL="${SOAK_DEVEL:-$ROOT/build_ws/devel}"
 set +u; source "$DEVEL/setup.bash"; set -u
 TOOLS="$DEVEL/lib/oneshot_calib"
 
-bags=()
+bags=() renders=()
 for seed in ${SOAK_SEEDS:-1 2 3}; do
-  "$TOOLS/synth_scene" --out "$OUT/scene_$seed" --seed "$seed" --supersampling 4 --bag --bag-frames 10 > /dev/null
+  "$TOOLS/synth_scene" --out "$OUT/scene_$seed" --seed "$seed" --supersampling 4 --bag --bag-frames 10 > /dev/null &
+  renders+=($!)
   bags+=("$OUT/scene_$seed/scene.bag")
 done
+for pid in "${renders[@]}"; do wait "$pid"; done
 /usr/bin/python3 "$ROOT/scripts/concat_bags.py" "$OUT/soak.bag" 0.1 "${bags[@]}"
 rm -rf "$OUT"/scene_*
 

@@ -94,28 +94,23 @@ void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmen
       if (ri != rj) parent[ri] = rj;
     }
   }
-  // Groups of two pixels or more, in the order of their first pixel, each sized once;
-  // each group in an element of *segments or of the spares, whose pixel list keeps its memory.
+  // Groups of two pixels or more, in the order of their first pixel, each sized once.
+  // Group g is always buffers->groups[g] and output segment k always (*segments)[k] or,
+  // beyond the output's size, the spares in order: on similar images each pixel list
+  // gets a list of about its own size back and keeps its memory.
   std::vector<int>& size_of_root = b->size_of_root;
   size_of_root.assign(static_cast<size_t>(n), 0);
   for (int i = 0; i < n; ++i) ++size_of_root[findRoot(parent, i)];
   std::vector<int>& segment_of_root = b->segment_of_root;
   segment_of_root.assign(static_cast<size_t>(n), -1);
-  std::vector<EdgeSegment>& groups = *segments;
+  std::vector<EdgeSegment>& groups = b->groups;
   size_t group_count = 0;
   for (int i = 0; i < n; ++i) {
     const int r = findRoot(parent, i);
     if (size_of_root[r] < 2) continue;
     if (segment_of_root[r] < 0) {
       segment_of_root[r] = static_cast<int>(group_count);
-      if (group_count == groups.size()) {
-        if (b->spare.empty()) {
-          groups.emplace_back();
-        } else {
-          groups.push_back(std::move(b->spare.back()));
-          b->spare.pop_back();
-        }
-      }
+      if (group_count == groups.size()) groups.emplace_back();
       EdgeSegment& group = groups[group_count++];
       group.edge_class = edges.pixels[i].edge_class;
       group.pixels.clear();
@@ -123,14 +118,25 @@ void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmen
     }
     groups[segment_of_root[r]].pixels.push_back(i);
   }
-  // The segments long enough to the front, in order; the rest become spares.
   size_t kept = 0;
   for (size_t g = 0; g < group_count; ++g) {
     fitSegment(edges, &groups[g], &b->core_pixels);
-    if (groups[g].length_px >= min_length_px) std::swap(groups[kept++], groups[g]);
+    if (groups[g].length_px < min_length_px) continue;
+    if (kept == segments->size()) {
+      if (b->spare.empty()) {
+        segments->emplace_back();
+      } else {
+        segments->push_back(std::move(b->spare.back()));
+        b->spare.pop_back();
+      }
+    }
+    (*segments)[kept++] = groups[g];
   }
-  for (size_t g = kept; g < groups.size(); ++g) b->spare.push_back(std::move(groups[g]));
-  groups.resize(kept);
+  // The rest become spares, the first of them last (taken first next time).
+  while (segments->size() > kept) {
+    b->spare.push_back(std::move(segments->back()));
+    segments->pop_back();
+  }
 }
 
 }  // namespace oneshot_calib::core

@@ -58,17 +58,16 @@ int posix_memalign(void** p, size_t alignment, size_t size) {
 namespace oneshot_calib::core::test {
 namespace {
 
-/// Calls before the steady state: the kept buffers grow to the largest frame's needs
-/// (the segments' pixel lists change hands between calls, so they take a while).
-constexpr int kWarmUpCalls = 30;
+/// Calls before the steady state: two passes over the frames, the kept buffers grown
+/// to the largest frame's needs.
+constexpr int kWarmUpCalls = 6;
 constexpr int kMeasuredCalls = 6;
-/// What a steady-state call still allocates on these frames (measured: 317 with one
-/// thread, 319 with two):
-/// OpenCV's Gaussian and Sobel filters (about 50), the corner candidates' search (about
-/// 150), the returned boards (three per board) and, with two threads, the helper thread.
-/// Before the buffers were kept it was about 8,000 (std::map per graph component, a
-/// vector per segment).
-constexpr long kMaxAllocationsPerCall = 400;
+/// What a steady-state call still allocates on these frames (measured: 261 with one
+/// thread, 263 with two): OpenCV's Gaussian and Sobel filters (about 50), the corner
+/// candidates' search (about 150), the returned boards (three per board) and, with
+/// two threads, the helper thread. Before the buffers were kept it was about 8,000
+/// (a std::map per graph component, a vector per segment).
+constexpr long kMaxAllocationsPerCall = 300;
 
 long minorFaults() {
   rusage usage{};

@@ -49,7 +49,7 @@ std::map<std::string, std::map<std::string, std::string>> readCsv(const std::str
 class Soak : public oneshot_calib::testing_support::ToolTest {};
 
 TEST_F(Soak, SixtySecondsEveryNodeAliveMemoryFlatMostFramesAnswered) {
-  const std::string command = "SOAK_DEVEL='" + std::string(ONESHOT_DEVEL_DIR) + "' SOAK_CALIBRATE_PERIOD_S=15 '" +
+  const std::string command = "SOAK_DEVEL='" + std::string(ONESHOT_DEVEL_DIR) + "' SOAK_CALIBRATE_PERIOD_S=15 SOAK_SEEDS='1 2' '" +
                               std::string(ONESHOT_SOURCE_DIR) + "/scripts/soak.sh' " + std::to_string(kSoakS) +
                               " '" + dir_ + "' >'" + path("out.txt") + "' 2>&1";
   const int status = std::system(command.c_str());

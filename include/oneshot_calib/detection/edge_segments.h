@@ -25,10 +25,12 @@ struct EdgeSegment {
 std::vector<EdgeSegment> groupEdgeSegments(const EdgePixels& edges, double min_length_px);
 
 /// What groupEdgeSegments works in, kept between calls by a detector: the union-find
-/// arrays and the segments of earlier calls that are not in the output now (with
-/// their pixel lists' memory), so that a call on a similar image allocates nothing.
+/// arrays, every group of pixels before the length test (the vector only grows) and
+/// the output segments of earlier calls beyond the current output's size, all with
+/// their pixel lists' memory, so that a call on a similar image allocates nothing.
 struct EdgeSegmentBuffers {
   std::vector<int> parent, size_of_root, segment_of_root, core_pixels;
+  std::vector<EdgeSegment> groups;
   std::vector<EdgeSegment> spare;
 };
 /// The same into *segments (replacing its contents; its elements' memory is reused),
