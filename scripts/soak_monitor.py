@@ -313,7 +313,7 @@ def write_results(args, rows, samples, monitor, load_start, load_end):
         lines.append(
             f"| {r['node']} | {r['alive']} | {cell(r['rss_start_mb'], 1)} | {cell(r['rss_end_mb'], 1)} "
             f"| {cell(r['rss_slope_mb_per_min'], 3)} | {cell(r['cpu_percent_of_one_core'], 1)} "
-            f"| {cell(r['faults_per_frame'], 1)} | {cell(r['frames_in'], 0)} | {cell(r['frames_out'], 0)} "
+            f"| {cell(r['faults_per_frame'], 2)} | {cell(r['frames_in'], 0)} | {cell(r['frames_out'], 0)} "
             f"| {cell(r['dropped'], 0)} | {cell(r['latency_p50_ms'], 1)} | {cell(r['latency_p99_ms'], 1)} |")
     text = "\n".join(lines) + "\n"
     with open(os.path.join(args.out, "soak.md"), "w") as f:

@@ -49,12 +49,14 @@ std::map<std::string, std::map<std::string, std::string>> readCsv(const std::str
 class Soak : public oneshot_calib::testing_support::ToolTest {};
 
 TEST_F(Soak, SixtySecondsEveryNodeAliveMemoryFlatMostFramesAnswered) {
-  const std::string command = "SOAK_DEVEL='" + std::string(ONESHOT_DEVEL_DIR) + "' SOAK_CALIBRATE_PERIOD_S=15 SOAK_SEEDS='1 2' '" +
-                              std::string(ONESHOT_SOURCE_DIR) + "/scripts/soak.sh' " + std::to_string(kSoakS) +
-                              " '" + dir_ + "' >'" + path("out.txt") + "' 2>&1";
+  const std::string command = "SOAK_DEVEL='" + std::string(ONESHOT_DEVEL_DIR) +
+                              "' SOAK_CALIBRATE_PERIOD_S=15 SOAK_SEEDS='1 2' '" + std::string(ONESHOT_SOURCE_DIR) +
+                              "/scripts/soak.sh' " + std::to_string(kSoakS) + " '" + dir_ + "' >'" + path("out.txt") +
+                              "' 2>&1";
   const int status = std::system(command.c_str());
   const std::string output = oneshot_calib::testing_support::slurp(path("out.txt"));
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output << oneshot_calib::testing_support::slurp(path("launch.log"));
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << output << oneshot_calib::testing_support::slurp(path("launch.log"));
   auto rows = readCsv(path("soak.csv"));
   for (const char* node : {"left_board_detector", "right_board_detector", "stereo_rectifier", "stereo_calibrator"}) {
     ASSERT_EQ(rows.count(node), 1u) << node << "\n" << output;
