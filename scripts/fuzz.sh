@@ -8,8 +8,6 @@
 # FUZZ_SEED=N fixes libFuzzer's seed and FUZZ_RUNS=N stops each target after N inputs:
 # together the same inputs on every run (CI: a run fails for a change, not for the luck of
 # the draw; SECONDS_PER_TARGET still caps the time). Unset: a new seed, runs until the time.
-# FUZZ_REPLAY_ONLY="fuzz_a fuzz_b": those targets only replay their seed corpus (the inputs
-# found so far, as regression tests) instead of fuzzing.
 set -euo pipefail
 export PATH=/usr/bin:$PATH
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -51,7 +49,6 @@ for target in "${TARGETS[@]}"; do
   mkdir -p "$corpus" "$findings"
   cp -n "$ROOT/test/fuzz/corpus/$name"/* "$corpus"/ 2> /dev/null || true
   runs="${FUZZ_RUNS:--1}"
-  case " ${FUZZ_REPLAY_ONLY:-} " in *" $target "*) runs=0 ;; esac
   # Each input at most 10 s (a hang is a finding), 2 GB of memory; one process.
   nice -n 10 "$BUILD/$target" -max_total_time="$SECONDS_PER_TARGET" -seed="${FUZZ_SEED:-0}" -runs="$runs" -timeout=10 -rss_limit_mb=2048 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" > "$log" 2>&1 || true
