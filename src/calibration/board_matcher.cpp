@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <set>
 
+#include "oneshot_calib/calibration/disparity_model.h"
 #include "oneshot_calib/errors.h"
 
 namespace oneshot_calib::core {
@@ -37,92 +37,66 @@ double angleBetweenDeg(const cv::Point2d& a, const cv::Point2d& b) {
   return std::acos(std::clamp(a.dot(b) / norms, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
-/// Largest angle between the grid directions of two boards of equal size [deg].
-double gridDirectionAngleDeg(const Board& a, const Board& b) {
-  return std::max(angleBetweenDeg(meanStep(a, true), meanStep(b, true)),
-                  angleBetweenDeg(meanStep(a, false), meanStep(b, false)));
+/// What the gates need of a board, computed once per board.
+struct BoardFeatures {
+  cv::Point2d centroid;
+  double square_px = 0.0;
+  cv::Point2d col_step;  ///< mean step along the columns [px]
+  cv::Point2d row_step;  ///< mean step along the rows [px]
+};
+
+BoardFeatures featuresOf(const Board& board) {
+  return {board.centroid(), apparentSquareSize(board), meanStep(board, true), meanStep(board, false)};
 }
 
 struct Candidate {
   int left = 0;
   int right = 0;
   int quarter_turns = 0;
-  double disparity_px = 0.0;
-  double square_px = 0.0;
-};
-
-struct DisparityModel {
-  double slope = 0.0;   ///< disparity per apparent square size
-  double offset_px = 0.0;
-  double errorSquares(const Candidate& c) const {
-    return std::abs(c.disparity_px - (slope * c.square_px + offset_px)) / c.square_px;
-  }
+  DisparityCandidate model;
 };
 
 /// The quarter turns of `right` that best align its grid with `left`'s, or -1 when no
-/// turn gives the same size within the angle tolerance.
-int bestQuarterTurns(const Board& left, const Board& right, double max_angle_deg) {
+/// turn gives the same size within the angle tolerance. A quarter turn maps the mean
+/// steps (along cols, along rows) to (along rows, -along cols) (rotateGrid's indexing).
+int bestQuarterTurns(const Board& left, const BoardFeatures& lf, const Board& right, const BoardFeatures& rf,
+                     double max_angle_deg) {
   int best = -1;
   double best_angle = max_angle_deg;
+  cv::Point2d col_step = rf.col_step, row_step = rf.row_step;
   for (int turns = 0; turns < 4; ++turns) {
     const bool swapped = turns % 2 == 1;
     const int rows = swapped ? right.cols : right.rows;
     const int cols = swapped ? right.rows : right.cols;
-    if (rows != left.rows || cols != left.cols) continue;
-    const double angle = gridDirectionAngleDeg(left, rotateGrid(right, turns));
-    if (angle <= best_angle) {
-      best_angle = angle;
-      best = turns;
-    }
-  }
-  return best;
-}
-
-/// Robust fit of disparity = slope * square + offset over the candidates: lines
-/// through two candidates of clearly different square size, and constant disparities
-/// through one, scored by the number of left boards with an inlier candidate.
-DisparityModel fitDisparityModel(const std::vector<Candidate>& candidates, double tolerance_squares) {
-  std::vector<DisparityModel> hypotheses;
-  for (size_t i = 0; i < candidates.size(); ++i) {
-    hypotheses.push_back({0.0, candidates[i].disparity_px});
-    for (size_t j = i + 1; j < candidates.size(); ++j) {
-      const Candidate& a = candidates[i];
-      const Candidate& b = candidates[j];
-      if (a.left == b.left || a.right == b.right) continue;
-      if (std::abs(a.square_px - b.square_px) < 0.1 * std::max(a.square_px, b.square_px)) continue;
-      const double slope = (b.disparity_px - a.disparity_px) / (b.square_px - a.square_px);
-      hypotheses.push_back({slope, a.disparity_px - slope * a.square_px});
-    }
-  }
-  DisparityModel best;
-  int best_count = -1;
-  double best_error = 0.0;
-  for (const DisparityModel& model : hypotheses) {
-    std::set<int> lefts;
-    double error = 0.0;
-    for (const Candidate& c : candidates) {
-      const double e = model.errorSquares(c);
-      if (e <= tolerance_squares) {
-        lefts.insert(c.left);
-        error += e;
+    if (rows == left.rows && cols == left.cols) {
+      const double angle = std::max(angleBetweenDeg(lf.col_step, col_step), angleBetweenDeg(lf.row_step, row_step));
+      if (angle <= best_angle) {
+        best_angle = angle;
+        best = turns;
       }
     }
-    const int count = static_cast<int>(lefts.size());
-    if (count > best_count || (count == best_count && error < best_error)) {
-      best = model;
-      best_count = count;
-      best_error = error;
-    }
+    const cv::Point2d turned_col = row_step;
+    row_step = -col_step;
+    col_step = turned_col;
   }
   return best;
 }
 
-std::vector<int> indicesByCentroidU(const std::vector<Board>& boards) {
-  std::vector<int> order(boards.size());
+std::vector<int> indicesByCentroidU(const std::vector<BoardFeatures>& features) {
+  std::vector<int> order(features.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return boards[a].centroid().x < boards[b].centroid().x; });
+                   [&](int a, int b) { return features[a].centroid.x < features[b].centroid.x; });
   return order;
+}
+
+void checkGrids(const std::vector<Board>& boards) {
+  for (const Board& b : boards) {
+    if (b.rows < 2 || b.cols < 2 || static_cast<int>(b.corners_px.size()) != b.rows * b.cols)
+      throw InvalidInputError("BoardMatcher: board " + std::to_string(b.id) + " has " +
+                              std::to_string(b.corners_px.size()) + " corners for a " + std::to_string(b.rows) + "x" +
+                              std::to_string(b.cols) + " grid");
+  }
 }
 
 }  // namespace
@@ -161,58 +135,72 @@ Board rotateGrid(const Board& board, int quarter_turns) {
 
 BoardMatcher::BoardMatcher(const BoardMatcherOptions& options) : options_(options) {}
 
-BoardMatching BoardMatcher::match(const std::vector<Board>& left, const std::vector<Board>& right) const {
-  for (const std::vector<Board>* boards : {&left, &right}) {
-    for (const Board& b : *boards) {
-      if (b.rows < 2 || b.cols < 2 || static_cast<int>(b.corners_px.size()) != b.rows * b.cols)
-        throw InvalidInputError("BoardMatcher: board " + std::to_string(b.id) + " has " +
-                                std::to_string(b.corners_px.size()) + " corners for a " + std::to_string(b.rows) +
-                                "x" + std::to_string(b.cols) + " grid");
-    }
-  }
+BoardMatching BoardMatcher::match(const std::vector<Board>& left, const std::vector<Board>& right,
+                                  const std::vector<double>& left_square_m) const {
+  checkGrids(left);
+  checkGrids(right);
+  if (!left_square_m.empty() && left_square_m.size() != left.size())
+    throw InvalidInputError("BoardMatcher: " + std::to_string(left_square_m.size()) + " square sizes for " +
+                            std::to_string(left.size()) + " left boards");
+  std::vector<BoardFeatures> lf, rf;
+  for (const Board& b : left) lf.push_back(featuresOf(b));
+  for (const Board& b : right) rf.push_back(featuresOf(b));
+  // Right boards by centroid v: each left board looks only at those within the
+  // vertical gate.
+  std::vector<int> by_v(right.size());
+  std::iota(by_v.begin(), by_v.end(), 0);
+  std::sort(by_v.begin(), by_v.end(), [&](int a, int b) { return rf[a].centroid.y < rf[b].centroid.y; });
   std::vector<Candidate> candidates;
   for (int l = 0; l < static_cast<int>(left.size()); ++l) {
-    const cv::Point2d cl = left[l].centroid();
-    const double sl = apparentSquareSize(left[l]);
-    for (int r = 0; r < static_cast<int>(right.size()); ++r) {
+    const cv::Point2d cl = lf[l].centroid;
+    const double sl = lf[l].square_px;
+    const double square_m = left_square_m.empty() ? 1.0 : left_square_m[l];
+    auto it = std::lower_bound(by_v.begin(), by_v.end(), cl.y - options_.max_vertical_offset_px,
+                               [&](int r, double v) { return rf[r].centroid.y < v; });
+    for (; it != by_v.end() && rf[*it].centroid.y <= cl.y + options_.max_vertical_offset_px; ++it) {
+      const int r = *it;
       if (left[l].corners_px.size() != right[r].corners_px.size()) continue;
-      const cv::Point2d cr = right[r].centroid();
-      const double sr = apparentSquareSize(right[r]);
-      const double disparity = cl.x - cr.x;
-      if (std::abs(cl.y - cr.y) > options_.max_vertical_offset_px) continue;
+      const double sr = rf[r].square_px;
+      const double disparity = cl.x - rf[r].centroid.x;
       if (disparity < options_.min_disparity_px || disparity > options_.max_disparity_px) continue;
       if (sl <= 0.0 || sr <= 0.0 || std::max(sl / sr, sr / sl) > options_.max_scale_ratio) continue;
-      const int turns = bestQuarterTurns(left[l], right[r], options_.max_direction_angle_deg);
+      const int turns = bestQuarterTurns(left[l], lf[l], right[r], rf[r], options_.max_direction_angle_deg);
       if (turns < 0) continue;
-      candidates.push_back({l, r, turns, disparity, 0.5 * (sl + sr)});
+      const double square_px = 0.5 * (sl + sr);
+      candidates.push_back({l, r, turns, {l, disparity, square_px, square_px / square_m}});
     }
   }
   if (candidates.size() >= 3) {
-    const DisparityModel model = fitDisparityModel(candidates, options_.max_disparity_model_error_squares);
+    std::vector<DisparityCandidate> points;
+    for (const Candidate& c : candidates) points.push_back(c.model);
+    const double tolerance = options_.max_disparity_model_error_squares;
+    const DisparityModel model = fitDisparityModel(points, static_cast<int>(left.size()), tolerance);
     candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
-                                    [&](const Candidate& c) {
-                                      return model.errorSquares(c) > options_.max_disparity_model_error_squares;
-                                    }),
+                                    [&](const Candidate& c) { return model.errorSquares(c.model) > tolerance; }),
                      candidates.end());
   }
   // The paper's rule on the gated candidates: left boards by u, each taking the first
   // free right board by u.
-  const std::vector<int> right_order = indicesByCentroidU(right);
+  const std::vector<int> right_order = indicesByCentroidU(rf);
   std::vector<int> right_rank(right.size());
   for (size_t i = 0; i < right_order.size(); ++i) right_rank[right_order[i]] = static_cast<int>(i);
-  std::sort(candidates.begin(), candidates.end(),
-            [&](const Candidate& a, const Candidate& b) { return right_rank[a.right] < right_rank[b.right]; });
+  std::sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
+    return a.left < b.left || (a.left == b.left && right_rank[a.right] < right_rank[b.right]);
+  });
+  std::vector<size_t> first_of_left(left.size() + 1, candidates.size());
+  for (size_t k = candidates.size(); k-- > 0;) first_of_left[candidates[k].left] = k;
+  for (size_t l = left.size(); l-- > 0;) first_of_left[l] = std::min(first_of_left[l], first_of_left[l + 1]);
   BoardMatching matching;
   std::vector<bool> right_used(right.size(), false);
-  for (int l : indicesByCentroidU(left)) {
-    const auto it = std::find_if(candidates.begin(), candidates.end(),
-                                 [&](const Candidate& c) { return c.left == l && !right_used[c.right]; });
-    if (it == candidates.end()) {
+  for (int l : indicesByCentroidU(lf)) {
+    size_t k = first_of_left[l];
+    while (k < first_of_left[l + 1] && right_used[candidates[k].right]) ++k;
+    if (k == first_of_left[l + 1]) {
       matching.unpaired_left.push_back(l);
       continue;
     }
-    right_used[it->right] = true;
-    matching.pairs.push_back({l, it->right, it->quarter_turns});
+    right_used[candidates[k].right] = true;
+    matching.pairs.push_back({l, candidates[k].right, candidates[k].quarter_turns});
   }
   for (int r = 0; r < static_cast<int>(right.size()); ++r)
     if (!right_used[r]) matching.unpaired_right.push_back(r);

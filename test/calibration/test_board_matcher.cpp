@@ -120,6 +120,32 @@ TEST(BoardMatcher, RejectsPairsWithOtherHeightOrCornerCount) {
   EXPECT_TRUE(BoardMatcher(tight).match(left, right).pairs.empty());
 }
 
+TEST(BoardMatcher, PairsAThousandSameSizeBoards) {
+  // 40 x 25 boards of one size, each with same-size neighbours within the disparity
+  // range; the left-most column partly leaves the right image.
+  synthetic::SyntheticSceneOptions options;
+  options.seed = 7;
+  const synthetic::SyntheticScene scene = synthetic::makeBoardWallScene(40, 25, options);
+  ASSERT_EQ(scene.boards.size(), 1000u);
+  ASSERT_GT(scene.frame.right.size(), 950u);
+  expectTruePairs(scene, BoardMatcher().match(scene.frame.left, scene.frame.right));
+}
+
+TEST(BoardMatcher, BoardsOfSeveralSquareSizesShareOneDisparityModel) {
+  // Boards of squares 0.05 and 0.12 m at the same depths: their apparent square
+  // sizes differ by 2.4 times at the same disparity. With the square of each board
+  // the disparity model holds for all of them.
+  std::vector<synthetic::BoardPlacement> layout = synthetic::kittiLikeLayout();
+  for (size_t b = 0; b < layout.size(); ++b) layout[b].square_m = b % 2 == 0 ? 0.05 : 0.12;
+  const StereoRig rig = StereoRig::kitti_2011_09_26();
+  const synthetic::SyntheticSceneOptions options = noiseFree();
+  const synthetic::SyntheticScene scene = synthetic::renderScene(rig, synthetic::placeBoards(rig, layout, options), options);
+  std::vector<double> squares(scene.frame.left.size());
+  for (size_t b = 0; b < layout.size(); ++b)
+    if (scene.left_of_board[b] >= 0) squares[scene.left_of_board[b]] = layout[b].square_m;
+  expectTruePairs(scene, BoardMatcher().match(scene.frame.left, scene.frame.right, squares));
+}
+
 TEST(BoardMatcher, RotateGridTurnsTheIndexing) {
   Board board;
   board.rows = 2;

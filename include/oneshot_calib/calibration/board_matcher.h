@@ -8,10 +8,17 @@
 /// directions that agree (after re-indexing by a half turn, or a quarter turn for a
 /// square grid, when the two detections started the grid at different corners);
 /// and, with three or more candidate pairs, a disparity that fits the scene's
-/// disparity model d = a s + c (s = apparent square size [px], so a = baseline /
-/// square size), fitted robustly over all candidate pairs. A board seen in one image
-/// only then stays unpaired instead of taking another board's partner and shifting
-/// every later pair.
+/// disparity model d = a q + c (q = apparent square size / square size [px/m], so
+/// a = the baseline; disparity_model.h), fitted robustly over all candidate pairs. A
+/// board seen in one image only then stays unpaired instead of taking another board's
+/// partner and shifting every later pair.
+///
+/// Cost: O(n log n + C) to find the C candidate pairs (right boards sorted by v, each
+/// left board looking only at those within the vertical gate), O(A C log C) for the
+/// model (disparity_model.h, A <= kMaxAnchorBoards * the candidates per left board)
+/// and O(C log C) for the assignment. Boards do not overlap in an image, so the
+/// right boards within a left board's vertical and disparity gates are bounded, C
+/// grows like n, and the matcher like n log n (1,000 boards: docs/benchmarks.md).
 #include <vector>
 
 #include "oneshot_calib/detection/board.h"
@@ -55,8 +62,12 @@ class BoardMatcher {
  public:
   explicit BoardMatcher(const BoardMatcherOptions& options = BoardMatcherOptions());
 
-  /// Pairs the boards; the inputs need not be sorted.
-  BoardMatching match(const std::vector<Board>& left, const std::vector<Board>& right) const;
+  /// Pairs the boards; the inputs need not be sorted. left_square_m: the square size
+  /// of each left board [m] (a right board pairs only with a left board of the same
+  /// grid, so of the same square), for the disparity model; empty: every board has
+  /// the same square.
+  BoardMatching match(const std::vector<Board>& left, const std::vector<Board>& right,
+                      const std::vector<double>& left_square_m = {}) const;
 
   const BoardMatcherOptions& options() const { return options_; }
 

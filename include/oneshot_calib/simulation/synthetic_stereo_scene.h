@@ -21,16 +21,24 @@ namespace oneshot_calib::synthetic {
 struct SyntheticBoard {
   int rows = 7;
   int cols = 5;
+  double square_m = 0.0;  ///< its square [m]; 0: the scene's (SyntheticSceneOptions::square_m)
   Eigen::Matrix3d R_0b = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t_0b_m = Eigen::Vector3d::Zero();
 };
 
 /// Placement of a board: centre at image position (u, v) as fractions of the left
-/// image, at depth_m, turned about the camera's x then y then z axis [deg].
+/// image, at depth_m, turned about the camera's x then y then z axis [deg]; square_m
+/// 0 takes the scene's square.
 struct BoardPlacement {
   double u_fraction, v_fraction, depth_m, tilt_x_deg, tilt_y_deg, roll_deg;
   int rows, cols;
+  double square_m = 0.0;
 };
+
+/// The square of a board [m]: its own, or the scene's when it has none.
+inline double boardSquare(double board_square_m, double scene_square_m) {
+  return board_square_m > 0.0 ? board_square_m : scene_square_m;
+}
 
 /// A KITTI-like layout: twelve boards at 3-8 m across the field of view, two 7x11,
 /// one 5x7, one 15x5 and eight 7x5, most tilted, one strongly (the "chair" board).
@@ -44,13 +52,15 @@ inline std::vector<BoardPlacement> kittiLikeLayout() {
 }
 
 /// The board at a placement, for the rig's left camera and a square size.
-inline SyntheticBoard placeBoard(const BoardPlacement& p, const core::CameraModel& left, double square_m) {
+inline SyntheticBoard placeBoard(const BoardPlacement& p, const core::CameraModel& left, double scene_square_m) {
+  const double square_m = boardSquare(p.square_m, scene_square_m);
   Eigen::Vector3d ray;
   left.backProject({p.u_fraction * (left.width_px - 1), p.v_fraction * (left.height_px - 1)}, &ray);
   const double deg = M_PI / 180.0;
   SyntheticBoard board;
   board.rows = p.rows;
   board.cols = p.cols;
+  board.square_m = p.square_m;
   board.R_0b = (Eigen::AngleAxisd(p.roll_deg * deg, Eigen::Vector3d::UnitZ()) *
                 Eigen::AngleAxisd(p.tilt_y_deg * deg, Eigen::Vector3d::UnitY()) *
                 Eigen::AngleAxisd(p.tilt_x_deg * deg, Eigen::Vector3d::UnitX()))
@@ -63,7 +73,8 @@ inline SyntheticBoard placeBoard(const BoardPlacement& p, const core::CameraMode
 /// Projects a board into one camera (T maps left-camera points into that camera);
 /// false if a corner falls outside the image (minus margin_px) or behind the camera.
 inline bool projectBoard(const SyntheticBoard& board, const core::CameraModel& camera, const Eigen::Matrix3d& R_c0,
-                         const Eigen::Vector3d& T_c0_m, double square_m, double margin_px, core::Board* out) {
+                         const Eigen::Vector3d& T_c0_m, double scene_square_m, double margin_px, core::Board* out) {
+  const double square_m = boardSquare(board.square_m, scene_square_m);
   out->rows = board.rows;
   out->cols = board.cols;
   out->corners_px.clear();
@@ -195,6 +206,36 @@ inline SyntheticScene makeKittiLikeScene(unsigned seed, double noise_px) {
   options.seed = seed;
   options.noise_px = noise_px;
   return makeKittiLikeScene(options);
+}
+
+/// A wall of columns x rows same-size boards (7x5, square 0.1 m) at 9-11 m, tilted
+/// up to 20 deg, seen by a distortion-free rig of 4000 px focal length and 0.54 m
+/// baseline with images large enough for all of them (400 x 330 px per board): each
+/// board has same-size neighbours closer than the disparity range, the matcher's
+/// hardest case. Seeded; noise as in options.
+inline SyntheticScene makeBoardWallScene(int columns, int rows, const SyntheticSceneOptions& options) {
+  core::StereoRig rig;
+  core::CameraModel camera;
+  camera.width_px = 400 * columns;
+  camera.height_px = 330 * rows;
+  camera.fx = camera.fy = 4000.0;
+  camera.cx = 0.5 * (camera.width_px - 1);
+  camera.cy = 0.5 * (camera.height_px - 1);
+  rig.left = rig.right = camera;
+  rig.R_right_left.setIdentity();
+  rig.t_right_left_m = Eigen::Vector3d(-0.54, 0.0, 0.0);
+  std::seed_seq wall_seed{options.seed, 3u};
+  std::mt19937 rng(wall_seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<BoardPlacement> layout;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c)
+      layout.push_back({(c + 0.5) / columns, (r + 0.5) / rows, 10.0 + unit(rng), 20.0 * unit(rng), 20.0 * unit(rng),
+                        5.0 * unit(rng), 7, 5});
+  SyntheticSceneOptions wall = options;
+  wall.square_m = 0.1;
+  wall.jitter = false;
+  return renderScene(rig, placeBoards(rig, layout, wall), wall);
 }
 
 /// A one-frame calibration problem of a scene.
