@@ -17,6 +17,9 @@
        square_size is a shorthand for it. -->
   <arg name="square_size" default="0.0995"/>
   <arg name="square_m" default="$(arg square_size)"/>
+  <!-- Board catalogue (the file of calibrate's boards option): the calibrator's ~boards, for
+       boards of several square sizes; when set, square_m is not passed. -->
+  <arg name="boards" default=""/>
   <!-- Solve once this many stereo frames came in; 0 only on ~calibrate. -->
   <arg name="min_frames" default="1"/>
   <!-- Frames kept; beyond, the oldest is dropped. -->
@@ -79,7 +82,8 @@
         args="$(eval '' if loader_manager == '' else 'load oneshot_calib/StereoCalibrator ' + loader_manager)"
         name="stereo_calibrator" output="screen">
     <rosparam if="$(eval calibrator_config != '')" command="load" file="$(arg calibrator_config)"/>
-    <param name="square_m" type="double" value="$(arg square_m)"/>
+    <param if="$(eval boards == '')" name="square_m" type="double" value="$(arg square_m)"/>
+    <param if="$(eval boards != '')" name="boards" type="str" value="$(arg boards)"/>
     <param name="size_rect_px" type="str" value="$(arg size_rect_px)"/>
     <param name="min_frames" value="$(arg min_frames)"/>
     <param name="max_frames" value="$(arg max_frames)"/>

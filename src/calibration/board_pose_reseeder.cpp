@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <opencv2/calib3d.hpp>
 
-#include "oneshot_calib/calibration/homography_initializer.h"
 
 namespace oneshot_calib::core {
 namespace {
@@ -45,8 +44,9 @@ Eigen::Matrix3d fromRvec(const cv::Vec3d& rvec) {
 }
 
 /// The best of the current pose and both refined IPPE solutions; true if replaced.
-bool bestPose(const Board& board, double square_m, const IntrinsicBlock& intrinsics, CameraPose* pose) {
-  const std::vector<cv::Point3d> object = boardPoints(board.rows, board.cols, square_m);
+bool bestPose(const CalibrationTarget& target, CameraId side, const IntrinsicBlock& intrinsics, CameraPose* pose) {
+  const Board& board = target.observation(side);
+  const std::vector<cv::Point3d> object = observationPoints(target, side);
   const CameraModel camera = cameraFromBlock(intrinsics, cv::Size());
   const cv::Matx33d K = camera.K();
   const cv::Matx<double, 1, 5> D = camera.D();
@@ -74,8 +74,7 @@ bool bestPose(const Board& board, double square_m, const IntrinsicBlock& intrins
 
 }  // namespace
 
-int reseedBoardPoses(const std::vector<CalibrationTarget>& targets, double square_m,
-                     CalibrationParameters* parameters) {
+int reseedBoardPoses(const std::vector<CalibrationTarget>& targets, CalibrationParameters* parameters) {
   const Eigen::Matrix3d R_right_left = parameters->R_right_left();
   const Eigen::Vector3d t_right_left_m = parameters->t_right_left_m();
   int replaced = 0;
@@ -84,11 +83,11 @@ int reseedBoardPoses(const std::vector<CalibrationTarget>& targets, double squar
     PoseBlock& block = parameters->board_poses[i];
     CameraPose pose{poseRotation(block), poseTranslation(block)};  // in the left camera
     if (target.seenLeft()) {
-      if (!bestPose(target.left, square_m, parameters->left, &pose)) continue;
+      if (!bestPose(target, CameraId::kLeft, parameters->left, &pose)) continue;
       block = poseBlock(pose.R, pose.t);
     } else if (target.seenRight()) {
       CameraPose right{R_right_left * pose.R, R_right_left * pose.t + t_right_left_m};
-      if (!bestPose(target.right, square_m, parameters->right, &right)) continue;
+      if (!bestPose(target, CameraId::kRight, parameters->right, &right)) continue;
       block = poseBlock(R_right_left.transpose() * right.R, R_right_left.transpose() * (right.t - t_right_left_m));
     } else {
       continue;

@@ -6,7 +6,6 @@
 #include <Eigen/Cholesky>
 
 #include "oneshot_calib/errors.h"
-#include "oneshot_calib/calibration/homography_initializer.h"
 #include "oneshot_calib/calibration/reprojection_error.h"
 
 namespace oneshot_calib::core {
@@ -52,20 +51,24 @@ BundleAdjustment::BundleAdjustment(const std::vector<CalibrationTarget>& targets
     if (static_cast<int>(i) == excluded_target) continue;
     const CalibrationTarget& target = targets[i];
     double* pose = parameters->board_poses[i].data();
-    const std::vector<cv::Point3d> points = boardPoints(target.rows, target.cols, options.square_m);
-    for (size_t k = 0; k < points.size(); ++k) {
-      const Eigen::Vector3d X_b(points[k].x, points[k].y, points[k].z);
-      if (target.seenLeft()) {
+    if (target.seenLeft()) {
+      const std::vector<cv::Point3d> points = observationPoints(target, CameraId::kLeft);
+      for (size_t k = 0; k < points.size(); ++k) {
         const Eigen::Vector2d observed(target.left.corners_px[k].x, target.left.corners_px[k].y);
         problem_->AddResidualBlock(
-            LeftReprojectionError::Create(observed, cornerWhitening(target.left, k, weight_by_covariances), X_b),
+            LeftReprojectionError::Create(observed, cornerWhitening(target.left, k, weight_by_covariances),
+                                          Eigen::Vector3d(points[k].x, points[k].y, points[k].z)),
             loss, parameters->left.data(), pose);
         loss_owner.release();
       }
-      if (stereo && target.seenRight()) {
+    }
+    if (stereo && target.seenRight()) {
+      const std::vector<cv::Point3d> points = observationPoints(target, CameraId::kRight);
+      for (size_t k = 0; k < points.size(); ++k) {
         const Eigen::Vector2d observed(target.right.corners_px[k].x, target.right.corners_px[k].y);
         problem_->AddResidualBlock(
-            RightReprojectionError::Create(observed, cornerWhitening(target.right, k, weight_by_covariances), X_b),
+            RightReprojectionError::Create(observed, cornerWhitening(target.right, k, weight_by_covariances),
+                                           Eigen::Vector3d(points[k].x, points[k].y, points[k].z)),
             loss, parameters->right.data(), pose, parameters->rotation_right_left.data(),
             parameters->direction_right_left.data(), parameters->baseline_m.data());
         loss_owner.release();

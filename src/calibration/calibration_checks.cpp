@@ -158,7 +158,7 @@ void checkBoardGeometry(const std::vector<CalibrationTarget>& targets, const Cal
   std::vector<BoardPlane> left, right;
   for (size_t i = 0; i < targets.size(); ++i) {
     const Eigen::Matrix3d R = poseRotation(parameters.board_poses[i]);
-    const double half = 0.5 * problem.options.square_m;
+    const double half = 0.5 * targets[i].square_m;
     const Eigen::Vector3d centre = R * Eigen::Vector3d(half * (targets[i].cols - 1), half * (targets[i].rows - 1), 0.0) +
                                    poseTranslation(parameters.board_poses[i]);
     if (targets[i].seenLeft()) left.push_back({R.col(2), centre});

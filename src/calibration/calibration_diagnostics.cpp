@@ -4,29 +4,19 @@
 #include <cmath>
 #include <cstdio>
 
-#include "oneshot_calib/calibration/homography_initializer.h"
-#include "oneshot_calib/calibration/reprojection_error.h"
-
 namespace oneshot_calib::core {
 namespace {
 
 /// Sum of squared corner distances [px^2] of target i seen by one camera.
 double sumSquaredDistances(const CalibrationTarget& target, const PoseBlock& pose,
-                           const CalibrationParameters& parameters, CameraId camera, double square_m) {
-  const bool right = camera == CameraId::kRight;
-  const Board& board = right ? target.right : target.left;
-  const IntrinsicBlock& intrinsics = right ? parameters.right : parameters.left;
-  const Eigen::Matrix3d R_right_left = parameters.R_right_left();
-  const Eigen::Vector3d t_right_left_m = parameters.t_right_left_m();
-  const std::vector<cv::Point3d> points = boardPoints(target.rows, target.cols, square_m);
+                           const CalibrationParameters& parameters, CameraId camera) {
+  const Board& board = target.observation(camera);
+  std::vector<cv::Point2d> projected;
+  if (!projectBoardPoints(parameters, pose, camera, observationPoints(target, camera), &projected)) return INFINITY;
   double sum = 0.0;
-  for (size_t k = 0; k < points.size(); ++k) {
-    Eigen::Vector3d X;
-    boardToLeftCamera(pose.data(), Eigen::Vector3d(points[k].x, points[k].y, points[k].z), X.data());
-    if (right) X = R_right_left * X + t_right_left_m;
-    double uv[2];
-    if (!projectWithIntrinsics(intrinsics.data(), X.data(), uv)) return INFINITY;
-    sum += std::pow(uv[0] - board.corners_px[k].x, 2) + std::pow(uv[1] - board.corners_px[k].y, 2);
+  for (size_t k = 0; k < projected.size(); ++k) {
+    const cv::Point2d d = projected[k] - board.corners_px[k];
+    sum += d.dot(d);
   }
   return sum;
 }
@@ -72,15 +62,19 @@ void fillResidualDiagnostics(const std::vector<CalibrationTarget>& targets, cons
       if (camera == CameraId::kRight && !problem.stereo) continue;
       const bool right = camera == CameraId::kRight;
       if (!(right ? target.seenRight() : target.seenLeft())) continue;
-      const double squared = sumSquaredDistances(target, pose, parameters, camera, problem.options.square_m);
-      const int corners = target.rows * target.cols;
+      const double squared = sumSquaredDistances(target, pose, parameters, camera);
+      const Board& board = target.observation(camera);
+      const int corners = board.rows * board.cols;
       BoardResidual residual;
       residual.target = static_cast<int>(i);
       residual.frame = target.frame;
-      residual.board_id = right ? target.right.id : target.left.id;
+      residual.board_id = board.id;
       residual.camera = camera;
-      residual.rows = target.rows;
-      residual.cols = target.cols;
+      residual.rows = board.rows;
+      residual.cols = board.cols;
+      residual.row_offset = target.offset(camera).rows;
+      residual.col_offset = target.offset(camera).cols;
+      residual.square_m = target.square_m;
       residual.rms_px = std::sqrt(squared / corners);
       result->boards.push_back(residual);
       sum[cameraIndex(camera)] += squared;
@@ -93,6 +87,7 @@ void fillResidualDiagnostics(const std::vector<CalibrationTarget>& targets, cons
     estimate.right_id = target.seenRight() ? target.right.id : -1;
     estimate.rows = target.rows;
     estimate.cols = target.cols;
+    estimate.square_m = target.square_m;
     estimate.R_0b = poseRotation(pose);
     estimate.t_0b_m = poseTranslation(pose);
     result->board_poses.push_back(estimate);

@@ -2,6 +2,8 @@
 
 #include <ceres/rotation.h>
 
+#include "oneshot_calib/calibration/reprojection_error.h"
+
 namespace oneshot_calib::core {
 namespace {
 
@@ -97,6 +99,24 @@ Eigen::VectorXd reportedValues(const CalibrationParameters& parameters, bool ste
     values[2 * kNumIntrinsics + 3 + i] = parameters.rotation_right_left[i];
   }
   return values;
+}
+
+bool projectBoardPoints(const CalibrationParameters& parameters, const PoseBlock& pose, CameraId camera,
+                        const std::vector<cv::Point3d>& points_m, std::vector<cv::Point2d>* uv_px) {
+  const bool right = camera == CameraId::kRight;
+  const IntrinsicBlock& intrinsics = right ? parameters.right : parameters.left;
+  const Eigen::Matrix3d R_right_left = parameters.R_right_left();
+  const Eigen::Vector3d t_right_left_m = parameters.t_right_left_m();
+  uv_px->clear();
+  for (const cv::Point3d& p : points_m) {
+    Eigen::Vector3d X;
+    boardToLeftCamera(pose.data(), Eigen::Vector3d(p.x, p.y, p.z), X.data());
+    if (right) X = R_right_left * X + t_right_left_m;
+    double uv[2];
+    if (!projectWithIntrinsics(intrinsics.data(), X.data(), uv)) return false;
+    uv_px->emplace_back(uv[0], uv[1]);
+  }
+  return true;
 }
 
 }  // namespace oneshot_calib::core

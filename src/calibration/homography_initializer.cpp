@@ -18,12 +18,14 @@ struct RigidPose {
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
 };
 
-/// Pose of a board in a camera (planar PnP with the initial intrinsics).
-RigidPose boardPose(const Board& board, const IntrinsicBlock& intrinsics, double square_m) {
+/// Pose of a target's board in a camera (planar PnP of its observation with the
+/// initial intrinsics).
+RigidPose boardPose(const CalibrationTarget& target, CameraId side, const IntrinsicBlock& intrinsics) {
+  const Board& board = target.observation(side);
   const CameraModel camera = cameraFromBlock(intrinsics, cv::Size());
   cv::Vec3d rvec, tvec;
-  if (!cv::solvePnP(boardPoints(board.rows, board.cols, square_m), board.corners_px, camera.K(), camera.D(), rvec,
-                    tvec, false, cv::SOLVEPNP_IPPE))
+  if (!cv::solvePnP(observationPoints(target, side), board.corners_px, camera.K(), camera.D(), rvec, tvec, false,
+                    cv::SOLVEPNP_IPPE))
     throw CalibrationError("the pose of board " + std::to_string(board.id) + " cannot be initialised");
   cv::Matx33d R;
   cv::Rodrigues(rvec, R);
@@ -100,7 +102,7 @@ double estimateFocalFromHomographies(const std::vector<cv::Matx33d>& homographie
 
 HomographyInitializer::HomographyInitializer(const CalibrationOptions& options) : options_(options) {}
 
-IntrinsicBlock HomographyInitializer::initialIntrinsics(const std::vector<const Board*>& boards,
+IntrinsicBlock HomographyInitializer::initialIntrinsics(const std::vector<CalibrationTarget>& targets,
                                                         const cv::Size& size_px, const CameraFixes& fixes,
                                                         CameraId camera) const {
   IntrinsicBlock block{};
@@ -114,10 +116,11 @@ IntrinsicBlock HomographyInitializer::initialIntrinsics(const std::vector<const 
   if (focal <= 0.0 && (fx_fixed || fy_fixed)) focal = fx_fixed ? block[0] : block[1];
   if (focal <= 0.0) {
     std::vector<cv::Matx33d> homographies;
-    for (const Board* board : boards) {
+    for (const CalibrationTarget& target : targets) {
+      if (!target.seen(camera)) continue;
       std::vector<cv::Point2d> plane;
-      for (const cv::Point3d& p : boardPoints(board->rows, board->cols, options_.square_m)) plane.emplace_back(p.x, p.y);
-      const cv::Mat H = cv::findHomography(plane, board->corners_px, 0);
+      for (const cv::Point3d& p : observationPoints(target, camera)) plane.emplace_back(p.x, p.y);
+      const cv::Mat H = cv::findHomography(plane, target.observation(camera).corners_px, 0);
       if (!H.empty()) homographies.push_back(cv::Matx33d(H));
     }
     try {
@@ -134,23 +137,18 @@ IntrinsicBlock HomographyInitializer::initialIntrinsics(const std::vector<const 
 CalibrationParameters HomographyInitializer::initialize(const std::vector<CalibrationTarget>& targets,
                                                         const cv::Size& left_size_px, const cv::Size& right_size_px,
                                                         bool stereo) const {
-  std::vector<const Board*> left_boards, right_boards;
-  for (const CalibrationTarget& t : targets) {
-    if (t.seenLeft()) left_boards.push_back(&t.left);
-    if (stereo && t.seenRight()) right_boards.push_back(&t.right);
-  }
   CalibrationParameters parameters;
-  parameters.left = initialIntrinsics(left_boards, left_size_px, options_.fixed.left, CameraId::kLeft);
+  parameters.left = initialIntrinsics(targets, left_size_px, options_.fixed.left, CameraId::kLeft);
   parameters.board_poses.resize(targets.size());
   std::vector<RigidPose> left_poses(targets.size()), right_poses(targets.size());
   for (size_t i = 0; i < targets.size(); ++i)
-    if (targets[i].seenLeft()) left_poses[i] = boardPose(targets[i].left, parameters.left, options_.square_m);
+    if (targets[i].seenLeft()) left_poses[i] = boardPose(targets[i], CameraId::kLeft, parameters.left);
   if (stereo) {
-    parameters.right = initialIntrinsics(right_boards, right_size_px, options_.fixed.right, CameraId::kRight);
+    parameters.right = initialIntrinsics(targets, right_size_px, options_.fixed.right, CameraId::kRight);
     std::vector<RigidPose> estimates;
     for (size_t i = 0; i < targets.size(); ++i) {
       if (!targets[i].seenRight()) continue;
-      right_poses[i] = boardPose(targets[i].right, parameters.right, options_.square_m);
+      right_poses[i] = boardPose(targets[i], CameraId::kRight, parameters.right);
       if (!targets[i].seenLeft()) continue;
       const Eigen::Matrix3d R_right_left = right_poses[i].R * left_poses[i].R.transpose();
       estimates.push_back({R_right_left, right_poses[i].t - R_right_left * left_poses[i].t});

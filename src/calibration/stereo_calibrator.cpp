@@ -71,8 +71,16 @@ CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem)
   const auto start = std::chrono::steady_clock::now();
   validateCalibrationProblem(problem);
   const CalibrationOptions& options = problem.options;
-  const std::vector<CalibrationTarget> targets = buildCalibrationTargets(problem);
-  checkTargetCounts(targets, problem);
+  std::vector<LeftOutBoard> left_out;
+  std::vector<CalibrationTarget> targets = buildCalibrationTargets(problem, &left_out);
+  try {
+    checkTargetCounts(targets, problem);
+  } catch (const CalibrationError& e) {
+    if (left_out.empty()) throw;
+    throw CalibrationError(std::string(e.what()) + " (" + std::to_string(left_out.size()) +
+                           " detected boards fit no entry of the board catalogue, e.g. " + leftOutText(left_out.front()) +
+                           ")");
+  }
   const cv::Size left_size = problem.frames.front().left_size_px;
   const cv::Size right_size = problem.frames.front().right_size_px;
   CalibrationParameters parameters =
@@ -81,13 +89,16 @@ CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem)
 
   CalibrationResult result;
   result.stereo = problem.stereo;
-  result.square_m = options.square_m;
+  std::vector<double> squares_m;
+  for (const CalibrationTarget& t : targets) squares_m.push_back(t.square_m);
+  result.square_m = mostCommonSquare(squares_m);
+  result.left_out_boards = left_out;
   const bool weighted = options.use_corner_covariances && allBoardsHaveCovariances(targets, problem.stereo);
   if (options.use_corner_covariances && !weighted)
     result.warnings.push_back("some boards carry no corner covariances: every corner is weighted alike");
 
   solveRadialFirst(targets, problem, weighted, &parameters);
-  reseedBoardPoses(targets, options.square_m, &parameters);
+  reseedBoardPoses(targets, &parameters);
   BundleAdjustment adjustment(targets, options, problem.stereo, weighted, &parameters);
   const BundleAdjustment::SolveSummary summary = adjustment.solve();
   result.iterations = summary.iterations;

@@ -77,10 +77,16 @@ std::string calibrationReportYaml(const CalibrationResult& result) {
   if (result.stereo) out << ", right: " << number(result.rms_right_px);
   out << ", total: " << number(result.rms_total_px) << "}\n";
   out << "boards:" << (result.boards.empty() ? " []" : "") << "\n";
-  for (const BoardResidual& b : result.boards)
+  for (const BoardResidual& b : result.boards) {
     out << "  - {id: " << b.board_id << ", frame: " << b.frame << ", camera: " << cameraName(b.camera) << ", rows: " << b.rows
-        << ", cols: " << b.cols << ", rms_px: " << number(b.rms_px) << ", outlier: " << (b.outlier ? "true" : "false")
-        << "}\n";
+        << ", cols: " << b.cols << ", square_m: " << number(b.square_m);
+    if (b.row_offset != 0 || b.col_offset != 0) out << ", row_offset: " << b.row_offset << ", col_offset: " << b.col_offset;
+    out << ", rms_px: " << number(b.rms_px) << ", outlier: " << (b.outlier ? "true" : "false") << "}\n";
+  }
+  out << "left_out_boards:" << (result.left_out_boards.empty() ? " []" : "") << "\n";
+  for (const LeftOutBoard& b : result.left_out_boards)
+    out << "  - {id: " << b.board_id << ", frame: " << b.frame << ", camera: " << cameraName(b.camera) << ", rows: " << b.rows
+        << ", cols: " << b.cols << ", reason: " << quoted(b.reason) << "}\n";
   out << "weakly_constrained: " << stringList(result.weakly_constrained) << "\n";
   out << "warnings: " << stringList(result.warnings) << "\n";
   if (!result.leave_one_out.empty()) {

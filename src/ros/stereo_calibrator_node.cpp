@@ -14,6 +14,7 @@
 #include "oneshot_calib/ros/board_conversions.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
 #include "oneshot_calib/ros/option_parameters.h"
+#include "oneshot_calib/io/board_catalogue_yaml.h"
 #include "oneshot_calib/io/calibration_output_options_schema.h"
 
 namespace oneshot_calib {
@@ -59,8 +60,8 @@ visualization_msgs::MarkerArray boardMarkers(const core::CalibrationResult& resu
   visualization_msgs::Marker clear = marker(frame_id, stamp, "", 0, visualization_msgs::Marker::CUBE);
   clear.action = visualization_msgs::Marker::DELETEALL;
   array.markers.push_back(clear);
-  const double square = result.square_m;
   for (const core::BoardPoseEstimate& pose : result.board_poses) {
+    const double square = pose.square_m;
     const Eigen::Vector3d centre_b(0.5 * (pose.cols - 1) * square, 0.5 * (pose.rows - 1) * square, 0.0);
     const Eigen::Vector3d centre_0 = pose.R_0b * centre_b + pose.t_0b_m;
     visualization_msgs::Marker board = marker(frame_id, stamp, "boards", pose.target, visualization_msgs::Marker::CUBE);
@@ -94,6 +95,12 @@ visualization_msgs::MarkerArray boardMarkers(const core::CalibrationResult& resu
 void StereoCalibratorNode::readParameters() {
   readOptionParameters(pnh_, &options_);
   readOptionParameters(pnh_, &output_options_);
+  const std::string boards = pnh_.param<std::string>("boards", "");
+  if (!boards.empty()) {
+    if (pnh_.hasParam("square_m"))
+      throw core::InvalidInputError("give ~boards (a board catalogue) or ~square_m, not both");
+    boards_ = core::readBoardCatalogue(boards);
+  }
   min_frames_ = pnh_.param("min_frames", min_frames_);
   max_frames_ = pnh_.param("max_frames", max_frames_);
   output_dir_ = pnh_.param<std::string>("output_dir", "");
@@ -216,6 +223,7 @@ void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& fram
   problem.stereo = !mono_;
   problem.frames = frames;
   problem.options = options_;
+  problem.boards = boards_;
   core::CalibrationResult result;
   core::CalibrationOutputs outputs;
   try {
@@ -230,6 +238,10 @@ void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& fram
     return;
   }
   ROS_INFO("stereo_calibrator: %zu frame(s)\n%s", frames.size(), core::calibrationSummary(result).c_str());
+  if (!result.left_out_boards.empty()) {
+    ROS_WARN_THROTTLE(kWarnPeriodS, "stereo_calibrator: %zu detected board(s) left out (~boards), e.g. %s",
+                      result.left_out_boards.size(), core::leftOutText(result.left_out_boards.front()).c_str());
+  }
   char text[128];
   if (mono_) {
     std::snprintf(text, sizeof(text), "rms %.4f px (left camera alone), %zu frame(s)", result.rms_total_px,

@@ -22,6 +22,8 @@ void validate(const LayoutOptions& o) {
   require(o.random_size_min >= 2 && o.random_size_min <= o.random_size_max,
           "need 2 <= random_size_min <= random_size_max");
   require(o.square_m > 0.0 && o.margin_squares >= 0.0, "need square_m > 0, margin_squares >= 0");
+  for (const BoardCatalogueEntry& e : o.catalogue)
+    require(e.rows >= 2 && e.cols >= 2 && e.square_m > 0.0, "catalogue entries need rows, cols >= 2, square_m > 0");
   require(o.no_margin_fraction >= 0.0 && o.no_margin_fraction <= 1.0,
           "no_margin_fraction must lie in [0, 1]");
   require(o.min_distance_m > 0.0 && o.min_distance_m <= o.max_distance_m,
@@ -57,6 +59,12 @@ std::vector<BoardTarget> boardSizes(const LayoutOptions& o, DeterministicRng& rn
       b.cols = 5;
     }
     b.square_m = o.square_m;
+    if (!o.catalogue.empty()) {
+      const BoardCatalogueEntry& entry = o.catalogue[static_cast<size_t>(i) % o.catalogue.size()];
+      b.rows = entry.rows;
+      b.cols = entry.cols;
+      b.square_m = entry.square_m;
+    }
     b.margin_squares = rng.bernoulli(o.no_margin_fraction) ? 0.0 : o.margin_squares;
   }
   return boards;
@@ -120,7 +128,7 @@ std::optional<Placement> tryPlace(const LayoutOptions& o, BoardTarget board,
   if (!projectedOutlineBox(o.rig, board, CameraId::kLeft, &p.box[cameraIndex(CameraId::kLeft)]) ||
       !boxInside(p.box[cameraIndex(CameraId::kLeft)], left, o.image_margin_px))
     return std::nullopt;
-  const double square_px = meanSquareSizePx(o.rig, board, CameraId::kLeft);
+  const double square_px = meanSquareSizePx(o.rig, board, CameraId::kLeft) * o.square_m / board.square_m;
   if (square_px < o.min_square_px || square_px > o.max_square_px) return std::nullopt;
   p.centroid_u = leftCentroidU(o.rig, board);
   if (!projectedOutlineBox(o.rig, board, CameraId::kRight, &p.box[cameraIndex(CameraId::kRight)])) return std::nullopt;

@@ -1,7 +1,7 @@
 /// Benchmark of the stereo calibration on synthetic KITTI-like corners, side by side
 /// with OpenCV's calibrateCamera + stereoCalibrate fed the same corners and pairs.
 ///
-/// benchmark_calibration [--seeds N] [--noise PX] [--square M]
+/// benchmark_calibration [--seeds N] [--first-seed N] [--noise PX] [--square M] [--mixed]
 /// Prints per seed the errors of fx, cx, cy of both cameras and of the baseline,
 /// the largest |error / sigma|, the RMS and the time of both solvers, then per
 /// parameter the RMS error over the seeds and the RMS of error / sigma.
@@ -29,16 +29,20 @@ namespace {
 
 struct Arguments {
   int seeds = 10;
+  int first_seed = 1;
+  bool mixed = false;  ///< squares 0.05-0.12 m by grid (synthetic::mixedSquareCatalogue())
   double noise_px = 0.03;
   double square_m = 0.06;
 };
 
 tools::ToolUsage usage() {
   const Arguments defaults;
-  tools::ToolUsage usage("benchmark_calibration [--seeds N] [--noise PX] [--square M]",
+  tools::ToolUsage usage("benchmark_calibration [--seeds N] [--first-seed N] [--noise PX] [--square M] [--mixed]",
                          "The stereo calibration on synthetic KITTI-like corners against OpenCV's calibrateCamera +\n"
                          "stereoCalibrate fed the same corners (docs/benchmarks.md).");
-  usage.option("seeds", "N", "scenes 1 to N", std::to_string(defaults.seeds))
+  usage.option("seeds", "N", "number of scenes", std::to_string(defaults.seeds))
+      .option("first-seed", "N", "seed of the first scene", std::to_string(defaults.first_seed))
+      .flag("mixed", "boards of three squares (0.05, 0.08, 0.12 m by grid) calibrated with their catalogue")
       .option("noise", "PX", "corner noise sigma [px]", core::optionText(defaults.noise_px))
       .option("square", "M", "square size [m]", core::optionText(defaults.square_m));
   return usage;
@@ -47,6 +51,8 @@ tools::ToolUsage usage() {
 Arguments parseArguments(const tools::CommandLine& command_line) {
   Arguments args;
   args.seeds = command_line.integer("seeds", args.seeds, 1);
+  args.first_seed = command_line.integer("first-seed", args.first_seed, 0);
+  args.mixed = command_line.has("mixed");
   args.noise_px = command_line.number("noise", args.noise_px);
   args.square_m = command_line.number("square", args.square_m);
   if (args.noise_px < 0.0 || args.square_m <= 0.0) throw tools::UsageError("--noise must be >= 0, --square > 0");
@@ -89,7 +95,9 @@ std::vector<cv::Point2f> toFloat(const Board& board) {
   return points;
 }
 
-std::vector<cv::Point3f> objectPoints(const Board& board, double square_m) {
+/// The board's points with its square: the catalogue's, or square_m without one.
+std::vector<cv::Point3f> objectPoints(const Board& board, const BoardCatalogue& catalogue, double square_m) {
+  if (!catalogue.empty()) square_m = catalogue.assign(board.rows, board.cols).square_m;
   std::vector<cv::Point3f> points;
   for (const cv::Point3d& p : boardPoints(board.rows, board.cols, square_m))
     points.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
@@ -98,7 +106,7 @@ std::vector<cv::Point3f> objectPoints(const Board& board, double square_m) {
 
 /// calibrateCamera on each camera's boards, then stereoCalibrate on the pairs,
 /// refining everything from there (CALIB_USE_INTRINSIC_GUESS).
-SolverRun runOpenCv(const CalibrationFrame& frame, double square_m) {
+SolverRun runOpenCv(const CalibrationFrame& frame, const BoardCatalogue& catalogue, double square_m) {
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
   const cv::Size size = frame.left_size_px;
@@ -108,17 +116,19 @@ SolverRun runOpenCv(const CalibrationFrame& frame, double square_m) {
     std::vector<std::vector<cv::Point3f>> objects;
     std::vector<std::vector<cv::Point2f>> images;
     for (const Board& b : camera == 0 ? frame.left : frame.right) {
-      objects.push_back(objectPoints(b, square_m));
+      objects.push_back(objectPoints(b, catalogue, square_m));
       images.push_back(toFloat(b));
     }
     std::vector<cv::Mat> rvecs, tvecs;
     cv::calibrateCamera(objects, images, size, K[camera], D[camera], rvecs, tvecs, 0, criteria);
   }
-  const BoardMatching matching = BoardMatcher().match(frame.left, frame.right);
+  std::vector<double> squares_m;
+  for (const Board& b : frame.left) squares_m.push_back(catalogue.empty() ? square_m : catalogue.assign(b.rows, b.cols).square_m);
+  const BoardMatching matching = BoardMatcher().match(frame.left, frame.right, squares_m);
   std::vector<std::vector<cv::Point3f>> objects;
   std::vector<std::vector<cv::Point2f>> left, right;
   for (const BoardPair& pair : matching.pairs) {
-    objects.push_back(objectPoints(frame.left[pair.left], square_m));
+    objects.push_back(objectPoints(frame.left[pair.left], catalogue, square_m));
     left.push_back(toFloat(frame.left[pair.left]));
     right.push_back(toFloat(rotateGrid(frame.right[pair.right], pair.quarter_turns)));
   }
@@ -152,19 +162,27 @@ int run(const tools::CommandLine& command_line) {
   Eigen::VectorXd sum_z2 = Eigen::VectorXd::Zero(n);
   int within = 0;
   double max_time = 0.0, sum_time = 0.0, sum_cpu = 0.0;
-  std::printf("synthetic KITTI-like scene, 12 boards, noise %.3f px, square %.3f m\n", args.noise_px, args.square_m);
+  if (args.mixed)
+    std::printf("synthetic KITTI-like scene, 12 boards, noise %.3f px, squares 0.05 / 0.08 / 0.12 m by grid\n",
+                args.noise_px);
+  else
+    std::printf("synthetic KITTI-like scene, 12 boards, noise %.3f px, square %.3f m\n", args.noise_px, args.square_m);
   std::printf("%-4s %-7s %8s %8s %8s %8s %8s %8s %9s %9s %8s %8s %8s\n", "seed", "solver", "fx0[px]", "cx0[px]",
               "cy0[px]", "fx1[px]", "cx1[px]", "cy1[px]", "base[mm]", "max|e/s|", "rms[px]", "time[s]", "cpu[s]");
-  for (int seed = 1; seed <= args.seeds; ++seed) {
+  for (int seed = args.first_seed; seed < args.first_seed + args.seeds; ++seed) {
     synthetic::SyntheticSceneOptions options;
     options.seed = static_cast<unsigned>(seed);
     options.noise_px = args.noise_px;
     options.square_m = args.square_m;
-    const synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(options);
+    const synthetic::SyntheticScene scene =
+        args.mixed ? synthetic::makeMixedSquareScene(options) : synthetic::makeKittiLikeScene(options);
+    const BoardCatalogue catalogue = args.mixed ? synthetic::mixedSquareCatalogue() : BoardCatalogue();
     const Eigen::VectorXd truth = synthetic::reportedTruth(scene.rig);
     const double true_baseline = scene.rig.t_right_left_m.norm();
-    const SolverRun ours = runOurs(synthetic::makeProblem(scene));
-    const SolverRun opencv = runOpenCv(scene.frame, args.square_m);
+    CalibrationProblem problem = synthetic::makeProblem(scene);
+    problem.boards = catalogue;
+    const SolverRun ours = runOurs(problem);
+    const SolverRun opencv = runOpenCv(scene.frame, catalogue, args.square_m);
     for (const SolverRun* run : {&ours, &opencv}) {
       const Eigen::VectorXd error = run->values - truth;
       const double baseline_mm = 1e3 * (run->values.segment<3>(tx).norm() - true_baseline);

@@ -15,6 +15,7 @@
 #include "oneshot_calib/detection/board_detector.h"
 #include "oneshot_calib/detection/detector_options_schema.h"
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/board_catalogue_yaml.h"
 #include "oneshot_calib/io/calibration_output_options_schema.h"
 #include "oneshot_calib/io/grey_image.h"
 #include "support/command_line.h"
@@ -42,6 +43,9 @@ tools::ToolUsage usage() {
       .option("left-topic", "T", "left image topic of --bag")
       .option("right-topic", "T", "right image topic of --bag (without it: mono)")
       .option("out", "DIR", "output folder, created if missing (required)")
+      .option("boards", "FILE.yaml",
+              "board catalogue: the square of each board by its grid, for boards of several squares; excludes "
+              "--square (docs/calibration.md)")
       .option("fix", "NAME,...",
               "shorthand for --fixed: holds each NAME at the value of its --NAME VALUE (NAME: fx0 fy0 cx0 cy0 k10 k20 "
               "p10 p20 k30, the same ending in 1, baseline [m])");
@@ -129,6 +133,10 @@ int run(const tools::CommandLine& args) {
   args.apply(&detector_options);
   args.apply(&problem.options, fixedFromShorthand(args));
   args.apply(&output_options);
+  if (args.has("boards")) {
+    if (args.gives("square_m")) throw tools::UsageError("give --boards or --square (--square_m), not both");
+    problem.boards = core::readBoardCatalogue(args.value("boards"));
+  }
 
   problem.frames = readFrames(args, core::BoardDetector(detector_options), &problem.stereo);
   size_t left_boards = 0, right_boards = 0;
@@ -142,6 +150,8 @@ int run(const tools::CommandLine& args) {
 
   const core::CalibrationResult result = core::StereoCalibrator().calibrate(problem);
   std::printf("%s", core::calibrationSummary(result).c_str());
+  for (const core::LeftOutBoard& board : result.left_out_boards)
+    std::fprintf(stderr, "warning: %s: left out\n", core::leftOutText(board).c_str());
   for (const std::string& path : core::writeCalibrationOutputs(out, result, output_options)) {
     std::printf("wrote %s\n", path.c_str());
   }

@@ -1,7 +1,7 @@
 // synth_scene: renders a synthetic KITTI-like stereo scene with exact ground truth.
 //
 //   rosrun oneshot_calib synth_scene --out DIR [--seed N] [--blur S] [--noise S]
-//       [--gain G] [--boards N] [--no-margin] [--no-clutter] [--roll-max-deg D]
+//       [--gain G] [--boards N] [--catalogue FILE.yaml] [--no-margin] [--no-clutter] [--roll-max-deg D]
 //       [--supersampling N] [--bag] [--bag-frames N]
 //
 // Writes DIR/left.png, DIR/right.png, DIR/ground_truth.yaml, the true rig as
@@ -16,6 +16,7 @@
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/evaluation/ground_truth.h"
+#include "oneshot_calib/io/board_catalogue_yaml.h"
 #include "oneshot_calib/io/kitti_calibration.h"
 #include "oneshot_calib/simulation/scene_layout.h"
 #include "oneshot_calib/simulation/scene_renderer.h"
@@ -48,7 +49,8 @@ tools::ToolUsage usage() {
   const core::RenderOptions render;
   const Arguments defaults;
   tools::ToolUsage usage(
-      "synth_scene --out DIR [--seed N] [--blur S] [--noise S] [--gain G] [--boards N] [--no-margin] [--no-clutter] "
+      "synth_scene --out DIR [--seed N] [--blur S] [--noise S] [--gain G] [--boards N] [--catalogue FILE.yaml] "
+      "[--no-margin] [--no-clutter] "
       "[--roll-max-deg D] [--supersampling N] [--bag] [--bag-frames N]",
       "Renders a synthetic KITTI-like stereo pair with exact ground truth: DIR/left.png, DIR/right.png,\n"
       "DIR/ground_truth.yaml, DIR/true_calib_cam_to_cam.txt and with --bag DIR/scene.bag.");
@@ -58,6 +60,8 @@ tools::ToolUsage usage() {
       .option("noise", "S", "Gaussian noise sigma [grey levels]", core::optionText(render.noise_sigma))
       .option("gain", "G", "exposure gain; > 1 over-exposes (clips at 255)", core::optionText(render.gain))
       .option("boards", "N", "number of boards", std::to_string(layout.board_count))
+      .option("catalogue", "FILE.yaml",
+              "board catalogue (calibrate --boards): board i has entry i's grid and square, cyclically")
       .flag("no-margin", "no board has a white margin")
       .flag("no-clutter", "plain gradient background")
       .option("roll-max-deg", "D", "largest in-plane rotation of a board [deg]", core::optionText(layout.max_roll_deg))
@@ -75,6 +79,7 @@ Arguments parseArguments(const tools::CommandLine& args) {
   a.render.noise_sigma = args.number("noise", a.render.noise_sigma);
   a.render.gain = args.number("gain", a.render.gain);
   a.layout.board_count = args.integer("boards", a.layout.board_count, 1);
+  if (args.has("catalogue")) a.layout.catalogue = core::readBoardCatalogue(args.value("catalogue")).entries();
   if (args.has("no-margin")) a.layout.margin_squares = 0.0;
   if (args.has("no-clutter")) a.render.background.clutter = false;
   a.layout.max_roll_deg = args.number("roll-max-deg", a.layout.max_roll_deg);

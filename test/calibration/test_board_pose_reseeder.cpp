@@ -31,6 +31,7 @@ TEST(BoardPoseReseeder, ReplacesAMirroredPoseAndKeepsAGoodOne) {
   CalibrationTarget target;
   target.rows = 5;
   target.cols = 7;
+  target.square_m = square_m;
   target.left_index = 0;
   target.left.rows = 5;
   target.left.cols = 7;
@@ -44,10 +45,10 @@ TEST(BoardPoseReseeder, ReplacesAMirroredPoseAndKeepsAGoodOne) {
   // The mirror pose: the board's tilt about the line of sight reversed.
   const Eigen::Matrix3d mirrored = Eigen::AngleAxisd(-0.5, Eigen::Vector3d(0.3, 1.0, 0.1).normalized()).toRotationMatrix();
   parameters.board_poses = {poseBlock(mirrored, t)};
-  EXPECT_EQ(reseedBoardPoses({target}, square_m, &parameters), 1);
+  EXPECT_EQ(reseedBoardPoses({target}, &parameters), 1);
   EXPECT_LT((poseRotation(parameters.board_poses[0]) - R).norm(), 1e-6);
   EXPECT_LT((poseTranslation(parameters.board_poses[0]) - t).norm(), 1e-6);
-  EXPECT_EQ(reseedBoardPoses({target}, square_m, &parameters), 0);  // already the best
+  EXPECT_EQ(reseedBoardPoses({target}, &parameters), 0);  // already the best
 }
 
 TEST(BoardPoseReseeder, KittiGarageFrameMonoCalibrationBelowATenthOfAPixel) {

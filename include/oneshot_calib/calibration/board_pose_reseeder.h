@@ -16,7 +16,6 @@ namespace oneshot_calib::core {
 
 /// Returns the number of poses replaced. Targets seen by the left camera use it;
 /// targets seen only by the right camera are reseeded through R_right_left, t_right_left.
-int reseedBoardPoses(const std::vector<CalibrationTarget>& targets, double square_m,
-                     CalibrationParameters* parameters);
+int reseedBoardPoses(const std::vector<CalibrationTarget>& targets, CalibrationParameters* parameters);
 
 }  // namespace oneshot_calib::core

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "oneshot_calib/calibration/calibration_problem.h"
+#include "oneshot_calib/geometry/camera_id.h"
 #include "oneshot_calib/geometry/camera_model.h"
 
 namespace oneshot_calib::core {
@@ -35,6 +36,12 @@ struct CalibrationParameters {
   /// The rig with these parameters and the given image sizes.
   StereoRig rig(const cv::Size& left_size_px, const cv::Size& right_size_px) const;
 };
+
+/// Projects board points [m] of a board at `pose` into one camera (the right one
+/// through R_right_left, t_right_left); false (and nothing more) if a point does
+/// not project.
+bool projectBoardPoints(const CalibrationParameters& parameters, const PoseBlock& pose, CameraId camera,
+                        const std::vector<cv::Point3d>& points_m, std::vector<cv::Point2d>* uv_px);
 
 /// Board pose as rotation and translation, X_0 = R_0b X_b + t_0b.
 Eigen::Matrix3d poseRotation(const PoseBlock& pose);

@@ -5,7 +5,8 @@
 /// (camera_model.h); the right camera's pose X_right = R_right_left X_left +
 /// t_right_left with t_right_left written as baseline_m * direction; one pose per
 /// physical board placement mapping board points (col * square_m, row * square_m, 0)
-/// into the left camera frame.
+/// into the left camera frame, square_m the board's own (a catalogue of boards gives
+/// a scene of several square sizes).
 #include <array>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include <opencv2/core.hpp>
 
 #include "oneshot_calib/detection/board.h"
+#include "oneshot_calib/calibration/board_catalogue.h"
 #include "oneshot_calib/calibration/board_matcher.h"
 
 namespace oneshot_calib::core {
@@ -57,7 +59,8 @@ enum class RobustLoss { none, huber, cauchy };
 
 /// Options of StereoCalibrator; units in the names.
 struct CalibrationOptions {
-  /// Checkerboard square size [m] (KITTI's corner_dist).
+  /// Checkerboard square size [m] (KITTI's corner_dist) of every board, unless
+  /// CalibrationProblem::boards gives the squares.
   double square_m = 0.0995;
   /// Initial focal length of both cameras [px]; 0 estimates it from the board
   /// homographies with the principal point at the image centre.
@@ -120,6 +123,9 @@ struct CalibrationProblem {
   bool stereo = true;
   std::vector<CalibrationFrame> frames;
   CalibrationOptions options;
+  /// The boards' squares by grid size; empty: options.square_m for every board. A
+  /// board it gives no square is left out (CalibrationResult::left_out_boards).
+  BoardCatalogue boards;
 };
 
 }  // namespace oneshot_calib::core

@@ -31,8 +31,11 @@ struct BoardResidual {
   int frame = 0;          ///< combined frame
   int board_id = 0;       ///< Board::id in that camera's detection
   CameraId camera = CameraId::kLeft;
-  int rows = 0;
+  int rows = 0;          ///< the observation's grid
   int cols = 0;
+  int row_offset = 0;    ///< where it lies in its board's grid (a paired sub-grid)
+  int col_offset = 0;
+  double square_m = 0.0;  ///< its board's square [m]
   double rms_px = 0.0;    ///< sqrt(mean squared corner distance) [px]
   bool outlier = false;   ///< RMS far above the camera's median board RMS
 };
@@ -43,11 +46,26 @@ struct BoardPoseEstimate {
   int frame = 0;
   int left_id = -1;   ///< Board::id in the left detection, -1 if unseen
   int right_id = -1;  ///< Board::id in the right detection, -1 if unseen
-  int rows = 0;
+  int rows = 0;       ///< the board's grid (its fullest observation's)
   int cols = 0;
+  double square_m = 0.0;  ///< its square [m]
   Eigen::Matrix3d R_0b = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t_0b_m = Eigen::Vector3d::Zero();
 };
+
+/// A detected board the catalogue gives no square (CalibrationProblem::boards), left
+/// out of the calibration.
+struct LeftOutBoard {
+  int frame = 0;     ///< combined frame
+  CameraId camera = CameraId::kLeft;
+  int board_id = 0;  ///< Board::id in that camera's detection
+  int rows = 0;
+  int cols = 0;
+  std::string reason;  ///< "fits no catalogue entry", or the entries it is ambiguous between
+};
+
+/// "left board 3 of frame 0 (9x9): fits no catalogue entry".
+std::string leftOutText(const LeftOutBoard& board);
 
 /// Shift of every reported parameter when one board placement is left out.
 struct BoardInfluence {
@@ -59,6 +77,8 @@ struct BoardInfluence {
 
 struct CalibrationResult {
   bool stereo = true;
+  /// The square of the most boards (the smallest of several such): KITTI's
+  /// corner_dist; each board's own square is in boards and board_poses.
   double square_m = 0.0;
   StereoRig rig;  ///< in mono mode the right camera and pose are left at zero
   /// Reported parameters: left intrinsics, then (stereo) right intrinsics and the
@@ -74,6 +94,7 @@ struct CalibrationResult {
   std::vector<BoardResidual> boards;
   std::vector<BoardPoseEstimate> board_poses;
   std::vector<BoardInfluence> leave_one_out;  ///< empty unless requested
+  std::vector<LeftOutBoard> left_out_boards;  ///< boards the catalogue gives no square
   std::vector<std::string> warnings;
 
   /// Sum of squared whitened residuals / (residuals - free parameters).

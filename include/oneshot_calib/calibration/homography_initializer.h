@@ -36,7 +36,8 @@ class HomographyInitializer {
                                    const cv::Size& right_size_px, bool stereo) const;
 
  private:
-  IntrinsicBlock initialIntrinsics(const std::vector<const Board*>& boards, const cv::Size& size_px,
+  /// From the observations of `camera` of the targets.
+  IntrinsicBlock initialIntrinsics(const std::vector<CalibrationTarget>& targets, const cv::Size& size_px,
                                    const CameraFixes& fixes, CameraId camera) const;
 
   CalibrationOptions options_;

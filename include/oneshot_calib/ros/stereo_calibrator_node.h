@@ -19,6 +19,10 @@
 /// Parameters  ~<field>          one per field of core::CalibrationOptions and
 ///                                         core::CalibrationOutputOptions (their schemas;
 ///                                         e.g. ~square_m, ~fixed, ~size_rect_px)
+///             ~boards           ""        path of a board catalogue (calibrate --boards):
+///                                         each board's square by its grid; excludes
+///                                         ~square_m; boards fitting no entry are left out
+///                                         (throttled warning)
 ///             ~min_frames       1         solve by itself once this many frames came in
 ///                                         (0: only on ~calibrate)
 ///             ~max_frames       100       frames kept; beyond, the oldest is dropped
@@ -100,6 +104,7 @@ class StereoCalibratorNode {
   ros::NodeHandle pnh_;
   core::CalibrationOptions options_;
   core::CalibrationOutputOptions output_options_;
+  core::BoardCatalogue boards_;  ///< of ~boards; empty: ~square_m for every board
   int min_frames_ = 1;
   int max_frames_ = 100;
   std::string output_dir_;

@@ -4,6 +4,9 @@
 /// right one), squares 6 to 20 px. Deterministic given the seed.
 #include <cstdint>
 
+#include <vector>
+
+#include "oneshot_calib/calibration/board_catalogue.h"
 #include "oneshot_calib/simulation/scene.h"
 
 namespace oneshot_calib::core {
@@ -19,6 +22,10 @@ struct LayoutOptions {
   int random_size_min = 3;
   int random_size_max = 9;
   double square_m = 0.06;         ///< square side of every board [m]
+  /// When not empty, board i has the grid and square of entry i % size instead of
+  /// the sizes above (a scene of several square sizes); min_square_px and
+  /// max_square_px then scale with each board's square / square_m.
+  std::vector<BoardCatalogueEntry> catalogue;
   double margin_squares = 1.0;    ///< white margin of boards that have one [squares]
   double no_margin_fraction = 0.25;  ///< probability that a board has no margin
   double min_distance_m = 3.0;    ///< depth range of the board centres [m]

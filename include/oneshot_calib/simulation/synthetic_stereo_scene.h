@@ -51,6 +51,20 @@ inline std::vector<BoardPlacement> kittiLikeLayout() {
           {0.89, 0.33, 6.0, 0, -35, 0, 7, 5},   {0.95, 0.55, 5.0, 5, -40, -3, 15, 5}};
 }
 
+/// The board catalogue of mixedSquareLayout(): 7x11 boards of 0.12 m squares, 15x5 of
+/// 0.08 m, 7x5 (and 5x7) of 0.05 m.
+inline core::BoardCatalogue mixedSquareCatalogue() {
+  return core::BoardCatalogue({{7, 11, 0.12}, {15, 5, 0.08}, {7, 5, 0.05}});
+}
+
+/// kittiLikeLayout() with each board's square from mixedSquareCatalogue().
+inline std::vector<BoardPlacement> mixedSquareLayout() {
+  const core::BoardCatalogue catalogue = mixedSquareCatalogue();
+  std::vector<BoardPlacement> layout = kittiLikeLayout();
+  for (BoardPlacement& p : layout) p.square_m = catalogue.assign(p.rows, p.cols).square_m;
+  return layout;
+}
+
 /// The board at a placement, for the rig's left camera and a square size.
 inline SyntheticBoard placeBoard(const BoardPlacement& p, const core::CameraModel& left, double scene_square_m) {
   const double square_m = boardSquare(p.square_m, scene_square_m);
@@ -198,6 +212,12 @@ inline std::vector<SyntheticBoard> placeBoards(const core::StereoRig& rig, const
 inline SyntheticScene makeKittiLikeScene(const SyntheticSceneOptions& options = SyntheticSceneOptions()) {
   const core::StereoRig rig = core::StereoRig::kitti_2011_09_26();
   return renderScene(rig, placeBoards(rig, kittiLikeLayout(), options), options);
+}
+
+/// The KITTI-like scene with the squares of mixedSquareLayout() (0.05 to 0.12 m).
+inline SyntheticScene makeMixedSquareScene(const SyntheticSceneOptions& options = SyntheticSceneOptions()) {
+  const core::StereoRig rig = core::StereoRig::kitti_2011_09_26();
+  return renderScene(rig, placeBoards(rig, mixedSquareLayout(), options), options);
 }
 
 /// The KITTI-like scene with a seed and a noise level, other options at default.
