@@ -113,6 +113,10 @@ double apparentSquareSize(const Board& board) {
   return count > 0 ? sum / count : 0.0;
 }
 
+double smallestGridStep(const Board& board) {
+  return std::min(cv::norm(meanStep(board, true)), cv::norm(meanStep(board, false)));
+}
+
 Board rotateGrid(const Board& board, int quarter_turns) {
   Board out = board;
   const int turns = ((quarter_turns % 4) + 4) % 4;

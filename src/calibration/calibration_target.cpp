@@ -15,6 +15,7 @@ struct KeptBoards {
   std::vector<double> squares_m;
   std::vector<int> original;         ///< index in the frame per kept board
   std::vector<int> kept;             ///< index among the kept boards per frame board, -1 if left out
+  std::vector<bool> sub_grid;        ///< per kept board: its square is a sub-grid's guess
 };
 
 std::string leftOutReason(const BoardCatalogue& catalogue, const BoardAssignment& assignment) {
@@ -30,9 +31,11 @@ KeptBoards keepBoards(const std::vector<Board>& boards, const CalibrationProblem
   for (size_t i = 0; i < boards.size(); ++i) {
     const Board& board = boards[i];
     double square_m = problem.options.square_m;
+    bool sub_grid = false;
     if (!problem.boards.empty()) {
       const BoardAssignment assignment = problem.boards.assign(board.rows, board.cols);
       square_m = assignment.square_m;
+      sub_grid = assignment.kind == BoardAssignment::Kind::kSubGrid;
       if (assignment.kind == BoardAssignment::Kind::kNone) {
         if (left_out)
           left_out->push_back({frame, camera, board.id, board.rows, board.cols, leftOutReason(problem.boards, assignment)});
@@ -43,6 +46,7 @@ KeptBoards keepBoards(const std::vector<Board>& boards, const CalibrationProblem
     kept.kept.push_back(static_cast<int>(kept.boards.size()));
     kept.boards.push_back(board);
     kept.squares_m.push_back(square_m);
+    kept.sub_grid.push_back(sub_grid);
     kept.original.push_back(static_cast<int>(i));
   }
   return kept;
@@ -134,6 +138,9 @@ std::vector<CalibrationTarget> buildCalibrationTargets(const CalibrationProblem&
       frame.right = right.boards;
       if (combined[f].frame.matching) frame.matching = keptMatching(*combined[f].frame.matching, left, right, f);
       for (const BoardPair& pair : framePairs(frame, left.squares_m, f, matcher)) {
+        // A sub-grid's square is a guess from its size: seen by one camera it only
+        // scales its pose, paired with a same-size view it would set the rig's scale.
+        if (left.sub_grid[pair.left]) continue;
         CalibrationTarget target = makeTarget(combined[f], f, left, right, pair.left, -1);
         target.right_index = right.original[pair.right];
         target.right = rotateGrid(right.boards[pair.right], pair.quarter_turns);

@@ -11,6 +11,7 @@
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/calibration/homography_initializer.h"
 #include "oneshot_calib/calibration/parameter_uncertainty.h"
+#include "oneshot_calib/calibration/sub_grid_pairer.h"
 
 namespace oneshot_calib::core {
 namespace {
@@ -99,6 +100,11 @@ CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem)
 
   solveRadialFirst(targets, problem, weighted, &parameters);
   reseedBoardPoses(targets, &parameters);
+  if (problem.stereo && hasSubGridCandidates(targets)) {
+    // Sub-grids are placed on the fuller views predicted through a solved rig.
+    BundleAdjustment(targets, options, problem.stereo, weighted, &parameters).solve();
+    pairSubGrids(&targets, &parameters);
+  }
   BundleAdjustment adjustment(targets, options, problem.stereo, weighted, &parameters);
   const BundleAdjustment::SolveSummary summary = adjustment.solve();
   result.iterations = summary.iterations;

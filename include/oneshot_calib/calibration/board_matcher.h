@@ -84,4 +84,8 @@ Board rotateGrid(const Board& board, int quarter_turns);
 /// Mean distance between neighbouring corners of a board [px].
 double apparentSquareSize(const Board& board);
 
+/// The shorter of the board's mean steps along its columns and along its rows [px]:
+/// what a shift of the grid by one corner moves a corner at least.
+double smallestGridStep(const Board& board);
+
 }  // namespace oneshot_calib::core

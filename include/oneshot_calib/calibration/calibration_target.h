@@ -48,8 +48,11 @@ std::vector<cv::Point3d> observationPoints(const CalibrationTarget& target, Came
 /// matching of) each frame's left and right boards and returns one target per
 /// physical board placement: the pairs first, then the unpaired left boards, then
 /// the unpaired right boards, frame by frame. A board the catalogue gives no square
-/// is left out and listed in *left_out (when given). In mono mode only the left
-/// boards are used.
+/// is left out and listed in *left_out (when given). A board whose square comes
+/// from the entries it fits inside (a sub-grid, not an entry's grid) is not paired
+/// with a same-size view: it stays a board of each camera, where its square only
+/// scales its pose (sub_grid_pairer.h may pair it with a fuller view). In mono mode
+/// only the left boards are used.
 std::vector<CalibrationTarget> buildCalibrationTargets(const CalibrationProblem& problem,
                                                        std::vector<LeftOutBoard>* left_out = nullptr);
 

@@ -1,0 +1,144 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "oneshot_calib/calibration/board_matcher.h"
+#include "oneshot_calib/calibration/stereo_calibrator.h"
+#include "oneshot_calib/simulation/synthetic_stereo_scene.h"
+
+using namespace oneshot_calib;
+using namespace oneshot_calib::core;
+
+namespace {
+
+/// rows x cols corners of `board` from (r0, c0), covariances with them.
+Board crop(const Board& board, int r0, int c0, int rows, int cols) {
+  Board out = board;
+  out.rows = rows;
+  out.cols = cols;
+  out.corners_px.clear();
+  out.covariances_px2.clear();
+  for (int r = r0; r < r0 + rows; ++r)
+    for (int c = c0; c < c0 + cols; ++c) {
+      out.corners_px.push_back(board.corner(r, c));
+      if (!board.covariances_px2.empty()) out.covariances_px2.push_back(board.covariances_px2[r * board.cols + c]);
+    }
+  return out;
+}
+
+/// One camera's view of a layout board cut to a sub-grid, then re-indexed by turns.
+struct Cut {
+  int board;  ///< index in kittiLikeLayout()
+  CameraId camera;
+  int r0, c0, rows, cols;
+  int turns;
+};
+
+void applyCut(synthetic::SyntheticScene* scene, const Cut& cut) {
+  std::vector<Board>& boards = cut.camera == CameraId::kLeft ? scene->frame.left : scene->frame.right;
+  const int index = (cut.camera == CameraId::kLeft ? scene->left_of_board : scene->right_of_board)[cut.board];
+  ASSERT_GE(index, 0);
+  boards[index] = rotateGrid(crop(boards[index], cut.r0, cut.c0, cut.rows, cut.cols), cut.turns);
+}
+
+/// Drops one camera's view of a layout board (ids of the others stay).
+void dropView(synthetic::SyntheticScene* scene, int board, CameraId camera) {
+  std::vector<Board>& boards = camera == CameraId::kLeft ? scene->frame.left : scene->frame.right;
+  std::vector<int>& of_board = camera == CameraId::kLeft ? scene->left_of_board : scene->right_of_board;
+  const int removed = of_board[board];
+  boards.erase(boards.begin() + removed);
+  for (int& i : of_board) i = i == removed ? -1 : (i > removed ? i - 1 : i);
+}
+
+const BoardPoseEstimate* poseWith(const CalibrationResult& result, int left_id, int right_id) {
+  const auto it = std::find_if(result.board_poses.begin(), result.board_poses.end(), [&](const BoardPoseEstimate& p) {
+    return (left_id < 0 || p.left_id == left_id) && (right_id < 0 || p.right_id == right_id);
+  });
+  return it == result.board_poses.end() ? nullptr : &*it;
+}
+
+const BoardResidual* residualOf(const CalibrationResult& result, CameraId camera, int id) {
+  for (const BoardResidual& b : result.boards)
+    if (b.camera == camera && b.board_id == id) return &b;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(SubGridPairer, PairsCutViewsAtTheirOffsetAndTurn) {
+  synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(3, 0.03);
+  const std::vector<Cut> cuts = {
+      {2, CameraId::kRight, 0, 1, 7, 4, 0},    // 7x5 -> 7x4, one column off the left
+      {11, CameraId::kRight, 3, 0, 12, 5, 0},  // 15x5 -> 12x5, three rows off the top
+      {0, CameraId::kLeft, 1, 2, 5, 9, 2},     // 7x11 -> 5x9, started at the other corner
+      {8, CameraId::kRight, 1, 0, 6, 5, 1},    // 7x5 -> 6x5, a quarter turn
+      {9, CameraId::kRight, 2, 1, 4, 3, 3},    // 7x5 -> 4x3 inside, three quarter turns
+  };
+  for (const Cut& cut : cuts) applyCut(&scene, cut);
+  const CalibrationResult result = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  for (const Cut& cut : cuts) {
+    const int left_id = scene.frame.left[scene.left_of_board[cut.board]].id;
+    const int right_id = scene.frame.right[scene.right_of_board[cut.board]].id;
+    const BoardPoseEstimate* pose = poseWith(result, left_id, right_id);
+    ASSERT_NE(pose, nullptr) << "board " << cut.board << " is not paired";
+    const Board& full = cut.camera == CameraId::kLeft ? scene.frame.right[scene.right_of_board[cut.board]]
+                                                      : scene.frame.left[scene.left_of_board[cut.board]];
+    EXPECT_EQ(pose->rows, full.rows) << "board " << cut.board;
+    EXPECT_EQ(pose->cols, full.cols) << "board " << cut.board;
+    const BoardResidual* cut_view = residualOf(result, cut.camera, cut.camera == CameraId::kLeft ? left_id : right_id);
+    ASSERT_NE(cut_view, nullptr);
+    EXPECT_EQ(cut_view->row_offset, cut.r0) << "board " << cut.board;
+    EXPECT_EQ(cut_view->col_offset, cut.c0) << "board " << cut.board;
+    EXPECT_EQ(cut_view->rows * cut_view->cols, cut.rows * cut.cols);
+    EXPECT_LT(cut_view->rms_px, 0.1) << "board " << cut.board;
+  }
+  EXPECT_LT(result.rms_total_px, 0.05);
+}
+
+TEST(SubGridPairer, ACutViewBesideATwinPairsWithItsOwnBoardOnly) {
+  // Boards 4 and 5 are 7x5 side by side at the same depth. Board 4's right view is
+  // cut to 7x4 and board 5's right view is missing: left 4 and left 5 are both
+  // fuller views seen once, of the same size; only left 4 is where the cut view is.
+  synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(4, 0.03);
+  applyCut(&scene, {4, CameraId::kRight, 0, 0, 7, 4, 0});
+  dropView(&scene, 5, CameraId::kRight);
+  const int left4 = scene.frame.left[scene.left_of_board[4]].id, left5 = scene.frame.left[scene.left_of_board[5]].id;
+  const int right4 = scene.frame.right[scene.right_of_board[4]].id;
+  const CalibrationResult paired = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  EXPECT_NE(poseWith(paired, left4, right4), nullptr);
+  const BoardPoseEstimate* twin = poseWith(paired, left5, -1);
+  ASSERT_NE(twin, nullptr);
+  EXPECT_EQ(twin->right_id, -1);
+
+  // Without board 4's left view the twin is the only fuller view left: no pair.
+  dropView(&scene, 4, CameraId::kLeft);
+  const CalibrationResult alone = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  const BoardPoseEstimate* cut = poseWith(alone, -1, right4);
+  ASSERT_NE(cut, nullptr);
+  EXPECT_EQ(cut->left_id, -1);
+  EXPECT_EQ(poseWith(alone, left5, -1)->right_id, -1);
+}
+
+TEST(SubGridPairer, ASubGridOfACatalogueEntryGetsItsSquareAndIsPaired) {
+  // Mixed squares; board 11's (15x5, 0.08 m) right view cut to 12x5, a grid of no
+  // entry but inside the 15x5 entry only.
+  synthetic::SyntheticSceneOptions options;
+  options.seed = 5;
+  synthetic::SyntheticScene scene = synthetic::makeMixedSquareScene(options);
+  applyCut(&scene, {11, CameraId::kRight, 2, 0, 12, 5, 0});
+  CalibrationProblem problem = synthetic::makeProblem(scene);
+  problem.boards = synthetic::mixedSquareCatalogue();
+  const CalibrationResult result = StereoCalibrator().calibrate(problem);
+  EXPECT_TRUE(result.left_out_boards.empty());
+  const int right_id = scene.frame.right[scene.right_of_board[11]].id;
+  const BoardResidual* cut = residualOf(result, CameraId::kRight, right_id);
+  ASSERT_NE(cut, nullptr);
+  EXPECT_DOUBLE_EQ(cut->square_m, 0.08);
+  EXPECT_EQ(cut->row_offset, 2);
+  EXPECT_NE(poseWith(result, scene.frame.left[scene.left_of_board[11]].id, right_id), nullptr);
+}
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
