@@ -67,13 +67,14 @@ add_library(oneshot_calib_nodelets src/ros/node_nodelet.cpp)
 target_link_libraries(oneshot_calib_nodelets PUBLIC oneshot_calib_ros)
 
 # --- shared code of the tools (src/tools/support), each library only what it needs --
-# oneshot_calib_tool_support: the command line, image files and plots (core only).
+# oneshot_calib_tool_support: the command line, image files, plots and progress bars (core only).
 add_library(oneshot_calib_tool_support src/tools/support/command_line.cpp src/tools/support/image_sources.cpp
-  src/tools/support/line_plot.cpp)
+  src/tools/support/line_plot.cpp src/tools/support/progress_bar.cpp)
 target_link_libraries(oneshot_calib_tool_support PUBLIC oneshot_calib_core)
-# oneshot_calib_tool_bag: stereo pairs in rosbags (rosbag API, no master).
-add_library(oneshot_calib_tool_bag src/tools/support/stereo_bag.cpp)
-target_link_libraries(oneshot_calib_tool_bag PUBLIC oneshot_calib_ros)
+# oneshot_calib_tool_bag: stereo pairs in rosbags (rosbag API, no master) and the
+# calibration's input from images, drives, bags or detections.
+add_library(oneshot_calib_tool_bag src/tools/support/stereo_bag.cpp src/tools/support/calibration_input.cpp)
+target_link_libraries(oneshot_calib_tool_bag PUBLIC oneshot_calib_ros oneshot_calib_tool_support)
 # oneshot_calib_benchmark_support: OpenCV baselines and synthetic frames of the benchmarks.
 add_library(oneshot_calib_benchmark_support
   src/tools/support/one_shot_mono_calibration.cpp src/tools/support/opencv_corner_baselines.cpp
@@ -93,6 +94,7 @@ endforeach()
 # Every tool links oneshot_calib_tool_support; TOOL_LIBS_<name> adds the rest.
 # Benchmarks (benchmark_*) are built for developers and not installed.
 set(TOOL_LIBS_calibrate oneshot_calib_tool_bag)
+set(TOOL_LIBS_sensitivity oneshot_calib_tool_bag)
 set(TOOL_LIBS_synth_scene oneshot_calib_sim oneshot_calib_tool_bag)
 set(TOOL_LIBS_evaluate_detections oneshot_calib_sim)
 set(TOOL_LIBS_compare_calibration oneshot_calib_sim)

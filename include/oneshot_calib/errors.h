@@ -30,4 +30,12 @@ class CalibrationError : public Error {
   using Error::Error;
 };
 
+/// An external program (sbatch, squeue, a worker) could not be run or failed, or
+/// candidates of a refinement stage were left unevaluated; the message names the
+/// program or the failed tasks and their logs.
+class ExecutionError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace oneshot_calib::core

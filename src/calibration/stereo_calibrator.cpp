@@ -65,20 +65,33 @@ void solveRadialFirst(const std::vector<CalibrationTarget>& targets, const Calib
   BundleAdjustment(targets, staged, problem.stereo, weighted, parameters).solve();
 }
 
-}  // namespace
+/// The parameters of `start` with the fixed ones at their fixed values.
+CalibrationParameters startParameters(const CalibrationResult& start, const CalibrationProblem& problem,
+                                      size_t num_targets) {
+  if (start.stereo != problem.stereo || start.board_poses.size() != num_targets)
+    throw InvalidInputError("the warm start is a " + std::string(start.stereo ? "stereo" : "mono") + " result with " +
+                            std::to_string(start.board_poses.size()) + " board poses, the problem is " +
+                            (problem.stereo ? "stereo" : "mono") + " with " + std::to_string(num_targets));
+  CalibrationParameters parameters;
+  parameters.left = intrinsicBlock(start.rig.left);
+  parameters.right = intrinsicBlock(start.rig.right);
+  parameters.setRightPose(start.rig.R_right_left, start.rig.t_right_left_m);
+  for (const BoardPoseEstimate& pose : start.board_poses)
+    parameters.board_poses.push_back(poseBlock(pose.R_0b, pose.t_0b_m));
+  const FixedParameters& fixed = problem.options.fixed;
+  for (int i = 0; i < kNumIntrinsics; ++i) {
+    if (fixed.left.values[i]) parameters.left[i] = *fixed.left.values[i];
+    if (fixed.right.values[i]) parameters.right[i] = *fixed.right.values[i];
+  }
+  if (fixed.baseline_m) parameters.baseline_m[0] = *fixed.baseline_m;
+  if (fixed.right_pose) parameters.setRightPose(fixed.right_pose->R_right_left, fixed.right_pose->t_right_left_m);
+  return parameters;
+}
 
-CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem) const {
-  const auto start = std::chrono::steady_clock::now();
-  validateCalibrationProblem(problem);
+/// The final solve from `parameters` and everything computed from its solution.
+CalibrationResult solveFrom(const std::vector<CalibrationTarget>& targets, const CalibrationProblem& problem,
+                            CalibrationParameters parameters, std::chrono::steady_clock::time_point start) {
   const CalibrationOptions& options = problem.options;
-  const std::vector<CalibrationTarget> targets = buildCalibrationTargets(problem);
-  checkTargetCounts(targets, problem);
-  const cv::Size left_size = problem.frames.front().left_size_px;
-  const cv::Size right_size = problem.frames.front().right_size_px;
-  CalibrationParameters parameters =
-      HomographyInitializer(options).initialize(targets, left_size, right_size, problem.stereo);
-  checkBoardGeometry(targets, parameters, problem);
-
   CalibrationResult result;
   result.stereo = problem.stereo;
   result.square_m = options.square_m;
@@ -86,8 +99,6 @@ CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem)
   if (options.use_corner_covariances && !weighted)
     result.warnings.push_back("some boards carry no corner covariances: every corner is weighted alike");
 
-  solveRadialFirst(targets, problem, weighted, &parameters);
-  reseedBoardPoses(targets, options.square_m, &parameters);
   BundleAdjustment adjustment(targets, options, problem.stereo, weighted, &parameters);
   const BundleAdjustment::SolveSummary summary = adjustment.solve();
   result.iterations = summary.iterations;
@@ -106,6 +117,8 @@ CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem)
   fillResidualDiagnostics(targets, parameters, problem, &result);
   if (options.leave_one_board_out) result.leave_one_out = leaveOneBoardOut(targets, parameters, problem, weighted);
 
+  const cv::Size left_size = problem.frames.front().left_size_px;
+  const cv::Size right_size = problem.frames.front().right_size_px;
   result.rig = parameters.rig(left_size, right_size);
   if (!problem.stereo) {
     result.rig.right = CameraModel();
@@ -114,6 +127,33 @@ CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem)
   }
   result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+}  // namespace
+
+CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem) const {
+  const auto start = std::chrono::steady_clock::now();
+  validateCalibrationProblem(problem);
+  const std::vector<CalibrationTarget> targets = buildCalibrationTargets(problem);
+  checkTargetCounts(targets, problem);
+  CalibrationParameters parameters = HomographyInitializer(problem.options)
+                                         .initialize(targets, problem.frames.front().left_size_px,
+                                                     problem.frames.front().right_size_px, problem.stereo);
+  checkBoardGeometry(targets, parameters, problem);
+  const bool weighted =
+      problem.options.use_corner_covariances && allBoardsHaveCovariances(targets, problem.stereo);
+  solveRadialFirst(targets, problem, weighted, &parameters);
+  reseedBoardPoses(targets, problem.options.square_m, &parameters);
+  return solveFrom(targets, problem, parameters, start);
+}
+
+CalibrationResult StereoCalibrator::calibrateFrom(const CalibrationProblem& problem,
+                                                  const CalibrationResult& start_result) const {
+  const auto start = std::chrono::steady_clock::now();
+  validateCalibrationProblem(problem);
+  const std::vector<CalibrationTarget> targets = buildCalibrationTargets(problem);
+  checkTargetCounts(targets, problem);
+  return solveFrom(targets, problem, startParameters(start_result, problem, targets.size()), start);
 }
 
 }  // namespace oneshot_calib::core

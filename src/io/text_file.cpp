@@ -5,6 +5,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 #include "oneshot_calib/errors.h"
@@ -39,6 +41,19 @@ void writeTextFile(const std::string& path, const std::function<void(std::FILE*)
     unlink(temporary.data());
     throw IoError(path + ": write error (" + failure + ")");
   }
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+  writeTextFile(path, [&](std::FILE* file) { std::fwrite(text.data(), 1, text.size(), file); });
+}
+
+std::string readTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path + ": cannot read (" + std::strerror(errno) + ")");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw IoError(path + ": read error");
+  return text.str();
 }
 
 }  // namespace oneshot_calib::core

@@ -17,6 +17,14 @@ class StereoCalibrator {
   /// boards all fronto-parallel or all in one plane, image sizes that differ between
   /// frames or do not hold the corners, a rank-deficient problem.
   CalibrationResult calibrate(const CalibrationProblem& problem) const;
+
+  /// Warm start: the same solve, started from `start` (an earlier result of a problem
+  /// with the same frames, e.g. with other fixed values) instead of the homography
+  /// initialisation; fixed parameters enter at their fixed values. The refinement's
+  /// grid searches and sensitivity curves step through neighbouring solutions with it.
+  /// Throws as calibrate(), and InvalidInputError when `start` has another number of
+  /// board poses or another mode (mono / stereo).
+  CalibrationResult calibrateFrom(const CalibrationProblem& problem, const CalibrationResult& start) const;
 };
 
 }  // namespace oneshot_calib::core

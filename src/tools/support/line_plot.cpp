@@ -62,26 +62,56 @@ void putText(cv::Mat& image, const std::string& text, cv::Point at, double scale
   cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, kBlack, 1, cv::LINE_AA);
 }
 
+/// An axis label standing rotated along a vertical axis, its left edge at u.
+void putVerticalLabel(cv::Mat& image, const std::string& text, int u, int centre_v, int max_width) {
+  int baseline = 0;
+  const cv::Size extent = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.55, 1, &baseline);
+  cv::Mat label(extent.height + baseline + 4, extent.width + 4, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::putText(label, text, {2, extent.height + 2}, cv::FONT_HERSHEY_SIMPLEX, 0.55, kBlack, 1, cv::LINE_AA);
+  cv::rotate(label, label, cv::ROTATE_90_COUNTERCLOCKWISE);
+  const int top = std::max(0, centre_v - label.rows / 2);
+  if (label.rows <= image.rows - top && label.cols < max_width && u + label.cols <= image.cols) {
+    label.copyTo(image(cv::Rect(u, top, label.cols, label.rows)));
+  }
+}
+
+void dashedLine(cv::Mat& image, cv::Point from, cv::Point to, const cv::Scalar& colour) {
+  const double length = std::hypot(to.x - from.x, to.y - from.y);
+  for (double s = 0.0; s < length; s += 12.0) {
+    const double e = std::min(length, s + 7.0);
+    const auto at = [&](double t) {
+      return cv::Point(static_cast<int>(from.x + (to.x - from.x) * t / length),
+                       static_cast<int>(from.y + (to.y - from.y) * t / length));
+    };
+    cv::line(image, at(s), at(e), colour, 1, cv::LINE_AA);
+  }
+}
+
 }  // namespace
 
 cv::Mat drawLinePlot(const std::vector<PlotSeries>& series, const PlotLabels& labels, const cv::Size& size,
-                     bool equal_aspect, const cv::Point2d& highlight) {
+                     bool equal_aspect, const cv::Point2d& highlight,
+                     const std::vector<PlotVerticalLine>& vertical_lines) {
   cv::Mat image(size, CV_8UC3, cv::Scalar(255, 255, 255));
-  const cv::Rect area(kMarginLeft_px, kMarginTop_px, size.width - kMarginLeft_px - kMarginRight_px,
+  bool second_axis = false;
+  for (const PlotSeries& s : series) second_axis = second_axis || s.right_axis;
+  const int margin_right = second_axis ? kMarginLeft_px : kMarginRight_px;
+  const cv::Rect area(kMarginLeft_px, kMarginTop_px, size.width - kMarginLeft_px - margin_right,
                       size.height - kMarginTop_px - kMarginBottom_px);
-  Range x, y;
+  Range x, y, y2;
   for (const PlotSeries& s : series) {
     for (const cv::Point2d& p : s.points) {
       x.add(p.x);
-      y.add(p.y);
+      (s.right_axis ? y2 : y).add(p.y);
     }
   }
-  if (x.lo > x.hi) {
-    x = {0.0, 1.0};
-    y = {0.0, 1.0};
-  }
+  for (const PlotVerticalLine& line : vertical_lines) x.add(line.x);
+  if (x.lo > x.hi) x = {0.0, 1.0};
+  if (y.lo > y.hi) y = {0.0, 1.0};
+  if (y2.lo > y2.hi) y2 = {0.0, 1.0};
   x = x.padded();
   y = y.padded();
+  y2 = y2.padded();
   if (equal_aspect) {
     // Grow the narrower range so that both axes have the same metres per pixel.
     const double per_px = std::max(x.span() / area.width, y.span() / area.height);
@@ -89,10 +119,12 @@ cv::Mat drawLinePlot(const std::vector<PlotSeries>& series, const PlotLabels& la
     x = {cx - 0.5 * per_px * area.width, cx + 0.5 * per_px * area.width};
     y = {cy - 0.5 * per_px * area.height, cy + 0.5 * per_px * area.height};
   }
-  const auto toPixel = [&](const cv::Point2d& p) {
-    return cv::Point(static_cast<int>(std::lround(area.x + (p.x - x.lo) / x.span() * area.width)),
-                     static_cast<int>(std::lround(area.y + area.height - (p.y - y.lo) / y.span() * area.height)));
+  const auto toPixelOn = [&](const cv::Point2d& p, const Range& vertical) {
+    return cv::Point(
+        static_cast<int>(std::lround(area.x + (p.x - x.lo) / x.span() * area.width)),
+        static_cast<int>(std::lround(area.y + area.height - (p.y - vertical.lo) / vertical.span() * area.height)));
   };
+  const auto toPixel = [&](const cv::Point2d& p) { return toPixelOn(p, y); };
   // Grid, ticks and tick labels.
   const double x_step = tickStep(x, 8), y_step = tickStep(y, 6);
   for (double t = std::ceil(x.lo / x_step) * x_step; t <= x.hi; t += x_step) {
@@ -105,19 +137,36 @@ cv::Mat drawLinePlot(const std::vector<PlotSeries>& series, const PlotLabels& la
     cv::line(image, {area.x, v}, {area.x + area.width, v}, kGrey);
     putText(image, tickText(t, y_step), {area.x - 6, v + 5}, 0.45, Align::kRight);
   }
+  if (second_axis) {
+    const double y2_step = tickStep(y2, 6);
+    for (double t = std::ceil(y2.lo / y2_step) * y2_step; t <= y2.hi; t += y2_step) {
+      const int v = toPixelOn({x.lo, t}, y2).y;
+      cv::line(image, {area.x + area.width - 5, v}, {area.x + area.width, v}, kBlack);
+      putText(image, tickText(t, y2_step), {area.x + area.width + 6, v + 5}, 0.45);
+    }
+  }
   cv::rectangle(image, area, kBlack);
-  // Series and legend.
+  // Vertical lines, series and legend.
   int legend_v = area.y + 20;
+  const int legend_u = area.x + area.width - 190;
+  for (const PlotVerticalLine& line : vertical_lines) {
+    const int u = toPixel({line.x, y.lo}).x;
+    dashedLine(image, {u, area.y}, {u, area.y + area.height}, line.colour);
+    if (!line.label.empty()) {
+      dashedLine(image, {legend_u, legend_v - 5}, {legend_u + 30, legend_v - 5}, line.colour);
+      putText(image, line.label, {legend_u + 38, legend_v});
+      legend_v += 22;
+    }
+  }
   for (const PlotSeries& s : series) {
     std::vector<cv::Point> pixels;
-    for (const cv::Point2d& p : s.points) pixels.push_back(toPixel(p));
+    for (const cv::Point2d& p : s.points) pixels.push_back(toPixelOn(p, s.right_axis ? y2 : y));
     if (pixels.size() > 1) cv::polylines(image, pixels, false, s.colour, 2, cv::LINE_AA);
     if (s.markers)
       for (const cv::Point& p : pixels) cv::circle(image, p, 4, s.colour, 2, cv::LINE_AA);
     if (!s.label.empty()) {
-      const int u = area.x + area.width - 190;
-      cv::line(image, {u, legend_v - 5}, {u + 30, legend_v - 5}, s.colour, 2, cv::LINE_AA);
-      putText(image, s.label, {u + 38, legend_v});
+      cv::line(image, {legend_u, legend_v - 5}, {legend_u + 30, legend_v - 5}, s.colour, 2, cv::LINE_AA);
+      putText(image, s.label, {legend_u + 38, legend_v});
       legend_v += 22;
     }
   }
@@ -127,16 +176,9 @@ cv::Mat drawLinePlot(const std::vector<PlotSeries>& series, const PlotLabels& la
   }
   putText(image, labels.title, {size.width / 2, 30}, 0.65, Align::kCentre);
   putText(image, labels.x_label, {area.x + area.width / 2, size.height - 15}, 0.55, Align::kCentre);
-  // The y label stands rotated along the axis.
-  int baseline = 0;
-  const cv::Size extent = cv::getTextSize(labels.y_label, cv::FONT_HERSHEY_SIMPLEX, 0.55, 1, &baseline);
-  cv::Mat label(extent.height + baseline + 4, extent.width + 4, CV_8UC3, cv::Scalar(255, 255, 255));
-  cv::putText(label, labels.y_label, {2, extent.height + 2}, cv::FONT_HERSHEY_SIMPLEX, 0.55, kBlack, 1, cv::LINE_AA);
-  cv::rotate(label, label, cv::ROTATE_90_COUNTERCLOCKWISE);
-  const int top = std::max(0, area.y + area.height / 2 - label.rows / 2);
-  if (label.rows <= size.height - top && label.cols < kMarginLeft_px) {
-    label.copyTo(image(cv::Rect(0, top, label.cols, label.rows)));
-  }
+  putVerticalLabel(image, labels.y_label, 0, area.y + area.height / 2, kMarginLeft_px);
+  if (second_axis)
+    putVerticalLabel(image, labels.y2_label, size.width - 28, area.y + area.height / 2, margin_right);
   return image;
 }
 

@@ -1,0 +1,103 @@
+#include "calibration_input.h"
+
+#include <cstdio>
+
+#include "oneshot_calib/detection/detector_options_schema.h"
+#include "oneshot_calib/io/detection_json.h"
+#include "oneshot_calib/io/grey_image.h"
+#include "image_sources.h"
+#include "stereo_bag.h"
+
+namespace oneshot_calib::tools {
+namespace {
+
+/// The boards of one image pair (right empty in mono mode).
+core::CalibrationFrame detectFrame(const core::BoardDetector& detector, const cv::Mat& left, const cv::Mat& right) {
+  core::CalibrationFrame frame;
+  frame.left_size_px = left.size();
+  frame.left = detector.detect(left);
+  if (!right.empty()) {
+    frame.right_size_px = right.size();
+    frame.right = detector.detect(right);
+  }
+  return frame;
+}
+
+/// --detections LEFT.json[,RIGHT.json] as one frame.
+core::CalibrationFrame detectionsFrame(const std::string& list, bool* stereo) {
+  const size_t comma = list.find(',');
+  *stereo = comma != std::string::npos;
+  const core::ImageDetections left = core::readDetectionsJson(list.substr(0, comma));
+  core::CalibrationFrame frame;
+  frame.left_size_px = {left.width_px, left.height_px};
+  frame.left = left.boards;
+  if (*stereo) {
+    const core::ImageDetections right = core::readDetectionsJson(list.substr(comma + 1));
+    frame.right_size_px = {right.width_px, right.height_px};
+    frame.right = right.boards;
+  }
+  return frame;
+}
+
+}  // namespace
+
+ToolUsage& addCalibrationInputOptions(ToolUsage& usage) {
+  return usage.option("left", "L.png", "left image (alone: the left camera only)")
+      .option("right", "R.png", "right image of the pair")
+      .option("kitti-raw", "DRIVE_DIR", "image_00/data/*.png with image_01/data/*.png, paired by index")
+      .option("bag", "FILE", "sensor_msgs/Image pairs of the same header stamp, read with the rosbag API")
+      .option("left-topic", "T", "left image topic of --bag")
+      .option("right-topic", "T", "right image topic of --bag (without it: the left camera only)")
+      .option("detections", "LEFT.json[,RIGHT.json]", "detect_boards' JSON of the left (and right) image")
+      .options("detector options", core::DetectorOptions());
+}
+
+std::vector<core::CalibrationFrame> readCalibrationFrames(const CommandLine& args, bool* stereo) {
+  const int sources = args.has("left") + args.has("kitti-raw") + args.has("bag") + args.has("detections");
+  if (sources != 1) throw UsageError("give exactly one of --left, --kitti-raw, --bag and --detections");
+  if (args.has("right") && !args.has("left")) throw UsageError("--right needs --left");
+  if ((args.has("left-topic") || args.has("right-topic")) && !args.has("bag")) {
+    throw UsageError("--left-topic and --right-topic need --bag");
+  }
+  if (args.has("detections")) return {detectionsFrame(args.value("detections"), stereo)};
+  core::DetectorOptions detector_options;
+  args.apply(&detector_options);
+  const core::BoardDetector detector(detector_options);
+  std::vector<core::CalibrationFrame> frames;
+  if (args.has("left")) {
+    *stereo = args.has("right");
+    const cv::Mat left = core::toGrey(readImageFile(args.value("left")));
+    const cv::Mat right = *stereo ? core::toGrey(readImageFile(args.value("right"))) : cv::Mat();
+    frames.push_back(detectFrame(detector, left, right));
+  } else if (args.has("kitti-raw")) {
+    *stereo = true;
+    for (const ImagePairPaths& pair : kittiRawPairs(args.value("kitti-raw"))) {
+      frames.push_back(detectFrame(detector, core::toGrey(readImageFile(pair.left)),
+                                   core::toGrey(readImageFile(pair.right))));
+    }
+  } else {
+    *stereo = args.has("right-topic");
+    const BagImages images = readBagImages(args.value("bag"), args.value("left-topic"), args.valueOr("right-topic", ""));
+    if (images.unpaired > 0) {
+      std::fprintf(stderr, "warning: %d bag images have no partner of the same stamp and are skipped\n",
+                   images.unpaired);
+    }
+    for (size_t i = 0; i < images.left.size(); ++i) {
+      frames.push_back(detectFrame(detector, images.left[i], *stereo ? images.right[i] : cv::Mat()));
+    }
+  }
+  return frames;
+}
+
+std::string boardCountLine(const std::vector<core::CalibrationFrame>& frames, bool stereo) {
+  size_t left_boards = 0, right_boards = 0;
+  for (const core::CalibrationFrame& frame : frames) {
+    left_boards += frame.left.size();
+    right_boards += frame.right.size();
+  }
+  std::string line = std::to_string(frames.size()) + " frame(s): " + std::to_string(left_boards) + " left boards";
+  if (stereo) line += ", " + std::to_string(right_boards) + " right boards";
+  return line + "\n";
+}
+
+}  // namespace oneshot_calib::tools

@@ -1,0 +1,25 @@
+#pragma once
+/// The one-shot calibration's input as the tools take it (calibrate, sensitivity): an
+/// image pair (--left [--right]), a KITTI raw drive (--kitti-raw), a rosbag (--bag
+/// --left-topic [--right-topic]) or saved detections (--detections LEFT.json[,RIGHT.json],
+/// detect_boards' JSON); images are converted to grey and their boards detected.
+#include <vector>
+
+#include "oneshot_calib/calibration/calibration_problem.h"
+#include "oneshot_calib/detection/board_detector.h"
+#include "command_line.h"
+
+namespace oneshot_calib::tools {
+
+/// Adds the options above (and the detector's options) to a tool's usage.
+ToolUsage& addCalibrationInputOptions(ToolUsage& usage);
+
+/// The frames of the chosen source; sets *stereo. Throws UsageError unless exactly one
+/// source is given (and for topics without --bag), core::IoError for unreadable input.
+/// Prints a warning on stderr for unpaired bag images.
+std::vector<core::CalibrationFrame> readCalibrationFrames(const CommandLine& args, bool* stereo);
+
+/// The number of left and right boards of the frames, as one line: "1 frame(s): 12 left boards, 12 right boards".
+std::string boardCountLine(const std::vector<core::CalibrationFrame>& frames, bool stereo);
+
+}  // namespace oneshot_calib::tools
