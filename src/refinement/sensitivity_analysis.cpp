@@ -34,6 +34,11 @@ FixedParameters withCandidate(FixedParameters fixed, const Candidate& candidate)
   return fixed;
 }
 
+/// What the solver minimises: the sum of the squared whitened residuals.
+double cost(const CalibrationResult& result) {
+  return result.residual_variance * (result.num_residuals - result.num_free_parameters);
+}
+
 }  // namespace
 
 std::string probedName(SensitivityParameter parameter) {
@@ -92,7 +97,9 @@ CandidateResult SensitivityAnalysis::evaluate(const Candidate& candidate, const 
                    {"rms_right_px", result.rms_right_px},
                    {"pitch_deg", result.parameter("extrinsics.ry").value * 180.0 / M_PI},
                    {kBaselineName, result.rig.t_right_left_m.norm()},
-                   {"iterations", static_cast<double>(result.iterations)}};
+                   {"iterations", static_cast<double>(result.iterations)},
+                   {"cost", cost(result)},
+                   {"delta_cost", cost(result) - cost(free_)}};
   for (const ParameterEstimate& parameter : result.parameters)
     record.values.emplace_back(parameter.fullName(), parameter.value);
   record.evaluation_s = result.solve_time_s;

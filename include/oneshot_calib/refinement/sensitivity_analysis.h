@@ -38,8 +38,11 @@ std::vector<double> sensitivityGrid(const SensitivityOptions& options, double fr
 
 /// Names of the values of every point's result, in this order: "rms_total_px",
 /// "delta_rms_px" (against the free optimum), "rms_left_px", "rms_right_px",
-/// "pitch_deg" (ry, R_right_left's rotation about y), "baseline_m", "iterations", then
-/// every reported parameter ("left.fx" ... "extrinsics.rz").
+/// "pitch_deg" (ry, R_right_left's rotation about y), "baseline_m", "iterations", "cost"
+/// (what the solver minimises: the sum of squared whitened residuals; the RMS is
+/// unweighted, so with corner covariances its minimum can lie slightly off the free
+/// solution, the cost's cannot), "delta_cost", then every reported parameter ("left.fx"
+/// ... "extrinsics.rz").
 class SensitivityAnalysis {
  public:
   /// Solves the problem with its own fixes (the free optimum). Throws as
