@@ -17,6 +17,8 @@
 #include "oneshot_calib/detection/detector_options_schema.h"
 #include "oneshot_calib/geometry/rectification_options_schema.h"
 #include "oneshot_calib/io/calibration_output_options_schema.h"
+#include "oneshot_calib/refinement/sensitivity_options_schema.h"
+#include "oneshot_calib/refinement/slurm_options_schema.h"
 #include "support/text_file.h"
 
 namespace core = oneshot_calib::core;
@@ -98,6 +100,10 @@ TEST(OptionSchema, EverySchemaListsItsStructsFieldsInOrder) {
       "include/oneshot_calib/geometry/stereo_rectification.h", "RectificationOptions");
   expectSchemaMatchesDeclaration<core::RectifierOptions>("include/oneshot_calib/geometry/camera_rectifier.h",
                                                          "RectifierOptions");
+  expectSchemaMatchesDeclaration<core::SensitivityOptions>(
+      "include/oneshot_calib/refinement/sensitivity_analysis.h", "SensitivityOptions");
+  expectSchemaMatchesDeclaration<core::SlurmOptions>("include/oneshot_calib/refinement/slurm_executor.h",
+                                                     "SlurmOptions");
 }
 
 TEST(OptionSchema, DocumentationTablesMatchTheSchemas) {
@@ -107,6 +113,8 @@ TEST(OptionSchema, DocumentationTablesMatchTheSchemas) {
   expectDocumented<core::CalibrationOutputOptions>(docs, "CalibrationOutputOptions");
   expectDocumented<core::RectificationOptions>(docs, "RectificationOptions");
   expectDocumented<core::RectifierOptions>(docs, "RectifierOptions");
+  expectDocumented<core::SensitivityOptions>(docs, "SensitivityOptions");
+  expectDocumented<core::SlurmOptions>(docs, "SlurmOptions");
 }
 
 TEST(OptionSchema, DefaultsAreInRange) {
