@@ -154,7 +154,7 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(tools_${name} oneshot_calib_core GTest::gtest_main)
     target_include_directories(tools_${name} PRIVATE test)
     target_compile_definitions(tools_${name} PRIVATE
-      ONESHOT_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
+      ONESHOT_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}" ONESHOT_SOURCE_DIR="${REAL_SOURCE_DIR}")
     add_dependencies(tools_${name} ${TOOL_NAMES})
   endforeach()
   # ROS-library tests without a master: one gtest per test/ros_gtest/test_<name>.cpp.

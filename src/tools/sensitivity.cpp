@@ -141,8 +141,8 @@ cv::Mat plot(const core::SensitivityAnalysis& analysis, const std::string& name,
   const std::string x_label = baseline ? "baseline [mm]" : "left " + parameter + " [px]";
   std::vector<tools::PlotSeries> series = {rms};
   if (baseline) series.push_back(pitch);
-  return tools::drawLinePlot(series, {title, x_label, "RMS change [px]", "pitch ry [deg]"}, {900, 600}, false,
-                             {NAN, NAN}, lines);
+  return tools::drawLinePlot(series, {title, x_label, "RMS change [px]"}, {900, 600}, false, {NAN, NAN}, lines,
+                             "pitch ry [deg]");
 }
 
 int run(const tools::CommandLine& args) {

@@ -91,7 +91,7 @@ void dashedLine(cv::Mat& image, cv::Point from, cv::Point to, const cv::Scalar& 
 
 cv::Mat drawLinePlot(const std::vector<PlotSeries>& series, const PlotLabels& labels, const cv::Size& size,
                      bool equal_aspect, const cv::Point2d& highlight,
-                     const std::vector<PlotVerticalLine>& vertical_lines) {
+                     const std::vector<PlotVerticalLine>& vertical_lines, const std::string& y2_label) {
   cv::Mat image(size, CV_8UC3, cv::Scalar(255, 255, 255));
   bool second_axis = false;
   for (const PlotSeries& s : series) second_axis = second_axis || s.right_axis;
@@ -178,7 +178,7 @@ cv::Mat drawLinePlot(const std::vector<PlotSeries>& series, const PlotLabels& la
   putText(image, labels.x_label, {area.x + area.width / 2, size.height - 15}, 0.55, Align::kCentre);
   putVerticalLabel(image, labels.y_label, 0, area.y + area.height / 2, kMarginLeft_px);
   if (second_axis)
-    putVerticalLabel(image, labels.y2_label, size.width - 28, area.y + area.height / 2, margin_right);
+    putVerticalLabel(image, y2_label, size.width - 28, area.y + area.height / 2, margin_right);
   return image;
 }
 
