@@ -11,6 +11,7 @@ PACKAGES=(
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
   libceres-dev libopencv-dev libeigen3-dev libgtest-dev rosbash python3-roslaunch
+  slurm-wlm munge  # test_sensitivity_cli runs a local Slurm cluster (scripts/slurm_local_cluster.sh)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
