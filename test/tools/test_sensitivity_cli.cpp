@@ -131,7 +131,7 @@ TEST_F(SensitivityCli, AKilledLocalRunResumesWithoutRecomputing) {
   EXPECT_EQ(csvWithoutTimes(path("resumed/sensitivity_fx.csv")), csvWithoutTimes(path("fresh/sensitivity_fx.csv")));
 }
 
-TEST_F(SensitivityCli, SlurmExecutorGivesTheLocalExecutorsResult) {
+TEST_F(SensitivityCli, SlurmExecutorGivesTheLocalExecutorsResultAndSurvivesADriverKill) {
   if (std::system("command -v sbatch >/dev/null && command -v slurmctld >/dev/null && command -v munged >/dev/null") != 0)
     GTEST_SKIP() << "slurm-wlm or munge is not installed (apt-get install slurm-wlm munge)";
   const std::string state = path("slurm");
@@ -143,20 +143,32 @@ TEST_F(SensitivityCli, SlurmExecutorGivesTheLocalExecutorsResult) {
   }
   setenv("SLURM_CONF", (state + "/slurm.conf").c_str(), 1);
   const std::string grid = inputs() + " --parameter cx --offset_min_px -3 --offset_max_px 3 --step_px 1";
-  const ToolRun slurm = run("sensitivity", grid + " --executor slurm --candidates_per_task 3 --memory_mb 500 " +
-                                               "--poll_interval_s 0.3 --cache " + path("slurm_cache") + " --out " +
-                                               path("slurm_out"));
+  const std::string slurm_args = grid + " --executor slurm --candidates_per_task 3 --memory_mb 500 " +
+                                 "--poll_interval_s 0.3 --cache " + path("slurm_cache");
+  // The driver killed once its array is submitted; the restarted driver waits for that
+  // array instead of submitting another, and finds every candidate done.
+  const std::string background = std::string(ONESHOT_TOOL_DIR) + "/sensitivity " + slurm_args + " --out " +
+                                 path("killed") + " >/dev/null 2>&1 & echo $! > " + path("pid");
+  ASSERT_EQ(std::system(background.c_str()), 0);
+  const std::string job_file = path("slurm_cache/slurm/sensitivity_cx0.job");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(job_file) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(std::stoi(slurp(path("pid"))), SIGKILL);
+  const ToolRun slurm = run("sensitivity", slurm_args + " --out " + path("slurm_out"));
   // Once more: everything is cached, nothing is submitted.
-  const ToolRun again = run("sensitivity", grid + " --executor slurm --poll_interval_s 0.3 --cache " +
-                                               path("slurm_cache") + " --out " + path("slurm_again"));
+  const ToolRun again = run("sensitivity", slurm_args + " --out " + path("slurm_again"));
   std::system((script + " stop " + state + " >/dev/null 2>&1").c_str());
   unsetenv("SLURM_CONF");
+  ASSERT_TRUE(fs::exists(job_file)) << "the array was never submitted";
   ASSERT_EQ(slurm.exit_code, 0) << slurm.err;
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  const ToolRun local =
-      run("sensitivity", grid + " --executor local --jobs 2 --cache " + path("local_cache") + " --out " + path("local_out"));
+  EXPECT_NE(again.err.find("7 cached"), std::string::npos) << again.err;
+  const ToolRun local = run("sensitivity", grid + " --executor local --jobs 2 --cache " + path("local_cache") +
+                                               " --out " + path("local_out"));
   ASSERT_EQ(local.exit_code, 0) << local.err;
   EXPECT_EQ(csvWithoutTimes(path("slurm_out/sensitivity_cx.csv")), csvWithoutTimes(path("local_out/sensitivity_cx.csv")));
   EXPECT_EQ(evaluationCount(path("slurm_cache")), 7);
+  // One array of 3 tasks was ever submitted.
   EXPECT_EQ(std::distance(fs::directory_iterator(path("slurm_cache/slurm/logs")), fs::directory_iterator()), 3);
 }
