@@ -12,6 +12,7 @@ PACKAGES=(
   libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
   libceres-dev libopencv-dev libeigen3-dev libgtest-dev rosbash python3-roslaunch
   python3-rospy python3-rosnode python3-std-srvs
+  slurm-wlm munge  # test_sensitivity_cli runs a local Slurm cluster (scripts/slurm_local_cluster.sh)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -66,45 +66,81 @@ void solveRadialFirst(const std::vector<CalibrationTarget>& targets, const Calib
   BundleAdjustment(targets, staged, problem.stereo, weighted, parameters).solve();
 }
 
-}  // namespace
+/// The parameters of `start` with the fixed ones at their fixed values.
+CalibrationParameters startParameters(const CalibrationResult& start, const CalibrationProblem& problem,
+                                      size_t num_targets) {
+  if (start.stereo != problem.stereo || start.board_poses.size() != num_targets)
+    throw InvalidInputError("the warm start is a " + std::string(start.stereo ? "stereo" : "mono") + " result with " +
+                            std::to_string(start.board_poses.size()) + " board poses, the problem is " +
+                            (problem.stereo ? "stereo" : "mono") + " with " + std::to_string(num_targets));
+  CalibrationParameters parameters;
+  parameters.left = intrinsicBlock(start.rig.left);
+  parameters.right = intrinsicBlock(start.rig.right);
+  parameters.setRightPose(start.rig.R_right_left, start.rig.t_right_left_m);
+  for (const BoardPoseEstimate& pose : start.board_poses)
+    parameters.board_poses.push_back(poseBlock(pose.R_0b, pose.t_0b_m));
+  const FixedParameters& fixed = problem.options.fixed;
+  for (int i = 0; i < kNumIntrinsics; ++i) {
+    if (fixed.left.values[i]) parameters.left[i] = *fixed.left.values[i];
+    if (fixed.right.values[i]) parameters.right[i] = *fixed.right.values[i];
+  }
+  if (fixed.baseline_m) parameters.baseline_m[0] = *fixed.baseline_m;
+  if (fixed.right_pose) parameters.setRightPose(fixed.right_pose->R_right_left, fixed.right_pose->t_right_left_m);
+  return parameters;
+}
 
-CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem) const {
-  const auto start = std::chrono::steady_clock::now();
-  validateCalibrationProblem(problem);
-  const CalibrationOptions& options = problem.options;
-  std::vector<LeftOutBoard> left_out;
-  std::vector<CalibrationTarget> targets = buildCalibrationTargets(problem, &left_out);
+bool isWeighted(const std::vector<CalibrationTarget>& targets, const CalibrationProblem& problem) {
+  return problem.options.use_corner_covariances && allBoardsHaveCovariances(targets, problem.stereo);
+}
+
+/// The problem's targets; their counts checked (the error names the boards that fit no
+/// entry of the board catalogue, which are in *left_out).
+std::vector<CalibrationTarget> checkedTargets(const CalibrationProblem& problem, std::vector<LeftOutBoard>* left_out) {
+  std::vector<CalibrationTarget> targets = buildCalibrationTargets(problem, left_out);
   try {
     checkTargetCounts(targets, problem);
   } catch (const CalibrationError& e) {
-    if (left_out.empty()) throw;
-    throw CalibrationError(std::string(e.what()) + " (" + std::to_string(left_out.size()) +
-                           " detected boards fit no entry of the board catalogue, e.g. " + leftOutText(left_out.front()) +
+    if (left_out->empty()) throw;
+    throw CalibrationError(std::string(e.what()) + " (" + std::to_string(left_out->size()) +
+                           " detected boards fit no entry of the board catalogue, e.g. " + leftOutText(left_out->front()) +
                            ")");
   }
-  const cv::Size left_size = problem.frames.front().left_size_px;
-  const cv::Size right_size = problem.frames.front().right_size_px;
-  CalibrationParameters parameters =
-      HomographyInitializer(options).initialize(targets, left_size, right_size, problem.stereo);
-  checkBoardGeometry(targets, parameters, problem);
+  return targets;
+}
 
+/// The one-shot start: homography initialisation, a radial-first solve, board poses
+/// reseeded, then sub-grids paired with fuller views (their targets merged into *targets).
+CalibrationParameters initialSolution(std::vector<CalibrationTarget>* targets, const CalibrationProblem& problem) {
+  CalibrationParameters parameters = HomographyInitializer(problem.options)
+                                         .initialize(*targets, problem.frames.front().left_size_px,
+                                                     problem.frames.front().right_size_px, problem.stereo);
+  checkBoardGeometry(*targets, parameters, problem);
+  const bool weighted = isWeighted(*targets, problem);
+  solveRadialFirst(*targets, problem, weighted, &parameters);
+  reseedBoardPoses(*targets, &parameters);
+  if (problem.stereo && hasSubGridCandidates(*targets)) {
+    // Sub-grids are placed on the fuller views predicted through a solved rig.
+    BundleAdjustment(*targets, problem.options, problem.stereo, weighted, &parameters).solve();
+    pairSubGrids(targets, &parameters);
+  }
+  return parameters;
+}
+
+/// The final solve from `parameters` and everything computed from its solution.
+CalibrationResult solveFrom(const std::vector<CalibrationTarget>& targets, const CalibrationProblem& problem,
+                            CalibrationParameters parameters, const std::vector<LeftOutBoard>& left_out,
+                            std::chrono::steady_clock::time_point start) {
+  const CalibrationOptions& options = problem.options;
   CalibrationResult result;
   result.stereo = problem.stereo;
   std::vector<double> squares_m;
   for (const CalibrationTarget& t : targets) squares_m.push_back(t.square_m);
   result.square_m = mostCommonSquare(squares_m);
   result.left_out_boards = left_out;
-  const bool weighted = options.use_corner_covariances && allBoardsHaveCovariances(targets, problem.stereo);
+  const bool weighted = isWeighted(targets, problem);
   if (options.use_corner_covariances && !weighted)
     result.warnings.push_back("some boards carry no corner covariances: every corner is weighted alike");
 
-  solveRadialFirst(targets, problem, weighted, &parameters);
-  reseedBoardPoses(targets, &parameters);
-  if (problem.stereo && hasSubGridCandidates(targets)) {
-    // Sub-grids are placed on the fuller views predicted through a solved rig.
-    BundleAdjustment(targets, options, problem.stereo, weighted, &parameters).solve();
-    pairSubGrids(&targets, &parameters);
-  }
   BundleAdjustment adjustment(targets, options, problem.stereo, weighted, &parameters);
   const BundleAdjustment::SolveSummary summary = adjustment.solve();
   result.iterations = summary.iterations;
@@ -123,6 +159,8 @@ CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem)
   fillResidualDiagnostics(targets, parameters, problem, &result);
   if (options.leave_one_board_out) result.leave_one_out = leaveOneBoardOut(targets, parameters, problem, weighted);
 
+  const cv::Size left_size = problem.frames.front().left_size_px;
+  const cv::Size right_size = problem.frames.front().right_size_px;
   result.rig = parameters.rig(left_size, right_size);
   if (!problem.stereo) {
     result.rig.right = CameraModel();
@@ -131,6 +169,28 @@ CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem)
   }
   result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+}  // namespace
+
+CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem) const {
+  const auto start = std::chrono::steady_clock::now();
+  validateCalibrationProblem(problem);
+  std::vector<LeftOutBoard> left_out;
+  std::vector<CalibrationTarget> targets = checkedTargets(problem, &left_out);
+  const CalibrationParameters parameters = initialSolution(&targets, problem);
+  return solveFrom(targets, problem, parameters, left_out, start);
+}
+
+CalibrationResult StereoCalibrator::calibrateFrom(const CalibrationProblem& problem,
+                                                  const CalibrationResult& start_result) const {
+  const auto start = std::chrono::steady_clock::now();
+  validateCalibrationProblem(problem);
+  std::vector<LeftOutBoard> left_out;
+  std::vector<CalibrationTarget> targets = checkedTargets(problem, &left_out);
+  // The start's board poses are those of the targets after sub-grid pairing: pair the same.
+  if (problem.stereo && hasSubGridCandidates(targets)) initialSolution(&targets, problem);
+  return solveFrom(targets, problem, startParameters(start_result, problem, targets.size()), left_out, start);
 }
 
 }  // namespace oneshot_calib::core

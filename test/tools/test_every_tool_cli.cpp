@@ -17,7 +17,8 @@ const std::vector<std::string> kTools = {
     "benchmark_stereo_opencv",
     "calibrate",             "compare_calibration", "convert_points",      "detect_boards",
     "evaluate_detections",   "evaluate_odometry",   "rectification_error", "rectify",
-    "synth_drive",           "synth_scene"};
+    "refine_worker",         "sensitivity",         "synth_drive",
+    "synth_scene"};
 
 class EveryToolCli : public oneshot_calib::testing_support::ToolTest {};
 
@@ -68,6 +69,8 @@ TEST_F(EveryToolCli, UnreadableInputExitsWith2) {
       {"rectification_error", "--truth " + missing + ".yaml --calib " + missing + ".txt"},
       {"rectify", "--calib " + missing + ".txt --left a.png --right b.png --out " + path("out")},
       {"synth_drive", "--out " + path("out") + " --rig " + missing + ".txt"},
+      {"sensitivity", "--detections " + missing + ".json," + missing + "_r.json --out " + path("out")},
+      {"refine_worker", "--cache " + path("cache") + " --stage " + missing + ".stage --task 0"},
   };
   for (const auto& [tool, args] : runs) {
     const ToolRun r = run(tool, args);
