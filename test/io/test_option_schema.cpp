@@ -17,6 +17,7 @@
 #include "oneshot_calib/detection/detector_options_schema.h"
 #include "oneshot_calib/geometry/rectification_options_schema.h"
 #include "oneshot_calib/io/calibration_output_options_schema.h"
+#include "oneshot_calib/odometry/odometry_options_schema.h"
 #include "support/text_file.h"
 
 namespace core = oneshot_calib::core;
@@ -98,6 +99,8 @@ TEST(OptionSchema, EverySchemaListsItsStructsFieldsInOrder) {
       "include/oneshot_calib/geometry/stereo_rectification.h", "RectificationOptions");
   expectSchemaMatchesDeclaration<core::RectifierOptions>("include/oneshot_calib/geometry/camera_rectifier.h",
                                                          "RectifierOptions");
+  expectSchemaMatchesDeclaration<core::OdometryBackEndOptions>("include/oneshot_calib/odometry/odometry_back_end.h",
+                                                               "OdometryBackEndOptions");
 }
 
 TEST(OptionSchema, DocumentationTablesMatchTheSchemas) {
@@ -107,6 +110,7 @@ TEST(OptionSchema, DocumentationTablesMatchTheSchemas) {
   expectDocumented<core::CalibrationOutputOptions>(docs, "CalibrationOutputOptions");
   expectDocumented<core::RectificationOptions>(docs, "RectificationOptions");
   expectDocumented<core::RectifierOptions>(docs, "RectifierOptions");
+  expectDocumented<core::OdometryBackEndOptions>(docs, "OdometryBackEndOptions");
 }
 
 TEST(OptionSchema, DefaultsAreInRange) {
@@ -115,6 +119,7 @@ TEST(OptionSchema, DefaultsAreInRange) {
   EXPECT_NO_THROW(core::checkOptions(core::CalibrationOutputOptions()));
   EXPECT_NO_THROW(core::checkOptions(core::RectificationOptions()));
   EXPECT_NO_THROW(core::checkOptions(core::RectifierOptions()));
+  EXPECT_NO_THROW(core::checkOptions(core::OdometryBackEndOptions()));
 }
 
 TEST(OptionSchema, SetsFieldsOfEveryTypeFromText) {
