@@ -13,7 +13,7 @@ set(ROS_COMPONENTS
   image_transport cv_bridge tf2_ros message_generation
   message_filters nodelet pluginlib dynamic_reconfigure)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d video)
 find_package(Eigen3 REQUIRED)
 find_package(Ceres REQUIRED)
 

@@ -101,6 +101,8 @@ TEST(OptionSchema, EverySchemaListsItsStructsFieldsInOrder) {
                                                          "RectifierOptions");
   expectSchemaMatchesDeclaration<core::OdometryBackEndOptions>("include/oneshot_calib/odometry/odometry_back_end.h",
                                                                "OdometryBackEndOptions");
+  expectSchemaMatchesDeclaration<core::OdometryFrontEndOptions>(
+      "include/oneshot_calib/odometry/odometry_front_end.h", "OdometryFrontEndOptions");
 }
 
 TEST(OptionSchema, DocumentationTablesMatchTheSchemas) {
@@ -111,6 +113,7 @@ TEST(OptionSchema, DocumentationTablesMatchTheSchemas) {
   expectDocumented<core::RectificationOptions>(docs, "RectificationOptions");
   expectDocumented<core::RectifierOptions>(docs, "RectifierOptions");
   expectDocumented<core::OdometryBackEndOptions>(docs, "OdometryBackEndOptions");
+  expectDocumented<core::OdometryFrontEndOptions>(docs, "OdometryFrontEndOptions");
 }
 
 TEST(OptionSchema, DefaultsAreInRange) {
@@ -120,6 +123,7 @@ TEST(OptionSchema, DefaultsAreInRange) {
   EXPECT_NO_THROW(core::checkOptions(core::RectificationOptions()));
   EXPECT_NO_THROW(core::checkOptions(core::RectifierOptions()));
   EXPECT_NO_THROW(core::checkOptions(core::OdometryBackEndOptions()));
+  EXPECT_NO_THROW(core::checkOptions(core::OdometryFrontEndOptions()));
 }
 
 TEST(OptionSchema, SetsFieldsOfEveryTypeFromText) {

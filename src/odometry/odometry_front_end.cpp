@@ -1,0 +1,60 @@
+#include "oneshot_calib/odometry/odometry_front_end.h"
+
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/odometry/feature_detector.h"
+#include "oneshot_calib/odometry/odometry_options_schema.h"
+#include "oneshot_calib/odometry/stereo_matcher.h"
+#include "oneshot_calib/odometry/temporal_tracker.h"
+
+namespace oneshot_calib::core {
+
+OdometryFrontEnd::OdometryFrontEnd(const OdometryFrontEndOptions& options) : options_(options) {
+  checkOptions(options);
+  if (options.patch_size_px % 2 == 0) throw InvalidInputError("option patch_size_px must be odd");
+}
+
+TrackedFrame OdometryFrontEnd::process(const cv::Mat& left_rect, const cv::Mat& right_rect) {
+  if (left_rect.type() != CV_8UC1 || right_rect.type() != CV_8UC1 || left_rect.size() != right_rect.size() ||
+      left_rect.empty()) {
+    throw InvalidInputError("odometry front end: both images must be 8-bit grey of one size");
+  }
+  if (!previous_pyramid_.empty() && left_rect.size() != size_px_) {
+    throw InvalidInputError("odometry front end: frame of " + std::to_string(left_rect.cols) + "x" +
+                            std::to_string(left_rect.rows) + " px after frames of " + std::to_string(size_px_.width) +
+                            "x" + std::to_string(size_px_.height) + " px");
+  }
+  size_px_ = left_rect.size();
+  const TemporalTracker tracker(options_);
+  std::vector<cv::Mat> pyramid = tracker.pyramid(left_rect);
+  std::vector<cv::Point2f> positions;
+  if (!previous_pyramid_.empty()) {
+    std::vector<cv::Point2f> previous;
+    for (const Track& track : tracks_) previous.push_back(track.left_px);
+    std::vector<bool> found;
+    tracker.track(previous_pyramid_, pyramid, previous, &positions, &found);
+    std::vector<Track> kept;
+    for (size_t i = 0; i < tracks_.size(); ++i) {
+      if (found[i]) kept.push_back({tracks_[i].id, positions[i]});
+    }
+    tracks_ = std::move(kept);
+  }
+  positions.clear();
+  for (const Track& track : tracks_) positions.push_back(track.left_px);
+  for (const cv::Point2f& corner : FeatureDetector(options_).detect(left_rect, positions)) {
+    tracks_.push_back({next_id_++, corner});
+  }
+  const StereoMatcher matcher(options_);
+  TrackedFrame frame;
+  std::vector<Track> matched;
+  for (const Track& track : tracks_) {
+    const std::optional<float> u_right = matcher.match(left_rect, right_rect, track.left_px);
+    if (!u_right) continue;
+    matched.push_back(track);
+    frame.push_back({track.id, track.left_px.x, track.left_px.y, *u_right, track.left_px.y});
+  }
+  tracks_ = std::move(matched);
+  previous_pyramid_ = std::move(pyramid);
+  return frame;
+}
+
+}  // namespace oneshot_calib::core
