@@ -69,7 +69,8 @@ target_link_libraries(oneshot_calib_nodelets PUBLIC oneshot_calib_ros)
 # --- shared code of the tools (src/tools/support), each library only what it needs --
 # oneshot_calib_tool_support: the command line, image files and plots (core only).
 add_library(oneshot_calib_tool_support src/tools/support/command_line.cpp src/tools/support/image_sources.cpp
-  src/tools/support/line_plot.cpp)
+  src/tools/support/line_plot.cpp src/tools/support/progress_bar.cpp
+  src/tools/support/sequence_tracker.cpp src/tools/support/stereo_frame_source.cpp)
 target_link_libraries(oneshot_calib_tool_support PUBLIC oneshot_calib_core)
 # oneshot_calib_tool_bag: stereo pairs in rosbags (rosbag API, no master).
 add_library(oneshot_calib_tool_bag src/tools/support/stereo_bag.cpp)
@@ -97,6 +98,7 @@ set(TOOL_LIBS_synth_scene oneshot_calib_sim oneshot_calib_tool_bag)
 set(TOOL_LIBS_evaluate_detections oneshot_calib_sim)
 set(TOOL_LIBS_compare_calibration oneshot_calib_sim)
 set(TOOL_LIBS_rectification_error oneshot_calib_sim)
+set(TOOL_LIBS_stereo_odometry oneshot_calib_tool_bag)
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS src/tools/*.cpp)
 foreach(src ${TOOL_SOURCES})
   get_filename_component(name ${src} NAME_WE)

@@ -6,36 +6,16 @@
 #include <gtest/gtest.h>
 
 #include <map>
-#include <random>
-
-#include <opencv2/imgproc.hpp>
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/odometry/feature_detector.h"
+#include "support/textured_images.h"
 
 namespace oneshot_calib::core {
 namespace {
 
-/// Blobs of random grey levels, blurred: corners everywhere, fixed seed.
-cv::Mat texture(const cv::Size& size, unsigned seed) {
-  std::mt19937 rng(seed);
-  cv::Mat image(size, CV_8UC1, cv::Scalar(128));
-  for (int i = 0; i < size.area() / 150; ++i) {
-    const cv::Point centre(static_cast<int>(rng() % size.width), static_cast<int>(rng() % size.height));
-    cv::rectangle(image, centre, centre + cv::Point(3 + static_cast<int>(rng() % 8), 3 + static_cast<int>(rng() % 8)),
-                  cv::Scalar(static_cast<double>(rng() % 256)), cv::FILLED);
-  }
-  cv::GaussianBlur(image, image, cv::Size(0, 0), 1.0);
-  return image;
-}
-
-/// The image moved by (du, dv) px: content at u ends up at u + du.
-cv::Mat shifted(const cv::Mat& image, double du, double dv) {
-  cv::Mat out;
-  const cv::Matx23d A(1, 0, du, 0, 1, dv);
-  cv::warpAffine(image, out, A, image.size(), cv::INTER_CUBIC, cv::BORDER_REFLECT);
-  return out;
-}
+using test::shifted;
+using test::texture;
 
 TEST(OdometryFrontEnd, MatchesStereoToSubPixelAndTracksAKnownMotion) {
   const cv::Size size(640, 240);

@@ -16,7 +16,7 @@ const std::vector<std::string> kTools = {
     "benchmark_calibration", "benchmark_detector",  "benchmark_rectify",   "benchmark_stereo_opencv",
     "calibrate",             "compare_calibration", "convert_points",      "detect_boards",
     "evaluate_detections",   "evaluate_odometry",   "rectification_error", "rectify",
-    "synth_scene"};
+    "stereo_odometry",       "synth_scene"};
 
 class EveryToolCli : public oneshot_calib::testing_support::ToolTest {};
 
@@ -66,6 +66,7 @@ TEST_F(EveryToolCli, UnreadableInputExitsWith2) {
       {"evaluate_odometry", "--gt " + missing + ".txt --result " + missing + ".txt"},
       {"rectification_error", "--truth " + missing + ".yaml --calib " + missing + ".txt"},
       {"rectify", "--calib " + missing + ".txt --left a.png --right b.png --out " + path("out")},
+      {"stereo_odometry", "--kitti-odometry " + missing + " --out " + path("poses.txt")},
   };
   for (const auto& [tool, args] : runs) {
     const ToolRun r = run(tool, args);

@@ -33,4 +33,10 @@ struct ImagePairPaths {
 };
 std::vector<ImagePairPaths> kittiRawPairs(const std::string& drive_dir);
 
+/// Paths of the frames of a sequence, left and right folder: the same *.png names in
+/// both, numbered consecutively (KITTI's 0000000000.png or 000000.png). Throws
+/// core::IoError naming the folder and the problem: missing or empty, different counts
+/// or names, a name that is no number, a gap in the frame numbers.
+std::vector<ImagePairPaths> numberedFramePairs(const std::string& left_dir, const std::string& right_dir);
+
 }  // namespace oneshot_calib::tools
