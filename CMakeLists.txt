@@ -78,6 +78,7 @@ target_link_libraries(oneshot_calib_tool_bag PUBLIC oneshot_calib_ros)
 # oneshot_calib_benchmark_support: OpenCV baselines and synthetic frames of the benchmarks.
 add_library(oneshot_calib_benchmark_support
   src/tools/support/one_shot_mono_calibration.cpp src/tools/support/opencv_corner_baselines.cpp
+  src/tools/support/opencv_odometry_baseline.cpp
   src/tools/support/region_error_grid.cpp src/tools/support/synthetic_frames.cpp)
 target_link_libraries(oneshot_calib_benchmark_support PUBLIC oneshot_calib_sim)
 

@@ -1,5 +1,6 @@
 #include "oneshot_calib/odometry/odometry_back_end.h"
 
+#include "oneshot_calib/odometry/frame_pair_features.h"
 #include "oneshot_calib/odometry/motion_estimator.h"
 #include "oneshot_calib/odometry/odometry_options_schema.h"
 
@@ -15,31 +16,11 @@ OdometryResult OdometryBackEnd::run(const TrackSet& tracks) const {
   result.poses.push_back(Eigen::Matrix4d::Identity());
   Eigen::Isometry3d T_0_prev = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d last_motion = Eigen::Isometry3d::Identity();
-  std::vector<Eigen::Vector3d> X_prev_m;
-  std::vector<StereoObservation> next;
+  FramePairFeatures pair;
   for (size_t k = 1; k < tracks.frames.size(); ++k) {
-    const TrackedFrame& a = tracks.frames[k - 1];
-    const TrackedFrame& b = tracks.frames[k];
-    X_prev_m.clear();
-    next.clear();
-    // Both frames are sorted by track id: one merge pairs them.
-    for (size_t i = 0, j = 0; i < a.size() && j < b.size();) {
-      if (a[i].track_id < b[j].track_id) {
-        ++i;
-      } else if (b[j].track_id < a[i].track_id) {
-        ++j;
-      } else {
-        Eigen::Vector3d X;
-        if (camera.triangulate(a[i], options_.min_disparity_px, &X)) {
-          X_prev_m.push_back(X);
-          next.push_back(b[j]);
-        }
-        ++i;
-        ++j;
-      }
-    }
-    const MotionEstimate motion =
-        estimator.estimate(X_prev_m, next, static_cast<unsigned>(options_.seed) * 2654435761u + static_cast<unsigned>(k));
+    pairFrames(tracks.frames[k - 1], tracks.frames[k], camera, options_.min_disparity_px, &pair);
+    const unsigned seed = static_cast<unsigned>(options_.seed) * 2654435761u + static_cast<unsigned>(k);
+    const MotionEstimate motion = estimator.estimate(pair.X_prev_m, pair.next, seed);
     if (motion.valid) {
       last_motion = motion.T_next_prev;
     } else {

@@ -13,7 +13,8 @@ namespace {
 using oneshot_calib::testing_support::ToolRun;
 
 const std::vector<std::string> kTools = {
-    "benchmark_calibration", "benchmark_detector",  "benchmark_rectify",   "benchmark_stereo_opencv",
+    "benchmark_calibration", "benchmark_detector",  "benchmark_odometry",  "benchmark_rectify",
+    "benchmark_stereo_opencv",
     "calibrate",             "compare_calibration", "convert_points",      "detect_boards",
     "evaluate_detections",   "evaluate_odometry",   "rectification_error", "rectify",
     "stereo_odometry",       "synth_scene"};

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <optional>
 
+#include "cpu_time.h"
 #include "progress_bar.h"
 
 namespace oneshot_calib::tools {
@@ -29,6 +30,7 @@ core::TrackSet trackSequence(StereoFrameSource& source, const core::StereoRectif
     const auto read_start = std::chrono::steady_clock::now();
     source.frame(i, &left, &right);
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = processCpuMs();
     timing->read_ms += msSince(read_start);
     if (rectifier != nullptr) {
       rectifier->rectify(left, right, &left_rect, &right_rect);
@@ -38,6 +40,7 @@ core::TrackSet trackSequence(StereoFrameSource& source, const core::StereoRectif
     }
     tracks.frames.push_back(front_end.process(left_rect, right_rect));
     timing->front_end_ms += msSince(start);
+    timing->front_end_cpu_ms += processCpuMs() - cpu_start;
     if (bar) bar->update(i + 1);
   }
   if (tracks.size_rect_px.area() == 0) tracks.size_rect_px = left_rect.size();

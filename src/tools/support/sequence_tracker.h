@@ -10,8 +10,9 @@
 namespace oneshot_calib::tools {
 
 struct SequenceTiming {
-  double read_ms = 0.0;       ///< reading and decoding the images, all frames [ms]
-  double front_end_ms = 0.0;  ///< rectification and front end, all frames [ms]
+  double read_ms = 0.0;           ///< reading and decoding the images, all frames, wall time [ms]
+  double front_end_ms = 0.0;      ///< rectification and front end, all frames, wall time [ms]
+  double front_end_cpu_ms = 0.0;  ///< the same in CPU time of the process (all threads) [ms]
 };
 
 /// The track set of the sequence, its header the reference rectification (its size, or
