@@ -53,7 +53,8 @@ std::vector<int> MotionEstimator::inliersOf(const Eigen::Isometry3d& T_next_prev
   return inliers;
 }
 
-Eigen::Isometry3d MotionEstimator::refine(const Eigen::Isometry3d& initial, const std::vector<Eigen::Vector3d>& X_prev_m,
+Eigen::Isometry3d MotionEstimator::refine(const Eigen::Isometry3d& initial,
+                                          const std::vector<Eigen::Vector3d>& X_prev_m,
                                           const std::vector<StereoObservation>& next,
                                           const std::vector<int>& inliers) const {
   double motion[6];

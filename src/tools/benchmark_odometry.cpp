@@ -36,7 +36,8 @@ tools::ToolUsage usage() {
                          "cached back end against full runs. Single thread (cv::setNumThreads(1)).");
   usage.option("frames", "N", "frames of the synthetic tracks", "500")
       .option("seed", "S", "seed of the synthetic tracks", "1")
-      .option("drive", "DIR", "a synth_drive folder (image_00/data, image_01/data, poses.txt, true_calib_cam_to_cam.txt)")
+      .option("drive", "DIR",
+              "a synth_drive folder (image_00/data, image_01/data, poses.txt, true_calib_cam_to_cam.txt)")
       .option("drive-frames", "N", "use the drive's first N frames", "all");
   return usage;
 }
@@ -85,7 +86,8 @@ double featuresPerFrame(const core::TrackSet& tracks) {
   return sum / std::max<size_t>(1, tracks.frames.size());
 }
 
-/// The back end on the reference tracks converted to the candidate (none for the truth).
+/// The back end on the reference tracks converted to the candidate (the truth too: the
+/// conversion's cost and its round-off are part of every cached run).
 struct CachedRun {
   core::TrackSet tracks;
   core::OdometryResult result;
@@ -97,8 +99,7 @@ CachedRun cachedRun(const core::TrackSet& reference_tracks, const core::StereoCa
   CachedRun run;
   const double frames = static_cast<double>(std::max<size_t>(1, reference_tracks.frames.size()));
   double start = tools::processCpuMs();
-  run.tracks = candidate.name == "true" ? reference_tracks
-                                        : core::TrackConverter(reference, candidate.calibration).convert(reference_tracks);
+  run.tracks = core::TrackConverter(reference, candidate.calibration).convert(reference_tracks);
   run.convert_ms = (tools::processCpuMs() - start) / frames;
   start = tools::processCpuMs();
   run.result = core::OdometryBackEnd().run(run.tracks);
@@ -129,7 +130,9 @@ void syntheticTable(int frames, std::uint64_t seed) {
 }
 
 /// Relative difference of a cached run's error from the full run's [%].
-double differencePercent(double cached, double full) { return full > 0.0 ? 100.0 * std::abs(cached - full) / full : 0.0; }
+double differencePercent(double cached, double full) {
+  return full > 0.0 ? 100.0 * std::abs(cached - full) / full : 0.0;
+}
 
 void driveTables(const fs::path& dir, int max_frames) {
   const core::StereoCalibration truth = core::readKittiCalibration((dir / "true_calib_cam_to_cam.txt").string()).stereo;
@@ -160,7 +163,8 @@ void driveTables(const fs::path& dir, int max_frames) {
   for (const Candidate& candidate : candidates(truth, true)) {
     const CachedRun cached = cachedRun(reference, truth, candidate);
     tools::SequenceTiming full_timing;
-    const core::TrackSet full_tracks = candidate.name == "true" ? reference : track(candidate.calibration, &full_timing);
+    const core::TrackSet full_tracks =
+        candidate.name == "true" ? reference : track(candidate.calibration, &full_timing);
     const Errors full = errorsOf(ground_truth, core::OdometryBackEnd().run(full_tracks).poses);
     const Errors fast = errorsOf(ground_truth, cached.result.poses);
     const Errors opencv = errorsOf(ground_truth, tools::opencvOdometry(cached.tracks));

@@ -97,6 +97,18 @@ TEST_F(StereoOdometryCli, RawImagesAreRectifiedWithTheCalibration) {
   expectTruth(path("poses.txt"));
 }
 
+TEST_F(StereoOdometryCli, BagOfAStaticSceneStaysStill) {
+  const ToolRun scene =
+      run("synth_scene", "--out " + path("scene") + " --seed 3 --supersampling 2 --bag --bag-frames 4");
+  ASSERT_EQ(scene.exit_code, 0) << scene.err;
+  const ToolRun r = run("stereo_odometry", "--calib " + path("scene/true_calib_cam_to_cam.txt") + " --bag " +
+                                               path("scene/scene.bag") + " --out " + path("poses.txt"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const core::PoseSequence poses = core::readPoseFile(path("poses.txt"));
+  ASSERT_EQ(poses.size(), 4u);
+  for (const Eigen::Matrix4d& pose : poses) EXPECT_LT((pose.block<3, 1>(0, 3).norm()), 0.01) << pose;
+}
+
 TEST_F(StereoOdometryCli, UnusableInputsAreErrorsNamingTheFile) {
   const std::string raw = "--calib " + path("calib_cam_to_cam.txt") + " --left-dir " + path("seq/image_0") +
                           " --right-dir " + path("seq/image_1") + " --out " + path("poses.txt");

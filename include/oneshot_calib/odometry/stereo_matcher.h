@@ -1,9 +1,10 @@
 #pragma once
 /// Left-right matching of the odometry front end on rectified images: each left
 /// feature's patch compared along the same row of the right image at every disparity
-/// up to max_disparity_px (zero-mean normalised cross-correlation, both patches sampled
-/// at the feature's sub-pixel position), the best disparity refined to sub-pixel by a
-/// parabola through its neighbours' scores; kept when the right patch, matched back
+/// up to max_disparity_px (zero-mean normalised cross-correlation of 8-bit patches at
+/// the feature's nearest pixel, integer arithmetic), the best disparity refined to
+/// sub-pixel by a parabola through its neighbours' scores and applied at the feature's
+/// sub-pixel position; kept when the right patch, matched back
 /// along the row into the left image, lands within max_left_right_px of the feature.
 #include <optional>
 
