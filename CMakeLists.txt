@@ -13,7 +13,7 @@ set(ROS_COMPONENTS
   image_transport cv_bridge tf2_ros message_generation
   message_filters nodelet pluginlib dynamic_reconfigure)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d video)
 find_package(Eigen3 REQUIRED)
 find_package(Ceres REQUIRED)
 
@@ -69,7 +69,8 @@ target_link_libraries(oneshot_calib_nodelets PUBLIC oneshot_calib_ros)
 # --- shared code of the tools (src/tools/support), each library only what it needs --
 # oneshot_calib_tool_support: the command line, image files, plots and progress bars (core only).
 add_library(oneshot_calib_tool_support src/tools/support/command_line.cpp src/tools/support/image_sources.cpp
-  src/tools/support/line_plot.cpp src/tools/support/progress_bar.cpp)
+  src/tools/support/line_plot.cpp src/tools/support/progress_bar.cpp
+  src/tools/support/sequence_tracker.cpp src/tools/support/stereo_frame_source.cpp)
 target_link_libraries(oneshot_calib_tool_support PUBLIC oneshot_calib_core)
 # oneshot_calib_tool_bag: stereo pairs in rosbags (rosbag API, no master) and the
 # calibration's input from images, drives, bags or detections.
@@ -81,6 +82,7 @@ target_link_libraries(oneshot_calib_tool_synthetic PUBLIC oneshot_calib_tool_sup
 # oneshot_calib_benchmark_support: OpenCV baselines and synthetic frames of the benchmarks.
 add_library(oneshot_calib_benchmark_support
   src/tools/support/one_shot_mono_calibration.cpp src/tools/support/opencv_corner_baselines.cpp
+  src/tools/support/opencv_odometry_baseline.cpp
   src/tools/support/region_error_grid.cpp src/tools/support/synthetic_frames.cpp)
 target_link_libraries(oneshot_calib_benchmark_support PUBLIC oneshot_calib_sim)
 
@@ -105,6 +107,7 @@ set(TOOL_LIBS_synth_drive oneshot_calib_tool_synthetic oneshot_calib_tool_bag)
 set(TOOL_LIBS_evaluate_detections oneshot_calib_sim)
 set(TOOL_LIBS_compare_calibration oneshot_calib_sim)
 set(TOOL_LIBS_rectification_error oneshot_calib_sim)
+set(TOOL_LIBS_stereo_odometry oneshot_calib_tool_bag)
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS src/tools/*.cpp)
 foreach(src ${TOOL_SOURCES})
   get_filename_component(name ${src} NAME_WE)

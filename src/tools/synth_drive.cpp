@@ -23,6 +23,7 @@
 #include "oneshot_calib/simulation/street_renderer.h"
 #include "support/command_line.h"
 #include "support/image_sources.h"
+#include "support/progress_bar.h"
 #include "support/stereo_bag.h"
 #include "support/synthetic_scene_files.h"
 
@@ -95,18 +96,6 @@ std::string kittiTimestamp(double time_s) {
   return text;
 }
 
-/// "[####------] 12/1000 frames, 1.10 fps, ETA 15:01" on stderr, overwriting itself.
-void printProgress(int done, int total, double elapsed_s) {
-  constexpr int kWidth = 30;
-  const int filled = total > 0 ? done * kWidth / total : kWidth;
-  const double fps = elapsed_s > 0.0 ? done / elapsed_s : 0.0;
-  const int eta_s = fps > 0.0 ? static_cast<int>((total - done) / fps) : 0;
-  std::fprintf(stderr, "\rsynth_drive: [%s%s] %d/%d frames, %.2f fps, ETA %d:%02d", std::string(filled, '#').c_str(),
-               std::string(kWidth - filled, '-').c_str(), done, total, fps, eta_s / 60, eta_s % 60);
-  if (done == total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
-}
-
 void writeLines(const std::filesystem::path& path, const std::vector<std::string>& lines) {
   std::ofstream out(path);
   for (const std::string& line : lines) out << line << "\n";
@@ -146,6 +135,7 @@ int run(const tools::CommandLine& command_line) {
   if (args.bag) bag = std::make_unique<tools::StereoBagWriter>((dir / "drive.bag").string());
   const auto render_start = std::chrono::steady_clock::now();
   const int count = static_cast<int>(frames.size());
+  tools::ProgressBar progress(count);
   for (int k = 0; k < count; ++k) {
     const cv::Mat image_left = left.render(world, frames[k].T_world_cam0, 2 * static_cast<std::uint64_t>(k));
     const cv::Mat image_right =
@@ -155,7 +145,7 @@ int run(const tools::CommandLine& command_line) {
     tools::writeImageFile((dir / "image_00" / "data" / name).string(), image_left);
     tools::writeImageFile((dir / "image_01" / "data" / name).string(), image_right);
     if (bag) bag->write(image_left, image_right, ros::Time(tools::kSyntheticFirstStampSec, 0) + ros::Duration(frames[k].time_s));
-    printProgress(k + 1, count, std::chrono::duration<double>(std::chrono::steady_clock::now() - render_start).count());
+    progress.update(k + 1);
   }
   if (bag) bag->close();
   const double render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - render_start).count();

@@ -19,6 +19,7 @@
 #include "oneshot_calib/io/calibration_output_options_schema.h"
 #include "oneshot_calib/refinement/sensitivity_options_schema.h"
 #include "oneshot_calib/refinement/slurm_options_schema.h"
+#include "oneshot_calib/odometry/odometry_options_schema.h"
 #include "support/text_file.h"
 
 namespace core = oneshot_calib::core;
@@ -104,6 +105,10 @@ TEST(OptionSchema, EverySchemaListsItsStructsFieldsInOrder) {
       "include/oneshot_calib/refinement/sensitivity_analysis.h", "SensitivityOptions");
   expectSchemaMatchesDeclaration<core::SlurmOptions>("include/oneshot_calib/refinement/slurm_executor.h",
                                                      "SlurmOptions");
+  expectSchemaMatchesDeclaration<core::OdometryBackEndOptions>("include/oneshot_calib/odometry/odometry_back_end.h",
+                                                               "OdometryBackEndOptions");
+  expectSchemaMatchesDeclaration<core::OdometryFrontEndOptions>(
+      "include/oneshot_calib/odometry/odometry_front_end.h", "OdometryFrontEndOptions");
 }
 
 TEST(OptionSchema, DocumentationTablesMatchTheSchemas) {
@@ -115,6 +120,8 @@ TEST(OptionSchema, DocumentationTablesMatchTheSchemas) {
   expectDocumented<core::RectifierOptions>(docs, "RectifierOptions");
   expectDocumented<core::SensitivityOptions>(docs, "SensitivityOptions");
   expectDocumented<core::SlurmOptions>(docs, "SlurmOptions");
+  expectDocumented<core::OdometryBackEndOptions>(docs, "OdometryBackEndOptions");
+  expectDocumented<core::OdometryFrontEndOptions>(docs, "OdometryFrontEndOptions");
 }
 
 TEST(OptionSchema, DefaultsAreInRange) {
@@ -123,6 +130,8 @@ TEST(OptionSchema, DefaultsAreInRange) {
   EXPECT_NO_THROW(core::checkOptions(core::CalibrationOutputOptions()));
   EXPECT_NO_THROW(core::checkOptions(core::RectificationOptions()));
   EXPECT_NO_THROW(core::checkOptions(core::RectifierOptions()));
+  EXPECT_NO_THROW(core::checkOptions(core::OdometryBackEndOptions()));
+  EXPECT_NO_THROW(core::checkOptions(core::OdometryFrontEndOptions()));
 }
 
 TEST(OptionSchema, SetsFieldsOfEveryTypeFromText) {
