@@ -68,7 +68,8 @@ target_link_libraries(oneshot_calib_nodelets PUBLIC oneshot_calib_ros)
 
 # --- shared code of the tools (src/tools/support), each library only what it needs --
 # oneshot_calib_tool_support: the command line, image files and plots (core only).
-add_library(oneshot_calib_tool_support src/tools/support/command_line.cpp src/tools/support/image_sources.cpp
+add_library(oneshot_calib_tool_support src/tools/support/command_line.cpp src/tools/support/fault_injection.cpp
+  src/tools/support/image_sources.cpp
   src/tools/support/line_plot.cpp)
 target_link_libraries(oneshot_calib_tool_support PUBLIC oneshot_calib_core)
 # oneshot_calib_tool_bag: stereo pairs in rosbags (rosbag API, no master).

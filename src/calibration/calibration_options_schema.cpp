@@ -1,11 +1,31 @@
 #include "oneshot_calib/calibration/calibration_options_schema.h"
 
+#include <cmath>
 #include <sstream>
+
+#include "oneshot_calib/io/calibration_validation.h"
 
 namespace oneshot_calib::core {
 namespace {
 
 constexpr const char* kBaselineName = "baseline_m";
+
+/// Throws InvalidInputError if `value` of the fixed parameter `name` is one no calibration
+/// file could hold (the readers' checks, calibration_validation.h): focal lengths and the
+/// baseline positive, the principal point finite, distortion within kMaxDistortionCoefficient.
+void checkFixedValue(const std::string& name, double value) {
+  std::string problem;
+  if (name == kBaselineName || name.rfind("fx", 0) == 0 || name.rfind("fy", 0) == 0) {
+    if (!(std::isfinite(value) && value > 0.0)) problem = "must be positive and finite";
+  } else if (name.rfind("cx", 0) == 0 || name.rfind("cy", 0) == 0) {
+    if (!std::isfinite(value)) problem = "must be finite";
+  } else if (!(std::abs(value) <= kMaxDistortionCoefficient)) {
+    problem = "must be finite and of magnitude at most " + optionText(kMaxDistortionCoefficient);
+  }
+  if (!problem.empty()) {
+    throw InvalidInputError("option fixed: " + name + " = " + optionText(value) + " " + problem);
+  }
+}
 
 }  // namespace
 
@@ -45,12 +65,14 @@ bool parseOptionText(const std::string& text, FixedParameters* fixed) {
     double value = 0.0;
     if (!parseOptionText(entry.substr(equals + 1), &value)) return false;
     if (name == kBaselineName) {
+      checkFixedValue(name, value);
       parsed.baseline_m = value;
       continue;
     }
     bool known = false;
     for (const std::string& candidate : intrinsics) known = known || candidate == name;
     if (!known) return false;
+    checkFixedValue(name, value);
     CameraFixes& camera = name.back() == '0' ? parsed.left : parsed.right;
     camera.fix(intrinsicFromName(name.substr(0, name.size() - 1)), value);
   }

@@ -1,13 +1,14 @@
 #include "oneshot_calib/io/calibration_outputs.h"
 
+#include <cmath>
 #include <ctime>
-#include <filesystem>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
-#include "oneshot_calib/io/calibration_report.h"
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/calibration_report.h"
+#include "oneshot_calib/io/calibration_validation.h"
 #include "oneshot_calib/geometry/stereo_rectification.h"
 
 namespace oneshot_calib::core {
@@ -24,6 +25,19 @@ CameraInfoCalibration monoCameraInfo(const CameraModel& camera, double alpha, co
   cv::cv2eigen(K_new, K);
   info.P.leftCols<3>() = K;
   return info;
+}
+
+/// The checks of calibration_validation.h on one camera's raw model.
+void checkCamera(const CameraModel& camera, const std::string& where) {
+  checkImageSize(camera.width_px, camera.height_px, where + " image size");
+  checkCameraMatrix(camera, where);
+  checkDistortion(camera, where);
+}
+
+void checkCameraInfo(const CameraInfoCalibration& info, const std::string& where) {
+  checkCamera(info.model, where);
+  checkRotation(info.R, where + " rectification_matrix");
+  checkProjection(info.P, where + " projection_matrix");
 }
 
 }  // namespace
@@ -44,6 +58,7 @@ CalibrationOutputs makeCalibrationOutputs(const CalibrationResult& result, const
   CalibrationOutputs outputs;
   if (!result.stereo) {
     outputs.left = monoCameraInfo(result.rig.left, options.alpha, options.left_camera_name);
+    checkCalibrationOutputs(outputs);
     return outputs;
   }
   if (options.size_rect_px.width <= 0 || options.size_rect_px.height <= 0) {
@@ -60,26 +75,56 @@ CalibrationOutputs makeCalibrationOutputs(const CalibrationResult& result, const
   outputs.left = cameraInfoFromStereo(kitti.stereo, CameraId::kLeft, options.left_camera_name);
   outputs.right = cameraInfoFromStereo(kitti.stereo, CameraId::kRight, options.right_camera_name);
   outputs.kitti = kitti;
+  checkCalibrationOutputs(outputs);
   return outputs;
 }
 
-std::vector<std::string> writeCalibrationOutputs(const std::string& dir, const CalibrationResult& result,
-                                                 const CalibrationOutputOptions& options) {
+void checkCalibrationOutputs(const CalibrationOutputs& outputs) {
+  try {
+    if (outputs.kitti) {
+      const StereoCalibration& stereo = outputs.kitti->stereo;
+      if (!(std::isfinite(outputs.kitti->corner_dist_m) && outputs.kitti->corner_dist_m > 0.0)) {
+        throw IoError("corner_dist not a positive number");
+      }
+      checkCamera(stereo.rig.left, "left camera");
+      checkCamera(stereo.rig.right, "right camera");
+      checkRotation(stereo.rig.R_right_left, "R_01");
+      if (!stereo.rig.t_right_left_m.allFinite()) throw IoError("T_01 not finite");
+      const cv::Size& rect = stereo.rectification.size_rect_px;
+      checkImageSize(rect.width, rect.height, "rectified image size");
+      checkRotation(stereo.rectification.R_rect_00, "R_rect_00");
+      checkRotation(stereo.rectification.R_rect_01, "R_rect_01");
+      checkProjection(stereo.rectification.P_rect_00, "P_rect_00");
+      checkProjection(stereo.rectification.P_rect_01, "P_rect_01");
+    }
+    checkCameraInfo(outputs.left, "left camera");
+    if (outputs.right) checkCameraInfo(*outputs.right, "right camera");
+  } catch (const IoError& e) {
+    throw CalibrationError(std::string("calibration rejected, nothing written: ") + e.what());
+  }
+}
+
+PublishedCalibration writeCalibrationOutputs(const std::string& dir, const CalibrationResult& result,
+                                             const CalibrationOutputOptions& options,
+                                             const CalibrationWriteHook& hook) {
   const CalibrationOutputs outputs = makeCalibrationOutputs(result, options);
-  const std::filesystem::path folder(dir);
-  std::error_code error;
-  std::filesystem::create_directories(folder, error);
-  if (error || !std::filesystem::is_directory(folder)) throw IoError(dir + ": cannot create directory");
-  std::vector<std::string> written;
-  const auto path = [&](const char* name) {
-    written.push_back((folder / name).string());
-    return written.back();
-  };
-  if (outputs.kitti) writeKittiCalibration(path("calib_cam_to_cam.txt"), *outputs.kitti);
-  writeCameraInfoYaml(path("left.yaml"), outputs.left);
-  if (outputs.right) writeCameraInfoYaml(path("right.yaml"), *outputs.right);
-  writeCalibrationReport(path("report.yaml"), result);
-  return written;
+  // Every name of a stereo set, those without content (mono) too: their fixed links
+  // then show that the latest calibration has no such file.
+  std::vector<CalibrationFile> files = {{"calib_cam_to_cam.txt", nullptr},
+                                        {"left.yaml", [&](const std::string& path) {
+                                           writeCameraInfoYaml(path, outputs.left);
+                                         }},
+                                        {"right.yaml", nullptr},
+                                        {"report.yaml", [&](const std::string& path) {
+                                           writeCalibrationReport(path, result);
+                                         }}};
+  if (outputs.kitti) {
+    files[0].write = [&](const std::string& path) { writeKittiCalibration(path, *outputs.kitti); };
+  }
+  if (outputs.right) {
+    files[2].write = [&](const std::string& path) { writeCameraInfoYaml(path, *outputs.right); };
+  }
+  return publishCalibration(dir, files, hook);
 }
 
 }  // namespace oneshot_calib::core

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/text_file.h"
 
 namespace oneshot_calib::core {
 namespace {
@@ -107,10 +108,8 @@ std::string calibrationReportYaml(const CalibrationResult& result) {
 }
 
 void writeCalibrationReport(const std::string& path, const CalibrationResult& result) {
-  std::ofstream file(path);
-  if (!file) throw IoError("cannot open " + path + " for writing");
-  file << calibrationReportYaml(result);
-  if (!file) throw IoError("cannot write " + path);
+  const std::string yaml = calibrationReportYaml(result);
+  writeTextFile(path, [&](std::FILE* file) { std::fputs(yaml.c_str(), file); });
 }
 
 }  // namespace oneshot_calib::core

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/text_file.h"
 #include "oneshot_calib/io/calibration_validation.h"
 #include "oneshot_calib/io/structured_text.h"
 
@@ -105,17 +106,15 @@ Eigen::Vector3d offsetInRectifiedFrame(const Eigen::Matrix<double, 3, 4>& P) {
 }  // namespace
 
 void writeCameraInfoYaml(const std::string& path, const CameraInfoCalibration& info) {
-  std::FILE* out = std::fopen(path.c_str(), "w");
-  if (out == nullptr) throw IoError(path + ": cannot open for writing");
-  std::fprintf(out, "image_width: %d\nimage_height: %d\ncamera_name: %s\n", info.model.width_px,
-               info.model.height_px, info.camera_name.c_str());
-  writeMatrix(out, "camera_matrix", info.model.K().val, 3, 3);
-  std::fprintf(out, "distortion_model: plumb_bob\n");
-  writeMatrix(out, "distortion_coefficients", info.model.D().val, 1, 5);
-  writeEigen(out, "rectification_matrix", info.R);
-  writeEigen(out, "projection_matrix", info.P);
-  const bool failed = std::ferror(out) != 0;
-  if (std::fclose(out) != 0 || failed) throw IoError(path + ": write failed");
+  writeTextFile(path, [&](std::FILE* out) {
+    std::fprintf(out, "image_width: %d\nimage_height: %d\ncamera_name: %s\n", info.model.width_px,
+                 info.model.height_px, info.camera_name.c_str());
+    writeMatrix(out, "camera_matrix", info.model.K().val, 3, 3);
+    std::fprintf(out, "distortion_model: plumb_bob\n");
+    writeMatrix(out, "distortion_coefficients", info.model.D().val, 1, 5);
+    writeEigen(out, "rectification_matrix", info.R);
+    writeEigen(out, "projection_matrix", info.P);
+  });
 }
 
 CameraInfoCalibration readCameraInfoYaml(const std::string& path) {

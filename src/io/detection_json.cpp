@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/text_file.h"
 #include "oneshot_calib/io/board_validation.h"
 #include "oneshot_calib/io/calibration_validation.h"
 #include "oneshot_calib/io/structured_text.h"
@@ -161,10 +162,7 @@ ImageDetections detectionsFromJson(const std::string& json) {
 
 void writeDetectionsJson(const std::string& path, const ImageDetections& detections) {
   const std::string json = toJson(detections);
-  std::ofstream file(path);
-  file << json;
-  file.close();
-  if (!file) throw IoError("cannot write detections to '" + path + "'");
+  writeTextFile(path, [&](std::FILE* file) { std::fputs(json.c_str(), file); });
 }
 
 ImageDetections readDetectionsJson(const std::string& path) {

@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/text_file.h"
 #include "oneshot_calib/io/calibration_validation.h"
+#include "oneshot_calib/io/number_text.h"
 
 namespace oneshot_calib::core {
 namespace {
@@ -44,10 +46,8 @@ class KeyValueFile {
     std::vector<double> result;
     std::string token;
     while (in >> token) {
-      // strtod, not stod: a subnormal number (which our writer may write) is a number.
-      char* end = nullptr;
-      const double value = std::strtod(token.c_str(), &end);
-      if (end != token.c_str() + token.size() || !std::isfinite(value)) {
+      double value = 0.0;
+      if (!parseDecimal(token, &value) || !std::isfinite(value)) {
         throw IoError(path_ + ": key " + key + ": '" + token + "' is not a number");
       }
       result.push_back(value);
@@ -187,18 +187,16 @@ KittiCalibration readKittiCalibration(const std::string& path) {
 }
 
 void writeKittiCalibration(const std::string& path, const KittiCalibration& calibration) {
-  std::FILE* out = std::fopen(path.c_str(), "w");
-  if (out == nullptr) throw IoError(path + ": cannot open for writing");
-  const StereoRig& rig = calibration.stereo.rig;
-  const StereoRectification& rect = calibration.stereo.rectification;
-  std::fprintf(out, "calib_time: %s\n", calibration.calib_time.c_str());
-  writeNumbers(out, "corner_dist", &calibration.corner_dist_m, 1);
-  writeCamera(out, "00", rig.left, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), rect.size_rect_px,
-              rect.R_rect_00, rect.P_rect_00);
-  writeCamera(out, "01", rig.right, rig.R_right_left, rig.t_right_left_m, rect.size_rect_px, rect.R_rect_01,
-              rect.P_rect_01);
-  const bool failed = std::ferror(out) != 0;
-  if (std::fclose(out) != 0 || failed) throw IoError(path + ": write failed");
+  writeTextFile(path, [&](std::FILE* out) {
+    const StereoRig& rig = calibration.stereo.rig;
+    const StereoRectification& rect = calibration.stereo.rectification;
+    std::fprintf(out, "calib_time: %s\n", calibration.calib_time.c_str());
+    writeNumbers(out, "corner_dist", &calibration.corner_dist_m, 1);
+    writeCamera(out, "00", rig.left, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), rect.size_rect_px,
+                rect.R_rect_00, rect.P_rect_00);
+    writeCamera(out, "01", rig.right, rig.R_right_left, rig.t_right_left_m, rect.size_rect_px, rect.R_rect_01,
+                rect.P_rect_01);
+  });
 }
 
 }  // namespace oneshot_calib::core

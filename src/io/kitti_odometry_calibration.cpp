@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/text_file.h"
 
 namespace oneshot_calib::core {
 namespace {
@@ -18,12 +19,10 @@ void writeProjection(std::FILE* out, const char* key, const Eigen::Matrix<double
 }  // namespace
 
 void writeKittiOdometryCalibration(const std::string& path, const StereoRectification& rectification) {
-  std::FILE* out = std::fopen(path.c_str(), "w");
-  if (out == nullptr) throw IoError(path + ": cannot open for writing");
-  writeProjection(out, "P0", rectification.P_rect_00);
-  writeProjection(out, "P1", rectification.P_rect_01);
-  const bool failed = std::ferror(out) != 0;
-  if (std::fclose(out) != 0 || failed) throw IoError(path + ": write failed");
+  writeTextFile(path, [&](std::FILE* out) {
+    writeProjection(out, "P0", rectification.P_rect_00);
+    writeProjection(out, "P1", rectification.P_rect_01);
+  });
 }
 
 }  // namespace oneshot_calib::core

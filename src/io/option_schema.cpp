@@ -1,13 +1,12 @@
 #include "oneshot_calib/io/option_schema.h"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "oneshot_calib/io/number_text.h"
 
 namespace oneshot_calib::core {
 
@@ -31,21 +30,11 @@ std::string optionText(const cv::Size& value) {
   return std::to_string(value.width) + "x" + std::to_string(value.height);
 }
 
-bool parseOptionText(const std::string& text, double* value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  const double parsed = std::strtod(text.c_str(), &end);
-  if (*end != '\0') return false;
-  *value = parsed;
-  return true;
-}
+bool parseOptionText(const std::string& text, double* value) { return parseDecimal(text, value); }
 
 bool parseOptionText(const std::string& text, int* value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  const long parsed = std::strtol(text.c_str(), &end, 10);
-  if (*end != '\0' || errno == ERANGE || parsed != static_cast<int>(parsed)) return false;
+  long long parsed = 0;
+  if (!parseInteger(text, &parsed) || parsed != static_cast<int>(parsed)) return false;
   *value = static_cast<int>(parsed);
   return true;
 }
@@ -62,11 +51,22 @@ bool parseOptionText(const std::string& text, std::string* value) {
 }
 
 bool parseOptionText(const std::string& text, cv::Size* value) {
+  const size_t x = text.find('x');
   int width = 0, height = 0;
-  char trailing = 0;
-  if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &trailing) != 2) return false;
+  if (x == std::string::npos || !parseOptionText(text.substr(0, x), &width) ||
+      !parseOptionText(text.substr(x + 1), &height)) {
+    return false;
+  }
   *value = cv::Size(width, height);
   return true;
+}
+
+void checkImageArea(const OptionSpec& spec, const cv::Size& value) {
+  const double pixels = static_cast<double>(value.width) * value.height;
+  if (pixels > kMaxImagePixels) {
+    throw InvalidInputError("option " + std::string(spec.name) + " = " + optionText(value) + " has " +
+                            optionText(pixels) + " pixels, more than " + optionText(kMaxImagePixels));
+  }
 }
 
 std::string optionTextKind(double) { return "a number"; }

@@ -1,20 +1,17 @@
 #include "oneshot_calib/io/point_line.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <sstream>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/number_text.h"
 
 namespace oneshot_calib::core {
 namespace {
 
 /// A decimal number or nan, the whole of `text`.
 bool parseNumber(const std::string& text, double* value) {
-  if (text.find_first_of("xX") != std::string::npos) return false;
-  char* end = nullptr;
-  *value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && !std::isinf(*value);
+  return parseDecimal(text, value) && !std::isinf(*value);
 }
 
 }  // namespace

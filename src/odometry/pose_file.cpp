@@ -2,10 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/number_text.h"
 #include "oneshot_calib/io/text_file.h"
 
 namespace oneshot_calib::core {
@@ -14,18 +15,19 @@ namespace {
 /// The 12 numbers of one line, or an error naming where and what.
 Eigen::Matrix4d parsePoseLine(const std::string& line, const std::string& where) {
   Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
-  const char* cursor = line.c_str();
-  for (int i = 0; i < 12; ++i) {
-    char* end = nullptr;
-    const double value = std::strtod(cursor, &end);
-    if (end == cursor) throw IoError(where + ": expected 12 numbers, found " + std::to_string(i));
+  std::istringstream in(line);
+  std::string token;
+  int count = 0;
+  while (in >> token) {
+    double value = 0.0;
+    if (count == 12) throw IoError(where + ": more than 12 numbers or trailing text");
+    if (!parseDecimal(token, &value)) throw IoError(where + ": '" + token + "' is not a number");
     // Overflow gives inf; an underflow (a subnormal, which "%e" may write) is a number.
-    if (!std::isfinite(value)) throw IoError(where + ": number " + std::to_string(i + 1) + " is not finite");
-    pose(i / 4, i % 4) = value;
-    cursor = end;
+    if (!std::isfinite(value)) throw IoError(where + ": number " + std::to_string(count + 1) + " is not finite");
+    pose(count / 4, count % 4) = value;
+    ++count;
   }
-  while (*cursor == ' ' || *cursor == '\t' || *cursor == '\r') ++cursor;
-  if (*cursor != '\0') throw IoError(where + ": more than 12 numbers or trailing text");
+  if (count < 12) throw IoError(where + ": expected 12 numbers, found " + std::to_string(count));
   return pose;
 }
 

@@ -242,8 +242,7 @@ void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& fram
   // Files first: whoever sees the camera_info finds them written.
   if (!output_dir_.empty()) {
     try {
-      core::writeCalibrationOutputs(output_dir_, result, output_options_);
-      outcome += ", written to " + output_dir_;
+      outcome += ", written to " + core::writeCalibrationOutputs(output_dir_, result, output_options_).folder;
     } catch (const core::Error& e) {
       outcome += std::string(", but ") + e.what();
       ROS_ERROR("stereo_calibrator: %s", e.what());

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "oneshot_calib/io/encoded_image.h"
 #include "oneshot_calib/calibration/calibration_options_schema.h"
 #include "oneshot_calib/calibration/calibration_summary.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
@@ -18,6 +19,7 @@
 #include "oneshot_calib/io/calibration_output_options_schema.h"
 #include "oneshot_calib/io/grey_image.h"
 #include "support/command_line.h"
+#include "support/fault_injection.h"
 #include "support/image_sources.h"
 #include "support/stereo_bag.h"
 
@@ -34,7 +36,8 @@ tools::ToolUsage usage() {
       "--out DIR [options]",
       "One-shot stereo calibration (mono with --left alone or without --right-topic): detects the boards,\n"
       "calibrates, prints a summary and writes DIR/calib_cam_to_cam.txt (stereo), DIR/left.yaml,\n"
-      "DIR/right.yaml (stereo) and DIR/report.yaml.");
+      "DIR/right.yaml (stereo) and DIR/report.yaml: links into DIR/latest, the newest complete folder of\n"
+      "DIR/calibrations/ (the one before it: DIR/previous).");
   usage.option("left", "L.png", "left image (alone: mono calibration of the left camera)")
       .option("right", "R.png", "right image of the pair")
       .option("kitti-raw", "DRIVE_DIR", "image_00/data/*.png with image_01/data/*.png, paired by index")
@@ -97,14 +100,14 @@ std::vector<core::CalibrationFrame> readFrames(const tools::CommandLine& args, c
   std::vector<core::CalibrationFrame> frames;
   if (args.has("left")) {
     *stereo = args.has("right");
-    const cv::Mat left = core::toGrey(tools::readImageFile(args.value("left")));
-    const cv::Mat right = *stereo ? core::toGrey(tools::readImageFile(args.value("right"))) : cv::Mat();
+    const cv::Mat left = core::toGrey(core::readImageFile(args.value("left")));
+    const cv::Mat right = *stereo ? core::toGrey(core::readImageFile(args.value("right"))) : cv::Mat();
     frames.push_back(detectFrame(detector, left, right));
   } else if (args.has("kitti-raw")) {
     *stereo = true;
     for (const tools::ImagePairPaths& pair : tools::kittiRawPairs(args.value("kitti-raw"))) {
-      frames.push_back(detectFrame(detector, core::toGrey(tools::readImageFile(pair.left)),
-                                    core::toGrey(tools::readImageFile(pair.right))));
+      frames.push_back(detectFrame(detector, core::toGrey(core::readImageFile(pair.left)),
+                                    core::toGrey(core::readImageFile(pair.right))));
     }
   } else {
     *stereo = args.has("right-topic");
@@ -123,6 +126,7 @@ std::vector<core::CalibrationFrame> readFrames(const tools::CommandLine& args, c
 
 int run(const tools::CommandLine& args) {
   const std::string out = args.value("out");
+  const core::CalibrationWriteHook write_hook = tools::calibrationWriteHookFromEnvironment();
   core::DetectorOptions detector_options;
   core::CalibrationProblem problem;
   core::CalibrationOutputOptions output_options;
@@ -142,9 +146,10 @@ int run(const tools::CommandLine& args) {
 
   const core::CalibrationResult result = core::StereoCalibrator().calibrate(problem);
   std::printf("%s", core::calibrationSummary(result).c_str());
-  for (const std::string& path : core::writeCalibrationOutputs(out, result, output_options)) {
-    std::printf("wrote %s\n", path.c_str());
-  }
+  const core::PublishedCalibration published =
+      core::writeCalibrationOutputs(out, result, output_options, write_hook);
+  for (const std::string& path : published.paths) std::printf("wrote %s\n", path.c_str());
+  std::printf("calibration folder %s (now %s/latest)\n", published.folder.c_str(), out.c_str());
   return tools::kExitSuccess;
 }
 

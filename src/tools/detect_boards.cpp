@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "oneshot_calib/io/encoded_image.h"
 #include "oneshot_calib/detection/board_detector.h"
 #include "oneshot_calib/detection/board_drawing.h"
 #include "oneshot_calib/detection/detector_options_schema.h"
@@ -65,7 +66,7 @@ void checkOutputs(const tools::CommandLine& args) {
 
 /// Detects the boards of one image and writes them where the arguments say.
 void detectImage(const core::BoardDetector& detector, const std::string& image, const tools::CommandLine& args) {
-  const cv::Mat grey = core::toGrey(tools::readImageFile(image));
+  const cv::Mat grey = core::toGrey(core::readImageFile(image));
   core::ImageDetections detections;
   detections.image = image;
   detections.width_px = grey.cols;

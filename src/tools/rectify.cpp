@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "oneshot_calib/io/encoded_image.h"
 #include "oneshot_calib/io/camera_info_yaml.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/io/kitti_calibration.h"
@@ -77,7 +78,7 @@ int run(const tools::CommandLine& args) {
   const fs::path out = args.value("out");
   cv::Mat left_rect, right_rect;
   if (!raw_drive) {
-    const cv::Mat left = tools::readImageFile(args.value("left")), right = tools::readImageFile(args.value("right"));
+    const cv::Mat left = core::readImageFile(args.value("left")), right = core::readImageFile(args.value("right"));
     tools::makeDirectories(out.string());
     rectifier.rectify(left, right, &left_rect, &right_rect);
     tools::writeImageFile((out / "left.png").string(), left_rect);
@@ -91,8 +92,8 @@ int run(const tools::CommandLine& args) {
     tools::makeDirectories((out / "image_00" / "data").string());
     tools::makeDirectories((out / "image_01" / "data").string());
     for (const std::string& name : names) {
-      rectifier.rectify(tools::readImageFile((drive / "image_00" / "data" / name).string()),
-                        tools::readImageFile((drive / "image_01" / "data" / name).string()), &left_rect, &right_rect);
+      rectifier.rectify(core::readImageFile((drive / "image_00" / "data" / name).string()),
+                        core::readImageFile((drive / "image_01" / "data" / name).string()), &left_rect, &right_rect);
       tools::writeImageFile((out / "image_00" / "data" / name).string(), left_rect);
       tools::writeImageFile((out / "image_01" / "data" / name).string(), right_rect);
     }

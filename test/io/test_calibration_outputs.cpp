@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <functional>
 #include <opencv2/core.hpp>
 #include <regex>
 #include <string>
@@ -61,9 +63,9 @@ TEST(CalibrationOutputs, StereoFilesReadBackAsTheResult) {
   const fs::path dir = freshDir("outputs_stereo");
   CalibrationOutputOptions options;
   options.size_rect_px = {1240, 370};
-  const std::vector<std::string> written = writeCalibrationOutputs(dir.string(), result, options);
+  const std::vector<std::string> written = writeCalibrationOutputs(dir.string(), result, options).paths;
   ASSERT_EQ(written.size(), 4u);
-  for (const std::string& path : written) EXPECT_TRUE(fs::is_regular_file(path)) << path;
+  for (const std::string& path : written) EXPECT_TRUE(fs::is_regular_file(path)) << path;  // through the links
 
   const KittiCalibration kitti = readKittiCalibration((dir / "calib_cam_to_cam.txt").string());
   EXPECT_TRUE(std::regex_match(kitti.calib_time, std::regex(R"(\d\d-[A-Z][a-z][a-z]-\d{4} \d\d:\d\d:\d\d)")))
@@ -111,7 +113,7 @@ TEST(CalibrationOutputs, GivenCalibTimeIsWrittenAsIs) {
 TEST(CalibrationOutputs, MonoWritesTheLeftCameraOnly) {
   const CalibrationResult result = calibrated(false);
   const fs::path dir = freshDir("outputs_mono");
-  const std::vector<std::string> written = writeCalibrationOutputs(dir.string(), result);
+  const std::vector<std::string> written = writeCalibrationOutputs(dir.string(), result).paths;
   EXPECT_EQ(written.size(), 2u);
   EXPECT_FALSE(fs::exists(dir / "calib_cam_to_cam.txt"));
   EXPECT_FALSE(fs::exists(dir / "right.yaml"));
@@ -156,4 +158,41 @@ TEST(CalibrationOutputs, UnwritableDirectoryIsAnIoErrorNamingIt) {
     EXPECT_NE(std::string(e.what()).find("outputs_blocker"), std::string::npos) << e.what();
   }
   fs::remove(file);
+}
+
+// A calibration the project's readers would reject is never written: CalibrationError
+// naming the defect, and the folder keeps the calibration it had.
+TEST(CalibrationOutputs, ACalibrationTheReadersWouldRejectIsNotWritten) {
+  const CalibrationResult good = calibrated(true);
+  const fs::path dir = freshDir("outputs_rejected");
+  writeCalibrationOutputs(dir.string(), good);
+  const std::string before = fs::read_symlink(dir / "latest").string();
+  struct Defect {
+    const char* name;
+    std::function<void(CalibrationResult*)> apply;
+    const char* message;
+  };
+  const std::vector<Defect> defects = {
+      {"negative focal", [](CalibrationResult* r) { r->rig.left.fx = -980.0; }, "focal length not positive"},
+      {"NaN cx", [](CalibrationResult* r) { r->rig.right.cx = std::nan(""); }, "not finite"},
+      {"huge k1", [](CalibrationResult* r) { r->rig.left.k1 = 1e6; }, "distortion coefficient"},
+      {"NaN rotation", [](CalibrationResult* r) { r->rig.R_right_left(0, 1) = std::nan(""); }, "R_01"},
+      {"infinite baseline", [](CalibrationResult* r) { r->rig.t_right_left_m.x() = -INFINITY; }, "T_01"},
+      {"zero square", [](CalibrationResult* r) { r->square_m = 0.0; }, "corner_dist"}};
+  for (const Defect& defect : defects) {
+    CalibrationResult bad = good;
+    defect.apply(&bad);
+    try {
+      writeCalibrationOutputs(dir.string(), bad);
+      ADD_FAILURE() << defect.name << ": written";
+    } catch (const CalibrationError& e) {
+      EXPECT_NE(std::string(e.what()).find("nothing written"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(defect.message), std::string::npos) << defect.name << ": " << e.what();
+    }
+    EXPECT_EQ(fs::read_symlink(dir / "latest").string(), before) << defect.name;
+  }
+  CalibrationResult mono = calibrated(false);
+  mono.rig.left.fy = 0.0;
+  EXPECT_THROW(makeCalibrationOutputs(mono), CalibrationError);
+  fs::remove_all(dir);
 }

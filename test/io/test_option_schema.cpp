@@ -202,3 +202,38 @@ TEST(OptionSchema, ReadsFlatYamlFilesAndNamesBadOnes) {
   std::ofstream(dir + "/list.yaml") << "min_rows: [1, 2]\n";
   EXPECT_THROW(core::readOptionFile(dir + "/list.yaml"), core::IoError);
 }
+
+// Numbers are the whole text (number_text.h), sizes bounded by their area, fixed values
+// only those a calibration file can hold.
+TEST(OptionSchema, RejectsTrailingGarbageHugeSizesAndImpossibleFixedValues) {
+  core::DetectorOptions detector;
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"min_rows", "12abc"}, {"min_rows", " 12"}, {"min_rows", "99999999999"}, {"gaussian_sigma_px", "1.5x"},
+           {"gaussian_sigma_px", "0x1p0"}, {"gaussian_sigma_px", " 1"}, {"gaussian_sigma_px", "1 "}}) {
+    EXPECT_THROW(core::setOptions(detector, {{name, text}}), core::InvalidInputError) << name << " '" << text << "'";
+  }
+  core::CalibrationOutputOptions output;
+  for (const std::string text : {"640x480junk", "640x 480", " 640x480", "640x480x3", "99999999999x1", "x480", "640x"}) {
+    EXPECT_THROW(core::setOptions(output, {{"size_rect_px", text}}), core::InvalidInputError) << text;
+  }
+  try {
+    core::setOptions(output, {{"size_rect_px", "2147483647x2147483647"}});
+    ADD_FAILURE() << "accepted";
+  } catch (const core::InvalidInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("size_rect_px"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(core::setOptions(output, {{"size_rect_px", "20000x20000"}}), core::InvalidInputError);  // 4e8 px
+  EXPECT_EQ(core::setOptions(output, {{"size_rect_px", "16384x16384"}}), 1);
+
+  core::CalibrationOptions calibration;
+  for (const std::string text : {"fx0=-980", "fx0=0", "fy1=nan", "cx0=inf", "k10=1e6", "p20=nan", "baseline_m=0",
+                                 "baseline_m=-0.5", "fx0=980,fx1=-1", "fx0=980abc"}) {
+    EXPECT_THROW(core::setOptions(calibration, {{"fixed", text}}), core::InvalidInputError) << text;
+  }
+  try {
+    core::setOptions(calibration, {{"fixed", "fx0=-980"}});
+  } catch (const core::InvalidInputError& e) {
+    EXPECT_EQ(std::string(e.what()), "option fixed: fx0 = -980 must be positive and finite");
+  }
+  EXPECT_EQ(core::setOptions(calibration, {{"fixed", "fx0=980,cx1=-3,k31=-0.5,baseline_m=0.54"}}), 1);
+}

@@ -170,7 +170,9 @@ TEST_F(PoseFiles, BadLinesAreErrorsNamingFileAndLine) {
       {"1 0 0 0 0 1 0 0 0 0 1", "expected 12 numbers, found 11"},
       {identity + " 5", "more than 12 numbers"},
       {"1 0 0 nan 0 1 0 0 0 0 1 0", "number 4 is not finite"},
-      {"1 0 0 0 0 1 0 0 0 0 1 x", "expected 12 numbers"},
+      {"1 0 0 0 0 1 0 0 0 0 1 x", "'x' is not a number"},
+      {"1 0 0 12abc 0 1 0 0 0 0 1 0", "'12abc' is not a number"},
+      {"1 0 0 0x1p3 0 1 0 0 0 0 1 0", "'0x1p3' is not a number"},  // strtod read hex floats
   };
   for (const auto& [line, message] : cases) {
     const std::string path = (dir_ / "bad.txt").string();

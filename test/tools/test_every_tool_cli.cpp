@@ -1,11 +1,15 @@
 /// The tools' one front end: --help and -h on every tool (usage, every option, exit
-/// codes; exit 0), unknown options exit 1, unreadable input or unwritable output exit 2.
+/// codes; exit 0), unknown options exit 1, unreadable input or unwritable output exit 2
+/// (stdout included), images above max_image_pixels exit 2, out of memory exit 4.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include "support/huge_png.h"
 #include "tool_run.h"
 
 namespace {
@@ -86,6 +90,64 @@ TEST_F(EveryToolCli, BadOptionValuesExitWith1) {
   EXPECT_EQ(run("synth_scene", "--out " + path("s") + " --boards 0").exit_code, 1);
   EXPECT_EQ(run("evaluate_detections", "only_one.yaml").exit_code, 1);
   EXPECT_EQ(run("benchmark_detector", "--seeds 0").exit_code, 1);
+}
+
+}  // namespace
+
+namespace {
+
+class ToolLimitsCli : public oneshot_calib::testing_support::ToolTest {
+ protected:
+  /// scene/ (2 boards, no supersampling): left.png and true_calib_cam_to_cam.txt.
+  void render() {
+    const ToolRun r = run("synth_scene", "--out " + path("scene") + " --supersampling 1 --boards 2");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+};
+
+// Results go to stdout: a write that fails there (here /dev/full) is exit code 2 with
+// one line, for every tool (runTool flushes and checks stdout once at the end).
+TEST_F(ToolLimitsCli, AStdoutThatCannotBeWrittenExitsWith2) {
+  render();
+  std::ofstream(path("points.txt")) << "100 200\n300 100\n";
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"detect_boards", path("scene/left.png")},
+      {"convert_points", "--calib " + path("scene/true_calib_cam_to_cam.txt") +
+                             " --camera left --from raw --to rect < " + path("points.txt")},
+      {"calibrate", "--left " + path("scene/left.png") + " --out " + path("mono")},
+      {"rectification_error", "--truth " + path("scene/ground_truth.yaml") + " --calib " +
+                                  path("scene/true_calib_cam_to_cam.txt")}};
+  for (const auto& [tool, args] : runs) {
+    const ToolRun r = run(tool, args, "/dev/full");
+    EXPECT_EQ(r.exit_code, 2) << tool << ": " << r.err;
+    EXPECT_NE(r.err.find(tool + ": error: cannot write to standard output"), std::string::npos) << tool << ": " << r.err;
+  }
+  for (const std::string& tool : kTools) {
+    const ToolRun r = run(tool, "--help", "/dev/full");
+    EXPECT_EQ(r.exit_code, 2) << tool << ": " << r.err;
+  }
+}
+
+// A small PNG whose header declares 16000 x 16000 pixels (2 GB as 16-bit RGBA) is
+// rejected before decoding; exit code 2 naming the bound.
+TEST_F(ToolLimitsCli, AnImageAboveMaxImagePixelsExitsWith2BeforeDecoding) {
+  oneshot_calib::test::writeBytes(path("huge.png"), oneshot_calib::test::hugePng(16000, 16000));
+  for (const auto& [tool, args] : std::vector<std::pair<std::string, std::string>>{
+           {"detect_boards", path("huge.png")}, {"calibrate", "--left " + path("huge.png") + " --out " + path("o")}}) {
+    const ToolRun r = run(tool, args);
+    EXPECT_EQ(r.exit_code, 2) << tool << ": " << r.err;
+    EXPECT_NE(r.err.find("image of 16000x16000 pixels, more than 67108864 (max_image_pixels)"), std::string::npos)
+        << tool << ": " << r.err;
+  }
+}
+
+// Out of memory (address space limited to 400 MB, an 8000 x 8000 image the detector
+// needs more than that for): one line and exit code 4, not an abort.
+TEST_F(ToolLimitsCli, OutOfMemoryExitsWith4AndOneLine) {
+  ASSERT_TRUE(cv::imwrite(path("big.png"), cv::Mat(8000, 8000, CV_8UC1, cv::Scalar(128))));
+  const ToolRun r = run("detect_boards", path("big.png"), "", "ulimit -v 400000; ");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_EQ(r.err, "detect_boards: error: out of memory\n");
 }
 
 }  // namespace

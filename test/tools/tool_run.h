@@ -34,10 +34,15 @@ class ToolTest : public ::testing::Test {
 
   std::string path(const std::string& name) const { return dir_ + "/" + name; }
 
-  /// `TOOL ARGS`, stdout and stderr captured in the folder.
-  ToolRun run(const std::string& tool, const std::string& args) const {
-    const std::string command = std::string(ONESHOT_TOOL_DIR) + "/" + tool + " " + args + " >'" + path("out.txt") +
+  /// `TOOL ARGS`, stdout and stderr captured in the folder; stdout to `stdout_path`
+  /// instead when given (e.g. /dev/full), after the shell commands `shell_prefix`
+  /// (e.g. "ulimit -v 400000; ").
+  ToolRun run(const std::string& tool, const std::string& args, const std::string& stdout_path = "",
+              const std::string& shell_prefix = "") const {
+    const std::string out = stdout_path.empty() ? path("out.txt") : stdout_path;
+    const std::string command = shell_prefix + std::string(ONESHOT_TOOL_DIR) + "/" + tool + " " + args + " >'" + out +
                                 "' 2>'" + path("err.txt") + "'";
+    std::filesystem::remove(path("out.txt"));
     ToolRun r;
     const int status = std::system(command.c_str());
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -12,9 +12,9 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "oneshot_calib/calibration/calibration_result.h"
+#include "oneshot_calib/io/calibration_directory.h"
 #include "oneshot_calib/io/camera_info_yaml.h"
 #include "oneshot_calib/io/kitti_calibration.h"
 
@@ -43,15 +43,26 @@ struct CalibrationOutputs {
 /// The current UTC time in KITTI's calib_time format ("09-Jan-2012 13:57:47").
 std::string kittiCalibTimeNow();
 
-/// The outputs of a result; corner_dist is the result's square size.
-/// Throws InvalidInputError for an empty rectified size.
+/// The outputs of a result; corner_dist is the result's square size. Throws
+/// InvalidInputError for an empty rectified size and CalibrationError "calibration
+/// rejected, nothing written: ..." for a calibration the project's own readers would
+/// reject (checkCalibrationOutputs): such a calibration is never written nor published.
 CalibrationOutputs makeCalibrationOutputs(const CalibrationResult& result,
                                           const CalibrationOutputOptions& options = {});
 
-/// Writes DIR/calib_cam_to_cam.txt (stereo only), DIR/left.yaml, DIR/right.yaml
-/// (stereo only) and DIR/report.yaml, creating DIR if needed. Returns the paths
-/// written. Throws IoError naming the directory or file that cannot be written.
-std::vector<std::string> writeCalibrationOutputs(const std::string& dir, const CalibrationResult& result,
-                                                 const CalibrationOutputOptions& options = {});
+/// Throws CalibrationError naming the camera and the defect if a reader of the files
+/// (readKittiCalibration, readCameraInfoYaml) would reject them: a size that is none or
+/// too large, focal lengths not positive, non-finite numbers, distortion beyond
+/// kMaxDistortionCoefficient, rotations that are none, projections not finite.
+void checkCalibrationOutputs(const CalibrationOutputs& outputs);
+
+/// Writes the calibration as the new latest one of DIR (calibration_directory.h):
+/// calib_cam_to_cam.txt (stereo only), left.yaml, right.yaml (stereo only) and
+/// report.yaml, each reachable as DIR/<name>. Throws IoError naming the folder or file
+/// that cannot be written (the previous calibration stays the latest); `hook` is
+/// publishCalibration's fault-injection point.
+PublishedCalibration writeCalibrationOutputs(const std::string& dir, const CalibrationResult& result,
+                                             const CalibrationOutputOptions& options = {},
+                                             const CalibrationWriteHook& hook = {});
 
 }  // namespace oneshot_calib::core

@@ -17,6 +17,7 @@
 #include <opencv2/core.hpp>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/calibration_validation.h"
 
 namespace oneshot_calib::core {
 
@@ -52,7 +53,8 @@ template <typename Options, typename Struct>
 using IfOptionsOf = std::enable_if_t<std::is_same_v<std::remove_const_t<Options>, Struct>>;
 
 /// Text of the values of the field types, and their parsers (false: not a valid text).
-/// Numbers as C++ writes them ("0.8", "40"), bools "true"/"false", sizes "WIDTHxHEIGHT".
+/// Numbers as C++ writes them ("0.8", "40"; parsed by number_text.h, nothing before or
+/// after), bools "true"/"false", sizes "WIDTHxHEIGHT".
 std::string optionText(double value);
 std::string optionText(int value);
 std::string optionText(bool value);
@@ -75,6 +77,9 @@ std::string choiceText(const OptionSpec& spec, int value);
 bool parseChoice(const OptionSpec& spec, const std::string& text, int* value);
 /// "[0, 10]", "[1, inf]"; the choices "none|huber|cauchy"; "true|false"; "" for text.
 std::string rangeText(const OptionSpec& spec, bool is_number, bool is_bool);
+/// Throws InvalidInputError if the size has more than kMaxImagePixels pixels (whatever
+/// the range of each side; 2147483647x2147483647 overflows every area in int).
+void checkImageArea(const OptionSpec& spec, const cv::Size& value);
 /// Throws InvalidInputError "option NAME = VALUE is out of its range RANGE UNIT".
 [[noreturn]] void throwOutOfRange(const OptionSpec& spec, const std::string& value_text);
 
@@ -96,6 +101,7 @@ void checkOptionRange(const OptionSpec& spec, const T& value) {
   } else if constexpr (std::is_same_v<T, cv::Size>) {
     if (!(value.width >= spec.min && value.width <= spec.max && value.height >= spec.min && value.height <= spec.max))
       throwOutOfRange(spec, optionText(value));
+    checkImageArea(spec, value);
   }
 }
 

@@ -2,9 +2,10 @@
 /// The main of a standalone node (src/nodes): ros::init, the node class on the
 /// global and private NodeHandles, ros::spin. A node that cannot start logs
 /// ROS_FATAL with the reason and exits with the tools' codes (README, "Exit codes"):
-/// 2 for a file that cannot be read (core::IoError), 1 for anything else (a bad
-/// parameter, most often).
+/// 2 for a file that cannot be read (core::IoError), 4 out of memory (std::bad_alloc),
+/// 1 for anything else (a bad parameter, most often).
 #include <exception>
+#include <new>
 
 #include <ros/ros.h>
 
@@ -14,6 +15,7 @@ namespace oneshot_calib {
 
 constexpr int kNodeExitBadParameter = 1;
 constexpr int kNodeExitUnreadableFile = 2;
+constexpr int kNodeExitOutOfMemory = 4;
 
 template <typename Node>
 int runNode(int argc, char** argv, const char* name) {
@@ -27,8 +29,14 @@ int runNode(int argc, char** argv, const char* name) {
   } catch (const core::IoError& e) {
     ROS_FATAL("%s: %s", name, e.what());
     return kNodeExitUnreadableFile;
+  } catch (const std::bad_alloc&) {
+    ROS_FATAL("%s: out of memory", name);
+    return kNodeExitOutOfMemory;
   } catch (const std::exception& e) {
     ROS_FATAL("%s: %s", name, e.what());
+    return kNodeExitBadParameter;
+  } catch (...) {
+    ROS_FATAL("%s: unknown exception", name);
     return kNodeExitBadParameter;
   }
   return 0;

@@ -25,6 +25,7 @@
 ///                                         (throttled warning)
 ///             ~output_dir       ""        when set, calib_cam_to_cam.txt, left.yaml,
 ///                                         right.yaml and report.yaml are written there
+///                                         (io/calibration_directory.h: DIR/latest, ...)
 ///             ~left_frame_id    camera_gray_left
 ///             ~right_frame_id   camera_gray_right
 ///             ~approximate_sync false     pair by closest stamps instead of equal ones

@@ -1,8 +1,11 @@
 #include "command_line.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <new>
 
 #include "oneshot_calib/errors.h"
 
@@ -86,7 +89,7 @@ std::string ToolUsage::help() const {
     }
   }
   text += "\nexit codes: 0 success, 1 bad arguments, 2 unreadable input or unwritable output, "
-          "3 the computation failed\n";
+          "3 the computation failed, 4 out of memory\n";
   return text;
 }
 
@@ -188,8 +191,10 @@ std::map<std::string, std::string> CommandLine::schemaValues() const {
   return values;
 }
 
-int runTool(int argc, char** argv, const ToolUsage& usage, const std::function<int(const CommandLine&)>& body) {
-  const char* const name = usage.name().c_str();
+namespace {
+
+int runBody(const char* name, int argc, char** argv, const ToolUsage& usage,
+            const std::function<int(const CommandLine&)>& body) {
   try {
     return body(CommandLine(argc, argv, usage));
   } catch (const HelpRequested&) {
@@ -208,10 +213,29 @@ int runTool(int argc, char** argv, const ToolUsage& usage, const std::function<i
   } catch (const core::CalibrationError& e) {
     std::fprintf(stderr, "%s: error: %s\n", name, e.what());
     return kExitFailed;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "%s: error: out of memory\n", name);
+    return kExitOutOfMemory;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: error: %s\n", name, e.what());
     return kExitFailed;
+  } catch (...) {
+    std::fprintf(stderr, "%s: error: unknown exception\n", name);
+    return kExitFailed;
   }
+}
+
+}  // namespace
+
+int runTool(int argc, char** argv, const ToolUsage& usage, const std::function<int(const CommandLine&)>& body) {
+  const char* const name = usage.name().c_str();
+  const int code = runBody(name, argc, argv, usage, body);
+  // Results go to stdout, buffered: a full disk or a closed pipe shows only here.
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
+    std::fprintf(stderr, "%s: error: cannot write to standard output (%s)\n", name, std::strerror(errno));
+    return code == kExitSuccess ? kExitUnreadable : code;
+  }
+  return code;
 }
 
 }  // namespace oneshot_calib::tools

@@ -3,8 +3,10 @@
 /// arguments, the fields of option structs (option_schema.h) as "--field VALUE" and as
 /// keys of "--config FILE.yaml" (flags win over the file), aliases, --help / -h, and
 /// the exit codes of every tool (README, "Tools"):
-///   0 success, 1 bad arguments, 2 unreadable input or unwritable output,
-///   3 the computation failed (calibration impossible, degenerate input, target missed).
+///   0 success, 1 bad arguments, 2 unreadable input or unwritable output (standard
+///   output included: it is flushed and checked once at the end, "cannot write to
+///   standard output"), 3 the computation failed (calibration impossible, degenerate
+///   input, target missed), 4 out of memory (std::bad_alloc).
 #include <functional>
 #include <map>
 #include <set>
@@ -18,7 +20,13 @@
 
 namespace oneshot_calib::tools {
 
-enum ExitCode : int { kExitSuccess = 0, kExitBadArguments = 1, kExitUnreadable = 2, kExitFailed = 3 };
+enum ExitCode : int {
+  kExitSuccess = 0,
+  kExitBadArguments = 1,
+  kExitUnreadable = 2,
+  kExitFailed = 3,
+  kExitOutOfMemory = 4
+};
 
 /// Wrong or missing arguments; the tool prints the message and its usage, exit code 1.
 class UsageError : public std::runtime_error {
@@ -132,7 +140,8 @@ class CommandLine {
 };
 
 /// Parses the command line and runs the tool's body: --help or -h print the usage to
-/// stdout (exit 0); errors become one line on stderr and the exit code of the table.
+/// stdout (exit 0); errors (every exception) become one line on stderr and the exit code
+/// of the table; a failed write to stdout turns success into exit code 2.
 int runTool(int argc, char** argv, const ToolUsage& usage, const std::function<int(const CommandLine&)>& body);
 
 }  // namespace oneshot_calib::tools

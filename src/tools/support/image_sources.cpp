@@ -9,18 +9,6 @@
 namespace fs = std::filesystem;
 
 namespace oneshot_calib::tools {
-cv::Mat readImageFile(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw core::IoError(path + ": no such file");
-  cv::Mat image;
-  try {
-    image = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    image.release();
-  }
-  if (image.empty()) throw core::IoError(path + ": cannot read image");
-  return image;
-}
-
 void makeDirectories(const std::string& dir) {
   std::error_code error;
   fs::create_directories(dir, error);

@@ -1,16 +1,13 @@
 #pragma once
 /// Where the tools read images from: single files, KITTI raw drive folders
-/// (image_00/data/*.png, image_01/data/*.png); rosbags: stereo_bag.h.
+/// (image_00/data/*.png, image_01/data/*.png); rosbags: stereo_bag.h. Image files are
+/// read by core::readImageFile (io/encoded_image.h, bounded by kDefaultMaxImagePixels).
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 namespace oneshot_calib::tools {
-
-/// The image at path as stored (cv::IMREAD_UNCHANGED); throws core::IoError naming
-/// the file when it is missing or not an image.
-cv::Mat readImageFile(const std::string& path);
 
 /// Creates the folder and its parents if missing; throws core::IoError naming it when
 /// that fails.
