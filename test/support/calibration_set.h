@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "oneshot_calib/errors.h"
 #include "oneshot_calib/io/calibration_outputs.h"
 #include "oneshot_calib/io/camera_info_yaml.h"
 #include "oneshot_calib/io/kitti_calibration.h"
