@@ -12,10 +12,20 @@ std::string sizeText(const cv::Size& size) { return std::to_string(size.width) +
 /// Map value of a pixel without a source: far enough outside for any interpolation kernel.
 constexpr float kNoSource = -1000.0F;
 
+/// Throws InvalidInputError if `size` has more pixels than options.max_image_pixels.
+void checkPixels(const char* what, const cv::Size& size, const RectifierOptions& options) {
+  if (static_cast<double>(size.width) * size.height > options.max_image_pixels) {
+    throw InvalidInputError(std::string(what) + " image " + sizeText(size) + " has more than max_image_pixels = " +
+                            std::to_string(static_cast<long long>(options.max_image_pixels)) + " pixels");
+  }
+}
+
 }  // namespace
 
 CameraRectifier::CameraRectifier(const RectifiedCamera& camera, const RectifierOptions& options)
     : options_(options), input_size_px_(camera.rawSize()) {
+  checkPixels("raw", camera.rawSize(), options);
+  checkPixels("rectified", camera.rectifiedSize(), options);
   cv::Mat map_x, map_y;
   camera.rectifiedToRawMaps(&map_x, &map_y);
   setMaps(map_x, map_y);
@@ -28,6 +38,8 @@ CameraRectifier::CameraRectifier(const RectifiedCamera& input, const RectifiedCa
     throw InvalidInputError("re-rectification: raw sizes differ (" + sizeText(input.rawSize()) + " and " +
                             sizeText(target.rawSize()) + ")");
   }
+  checkPixels("input", input.rectifiedSize(), options);
+  checkPixels("rectified", target.rectifiedSize(), options);
   const cv::Size size = target.rectifiedSize();
   cv::Mat map_x(size, CV_32FC1), map_y(size, CV_32FC1);
   map_x.forEach<float>([&](float& x, const int* position) {

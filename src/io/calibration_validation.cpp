@@ -16,6 +16,14 @@ void checkImageSize(double width_px, double height_px, const std::string& where)
   }
 }
 
+void checkMessageImageSize(double width_px, double height_px, const std::string& where) {
+  try {
+    checkImageSize(width_px, height_px, where);
+  } catch (const IoError& e) {
+    throw InvalidInputError(e.what());
+  }
+}
+
 void checkCameraMatrix(const CameraModel& camera, const std::string& where) {
   const bool finite = std::isfinite(camera.fx) && std::isfinite(camera.fy) && std::isfinite(camera.cx) &&
                       std::isfinite(camera.cy);

@@ -4,6 +4,7 @@
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/io/board_validation.h"
+#include "oneshot_calib/io/calibration_validation.h"
 
 namespace oneshot_calib {
 
@@ -44,6 +45,11 @@ core::Board fromMsg(const oneshot_calib::Board& msg) {
   // Nothing invalid reaches the calibrator: finite corners, positive-definite covariances.
   core::checkBoard(board);
   return board;
+}
+
+cv::Size imageSizeFromMsg(const oneshot_calib::BoardDetections& msg) {
+  core::checkMessageImageSize(msg.image_width, msg.image_height, "BoardDetections image_width x image_height");
+  return {static_cast<int>(msg.image_width), static_cast<int>(msg.image_height)};
 }
 
 }  // namespace oneshot_calib

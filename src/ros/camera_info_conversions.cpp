@@ -3,6 +3,7 @@
 #include <sensor_msgs/distortion_models.h>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/calibration_validation.h"
 
 namespace oneshot_calib {
 
@@ -24,6 +25,7 @@ sensor_msgs::CameraInfo toMsg(const core::CameraInfoCalibration& info) {
 
 core::CameraInfoCalibration fromMsg(const sensor_msgs::CameraInfo& msg) {
   if (msg.width == 0 || msg.height == 0) throw core::InvalidInputError("camera_info without an image size");
+  core::checkMessageImageSize(msg.width, msg.height, "camera_info width x height");
   if (msg.binning_x > 1 || msg.binning_y > 1) {
     throw core::InvalidInputError("camera_info binning " + std::to_string(msg.binning_x) + "x" +
                                   std::to_string(msg.binning_y) +

@@ -146,10 +146,10 @@ void StereoCalibratorNode::onUnpaired(const DetectionsPtr& msg, core::CameraId c
 void StereoCalibratorNode::addFrame(const DetectionsPtr& left, const DetectionsPtr& right) {
   core::CalibrationFrame frame;
   try {
-    frame.left_size_px = cv::Size(static_cast<int>(left->image_width), static_cast<int>(left->image_height));
+    frame.left_size_px = imageSizeFromMsg(*left);
     frame.left = boardsFromMsg(*left);
     if (right) {
-      frame.right_size_px = cv::Size(static_cast<int>(right->image_width), static_cast<int>(right->image_height));
+      frame.right_size_px = imageSizeFromMsg(*right);
       frame.right = boardsFromMsg(*right);
     }
   } catch (const core::Error& e) {

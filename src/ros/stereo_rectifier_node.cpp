@@ -38,6 +38,10 @@ void StereoRectifierNode::readParameters() {
   if (rect_size_px_.width < 0 || rect_size_px_.height < 0 || (rect_size_px_.width == 0) != (rect_size_px_.height == 0)) {
     throw core::InvalidInputError("~size_rect_px: " + size_text + " must be positive on both sides, or 0x0");
   }
+  if (static_cast<double>(rect_size_px_.width) * rect_size_px_.height > options_.max_image_pixels) {
+    throw core::InvalidInputError("~size_rect_px: " + size_text + " has more than ~max_image_pixels = " +
+                                  core::optionText(options_.max_image_pixels) + " pixels");
+  }
   if (!input_file.empty()) input_calibration_ = core::readStereoCalibration(input_file);
 }
 

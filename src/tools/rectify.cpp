@@ -66,6 +66,11 @@ int run(const tools::CommandLine& args) {
   core::RectificationOptions rectification;
   const bool recompute = args.apply(&rectification) > 0;
   core::StereoCalibration target = core::readStereoCalibration(args.value("calib"));
+  const cv::Size& size = rectification.size_rect_px;
+  if (args.gives("size_rect_px") && static_cast<double>(size.width) * size.height > options.max_image_pixels) {
+    throw tools::UsageError("--size_rect_px " + core::optionText(size) + " has more than max_image_pixels = " +
+                            core::optionText(options.max_image_pixels) + " pixels");
+  }
   if (recompute) {
     if (!args.gives("size_rect_px")) rectification.size_rect_px = target.rectification.size_rect_px;
     target.rectification = core::computeRectification(target.rig, rectification);

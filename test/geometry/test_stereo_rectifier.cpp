@@ -186,3 +186,27 @@ TEST(StereoRectifier, ReRectifyingWithTheSameCalibrationKeepsTheImage) {
 
 }  // namespace
 }  // namespace oneshot_calib::core
+
+namespace oneshot_calib::core {
+
+// max_image_pixels bounds the raw and the rectified image before any map is allocated
+// (a camera_info of 65535 x 65535 would ask for tens of GB of maps).
+TEST(StereoRectifier, ImagesAboveMaxImagePixelsAreRejectedBeforeTheMaps) {
+  const StereoCalibration calibration = identityCalibration();  // 640 x 360
+  RectifierOptions options;
+  EXPECT_NO_THROW(StereoRectifier(calibration, options));
+  options.max_image_pixels = 640.0 * 360.0 - 1.0;
+  try {
+    StereoRectifier rectifier(calibration, options);
+    FAIL() << "built";
+  } catch (const InvalidInputError& e) {
+    EXPECT_EQ(std::string(e.what()), "raw image 640x360 has more than max_image_pixels = 230399 pixels");
+  }
+  StereoCalibration large_rect = calibration;
+  large_rect.rectification.size_rect_px = {1280, 720};
+  options.max_image_pixels = 640.0 * 360.0;
+  EXPECT_THROW(StereoRectifier(large_rect, options), InvalidInputError);
+  EXPECT_THROW(StereoRectifier(calibration, large_rect, options), InvalidInputError);
+}
+
+}  // namespace oneshot_calib::core

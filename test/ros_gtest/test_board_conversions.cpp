@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/ros/board_conversions.h"
@@ -62,6 +64,26 @@ TEST(BoardConversions, RejectsBadCountsNonFiniteCornersAndIndefiniteCovariances)
   empty.corners.clear();
   empty.covariances.clear();
   EXPECT_NE(errorOf(empty).find("board 4"), std::string::npos) << errorOf(empty);
+}
+
+// The calibrator takes a frame's image size from BoardDetections: 0 or a side of 2^31
+// or more (negative as int) is rejected, so the calibrator drops such a frame.
+TEST(BoardConversions, RejectsDetectionsOfAnImageSizeThatIsNone) {
+  oneshot_calib::BoardDetections msg;
+  msg.image_width = 1242;
+  msg.image_height = 375;
+  EXPECT_EQ(imageSizeFromMsg(msg), cv::Size(1242, 375));
+  for (const auto& [width, height] : std::vector<std::pair<uint32_t, uint32_t>>{
+           {0, 375}, {1242, 0}, {0, 0}, {2147483648u, 1}, {1, 4294967295u}, {65535, 65535}}) {
+    msg.image_width = width;
+    msg.image_height = height;
+    try {
+      imageSizeFromMsg(msg);
+      ADD_FAILURE() << width << "x" << height << " accepted";
+    } catch (const core::InvalidInputError& e) {
+      EXPECT_NE(std::string(e.what()).find("image_width x image_height"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/geometry/stereo_rectification.h"
@@ -48,6 +50,18 @@ TEST(CameraInfoConversions, RejectsBinningAndPartialRoi) {
   EXPECT_EQ(errorOf(full), "");
   EXPECT_EQ(errorOf(kittiLeft()), "");
   EXPECT_EQ(fromMsg(full).model.width_px, 1392);
+}
+
+// 65535 x 65535 (4.3e9 pixels) would make the rectifier allocate maps of tens of GB; a
+// side of 2^31 or more would be negative as int.
+TEST(CameraInfoConversions, RejectsAbsurdImageSizes) {
+  for (const auto& [width, height] : std::vector<std::pair<uint32_t, uint32_t>>{
+           {65535, 65535}, {70000, 70000}, {2147483648u, 1}, {4294967295u, 4294967295u}}) {
+    sensor_msgs::CameraInfo info = kittiLeft();
+    info.width = width;
+    info.height = height;
+    EXPECT_NE(errorOf(info).find("camera_info width x height"), std::string::npos) << width << "x" << height;
+  }
 }
 
 }  // namespace

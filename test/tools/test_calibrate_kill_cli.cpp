@@ -1,7 +1,7 @@
 /// The kill test of calibrate's output folder (docs/robustness.md, "Kill test"): calibrate
 /// is killed with SIGKILL while it writes a new calibration over an old one, at fixed
 /// points (ONESHOT_CALIB_FAULT_AFTER_FILES) and at random moments (ONESHOT_KILL_TRIALS
-/// trials, default 2, seed ONESHOT_KILL_SEED, default 1; scripts/kill_test.sh runs many).
+/// trials, default 3, seed ONESHOT_KILL_SEED, default 1; scripts/kill_test.sh runs many).
 /// After each kill the folder shows one complete calibration, the old or the new one:
 /// every file present, read by the project's readers, all of one set.
 #include <gtest/gtest.h>
@@ -68,13 +68,14 @@ class CalibrateKillCli : public oneshot_calib::testing_support::ToolTest {
     return false;
   }
 
-  /// Runs calibrate writing set 2 and kills it `delay` after its write began; false if it
-  /// finished before.
-  bool killDuringWrite(std::chrono::microseconds delay) const {
+  /// Runs calibrate writing set `tag` and kills it `delay` after its write began (never with
+  /// a negative delay); returns whether it was killed and sets *write_time to the time
+  /// from the start of the write to the kill or the end.
+  bool killDuringWrite(int tag, std::chrono::microseconds delay, std::chrono::microseconds* write_time) const {
     const pid_t child = fork();
     if (child == 0) {
       setenv("ONESHOT_CALIB_WRITE_DELAY_MS", std::to_string(kWriteDelayMs).c_str(), 1);
-      const std::string command = std::string(ONESHOT_TOOL_DIR) + "/calibrate " + arguments(2) + " > /dev/null";
+      const std::string command = std::string(ONESHOT_TOOL_DIR) + "/calibrate " + arguments(tag) + " > /dev/null";
       execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
@@ -83,9 +84,13 @@ class CalibrateKillCli : public oneshot_calib::testing_support::ToolTest {
       if (waitpid(child, &status, WNOHANG) == child) return false;
       std::this_thread::sleep_for(std::chrono::microseconds(500));
     }
-    std::this_thread::sleep_for(delay);
-    kill(child, SIGKILL);
+    const auto start = std::chrono::steady_clock::now();
+    if (delay.count() >= 0) {
+      std::this_thread::sleep_for(delay);
+      kill(child, SIGKILL);
+    }
     waitpid(child, &status, 0);
+    *write_time = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start);
     return WIFSIGNALED(status);
   }
 };
@@ -101,32 +106,39 @@ TEST_F(CalibrateKillCli, KilledAtFixedPointsTheFolderShowsTheOldOrTheNewCalibrat
     EXPECT_TRUE(r.exit_code == -1 || r.exit_code == 137) << "not killed after " << after << ": " << r.exit_code;
     EXPECT_EQ(shownTag(), after < kEntriesOfAWrite ? 1 : 2) << "killed after " << after << " entries";
   }
-  ASSERT_EQ(run("calibrate", arguments(2)).exit_code, 0);
-  EXPECT_EQ(shownTag(), 2);
+  // The last run (killed after its latest) removed what the earlier kills left.
   for (const fs::directory_entry& entry : fs::directory_iterator(path("out/calibrations"))) {
     EXPECT_NE(entry.path().extension(), ".partial") << "a killed write's folder left behind";
   }
 }
 
 TEST_F(CalibrateKillCli, KilledAtRandomMomentsOfTheWriteTheFolderShowsTheOldOrTheNewCalibration) {
-  const int trials = environmentOr("ONESHOT_KILL_TRIALS", 2);
+  const int trials = environmentOr("ONESHOT_KILL_TRIALS", 3);
   const unsigned seed = static_cast<unsigned>(environmentOr("ONESHOT_KILL_SEED", 1));
   std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> delay_us(0, (kEntriesOfAWrite + 1) * kWriteDelayMs * 1000);
+  // The kill moments: uniform over the write's measured time (fsync makes it longer than
+  // the 7 x 20 ms of the delays), and a little beyond.
+  ASSERT_EQ(run("calibrate", arguments(1)).exit_code, 0);
+  std::chrono::microseconds write_time{0};
+  ASSERT_FALSE(killDuringWrite(2, std::chrono::microseconds(-1), &write_time));
+  std::uniform_int_distribution<long> delay_us(0, static_cast<long>(1.2 * write_time.count()));
   int old_shown = 0, new_shown = 0, finished = 0;
   for (int trial = 0; trial < trials; ++trial) {
-    ASSERT_EQ(run("calibrate", arguments(1)).exit_code, 0);
-    const bool killed = killDuringWrite(std::chrono::microseconds(delay_us(rng)));
+    const int old_tag = shownTag();  // each trial writes the other set over the one shown
+    ASSERT_TRUE(old_tag == 1 || old_tag == 2);
+    const int new_tag = 3 - old_tag;
+    std::chrono::microseconds ignored{0};
+    const bool killed = killDuringWrite(new_tag, std::chrono::microseconds(delay_us(rng)), &ignored);
     const int tag = shownTag();
-    ASSERT_TRUE(tag == 1 || tag == 2) << "trial " << trial;
+    ASSERT_TRUE(tag == old_tag || tag == new_tag) << "trial " << trial;
     if (!killed) {
-      EXPECT_EQ(tag, 2) << "trial " << trial << " finished";
+      EXPECT_EQ(tag, new_tag) << "trial " << trial << " finished";
       ++finished;
     } else {
-      ++(tag == 1 ? old_shown : new_shown);
+      ++(tag == old_tag ? old_shown : new_shown);
     }
   }
-  std::printf("kill test: %d trials (seed %u): killed showing the old calibration %d, killed showing the new one %d, "
-              "finished before the kill %d; 0 incomplete or mixed\n",
-              trials, seed, old_shown, new_shown, finished);
+  std::printf("kill test: %d trials (seed %u, write %.0f ms): killed showing the old calibration %d, killed showing "
+              "the new one %d, finished before the kill %d; 0 incomplete or mixed\n",
+              trials, seed, 1e-3 * write_time.count(), old_shown, new_shown, finished);
 }

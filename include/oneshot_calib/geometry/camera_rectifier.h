@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "oneshot_calib/geometry/rectified_camera.h"
+#include "oneshot_calib/io/image_limits.h"
 
 namespace oneshot_calib::core {
 
@@ -16,11 +17,15 @@ struct RectifierOptions {
   int interpolation = cv::INTER_LINEAR;
   /// Value of output pixels whose source lies outside the input image [grey levels].
   double border_value = 0.0;
+  /// Largest input or output image (width x height) a rectifier is built for [px]; a
+  /// larger one is InvalidInputError before any map is allocated.
+  double max_image_pixels = kDefaultMaxImagePixels;
 };
 
 class CameraRectifier {
  public:
-  /// Raw images of `camera` -> images rectified with `camera`'s R_rect, P_rect.
+  /// Raw images of `camera` -> images rectified with `camera`'s R_rect, P_rect. Both
+  /// constructors throw InvalidInputError for an image above options.max_image_pixels.
   explicit CameraRectifier(const RectifiedCamera& camera, const RectifierOptions& options = {});
   /// Images rectified with `input` -> images rectified with `target`, both
   /// calibrations of the same physical camera: a target pixel goes to the raw

@@ -34,6 +34,11 @@ IfOptionsOf<Options, RectifierOptions> forEachOption(Options& options, Visitor&&
   visit(OptionSpec{"border_value", "grey levels", "value of output pixels whose source is outside the input image",
                    0.0, 65535.0},
         options.border_value);
+  visit(OptionSpec{"max_image_pixels", "px",
+                   "largest raw or rectified image (width x height) to build maps for; larger camera_info or "
+                   "size_rect_px are rejected",
+                   1.0, kMaxImagePixels},
+        options.max_image_pixels);
 }
 
 }  // namespace oneshot_calib::core

@@ -6,16 +6,17 @@
 #include <string>
 
 #include "oneshot_calib/geometry/camera_model.h"
+#include "oneshot_calib/io/image_limits.h"
 
 namespace oneshot_calib::core {
 
-/// Largest image the readers accept [pixels] (2^28, e.g. 16384 x 16384).
-constexpr double kMaxImagePixels = 268435456.0;
 /// Largest magnitude of a plumb_bob distortion coefficient the readers accept.
 constexpr double kMaxDistortionCoefficient = 1000.0;
 
 /// Width and height whole numbers >= 1, their product at most kMaxImagePixels.
 void checkImageSize(double width_px, double height_px, const std::string& where);
+/// The same for a size that comes from a message, not a file: InvalidInputError.
+void checkMessageImageSize(double width_px, double height_px, const std::string& where);
 /// fx, fy finite and > 0, cx, cy finite (K as a pinhole matrix).
 void checkCameraMatrix(const CameraModel& camera, const std::string& where);
 /// k1 k2 p1 p2 k3 finite, each of magnitude at most kMaxDistortionCoefficient.

@@ -10,11 +10,9 @@
 
 #include <opencv2/core.hpp>
 
-namespace oneshot_calib::core {
+#include "oneshot_calib/io/image_limits.h"
 
-/// The largest image the tools decode and the rectifier accepts by default [pixels]
-/// (2^26, e.g. 8192 x 8192; a grey KITTI image has 0.5 M).
-constexpr double kDefaultMaxImagePixels = 67108864.0;
+namespace oneshot_calib::core {
 
 /// The size a PNG, JPEG or BMP header declares; nullopt for another format or a header
 /// cut short.

@@ -17,7 +17,7 @@
 #include <opencv2/core.hpp>
 
 #include "oneshot_calib/errors.h"
-#include "oneshot_calib/io/calibration_validation.h"
+#include "oneshot_calib/io/image_limits.h"
 
 namespace oneshot_calib::core {
 

@@ -24,8 +24,11 @@
 ///                       one composed map
 ///   ~interpolation      nearest | linear (default) | cubic | lanczos; also a
 ///                       dynamic_reconfigure parameter (cfg/StereoRectifier.cfg)
-///   ~border_value       grey level of pixels with no source (default 0); both are
-///                       the core::RectifierOptions fields (their schema)
+///   ~border_value       grey level of pixels with no source (default 0)
+///   ~max_image_pixels   largest raw or rectified image [px] (default 2^26): a larger
+///                       camera_info is dropped with a throttled error before any map
+///                       is allocated, a larger ~size_rect_px ends the node at start;
+///                       the last three are the core::RectifierOptions fields (their schema)
 ///   ~image_transport    transport of the input images (default raw)
 ///   ~approximate_sync   false: pair images of the same stamp; true: the closest stamps
 ///   ~queue_size         10: images per side waiting for a partner
