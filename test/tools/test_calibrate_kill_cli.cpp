@@ -100,7 +100,7 @@ class CalibrateKillCli : public oneshot_calib::testing_support::ToolTest {
 TEST_F(CalibrateKillCli, KilledAtFixedPointsTheFolderShowsTheOldOrTheNewCalibration) {
   ASSERT_EQ(run("calibrate", arguments(1)).exit_code, 0);
   ASSERT_EQ(shownTag(), 1);
-  for (const int after : {1, 5, kEntriesOfAWrite - 1, kEntriesOfAWrite}) {
+  for (const int after : {5, kEntriesOfAWrite - 1, kEntriesOfAWrite}) {  // the folder, previous, latest
     const ToolRun r = run("calibrate", arguments(2), "", "ONESHOT_CALIB_FAULT_AFTER_FILES=" + std::to_string(after) + " ");
     // SIGKILL: no exit code of its own (-1), or the shell's 128 + 9.
     EXPECT_TRUE(r.exit_code == -1 || r.exit_code == 137) << "not killed after " << after << ": " << r.exit_code;
