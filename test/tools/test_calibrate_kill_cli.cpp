@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <random>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -59,19 +60,28 @@ class CalibrateKillCli : public oneshot_calib::testing_support::ToolTest {
     return tag;
   }
 
-  /// Whether a calibration folder is being written in out/calibrations/.
-  bool writing() const {
+  /// The calibration folders being written in out/calibrations/ (*.partial: also those a
+  /// killed write left, until the next write removes them).
+  std::set<std::string> partialFolders() const {
+    std::set<std::string> names;
     std::error_code ignored;
     for (const fs::directory_entry& entry : fs::directory_iterator(path("out/calibrations"), ignored)) {
-      if (entry.path().extension() == ".partial") return true;
+      if (entry.path().extension() == ".partial") names.insert(entry.path().filename().string());
     }
-    return false;
+    return names;
   }
 
   /// Runs calibrate writing set `tag` and kills it `delay` after its write began (never with
   /// a negative delay); returns whether it was killed and sets *write_time to the time
   /// from the start of the write to the kill or the end.
   bool killDuringWrite(int tag, std::chrono::microseconds delay, std::chrono::microseconds* write_time) const {
+    const std::set<std::string> left_over = partialFolders();
+    const auto writing = [&] {
+      for (const std::string& name : partialFolders()) {
+        if (left_over.count(name) == 0) return true;
+      }
+      return false;
+    };
     const pid_t child = fork();
     if (child == 0) {
       setenv("ONESHOT_CALIB_WRITE_DELAY_MS", std::to_string(kWriteDelayMs).c_str(), 1);
