@@ -153,10 +153,10 @@ void StereoCalibratorNode::onUnpaired(const DetectionsPtr& msg, core::CameraId c
 void StereoCalibratorNode::addFrame(const DetectionsPtr& left, const DetectionsPtr& right) {
   core::CalibrationFrame frame;
   try {
-    frame.left_size_px = cv::Size(static_cast<int>(left->image_width), static_cast<int>(left->image_height));
+    frame.left_size_px = imageSizeFromMsg(*left);
     frame.left = boardsFromMsg(*left);
     if (right) {
-      frame.right_size_px = cv::Size(static_cast<int>(right->image_width), static_cast<int>(right->image_height));
+      frame.right_size_px = imageSizeFromMsg(*right);
       frame.right = boardsFromMsg(*right);
     }
   } catch (const core::Error& e) {
@@ -254,8 +254,7 @@ void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& fram
   // Files first: whoever sees the camera_info finds them written.
   if (!output_dir_.empty()) {
     try {
-      core::writeCalibrationOutputs(output_dir_, result, output_options_);
-      outcome += ", written to " + output_dir_;
+      outcome += ", written to " + core::writeCalibrationOutputs(output_dir_, result, output_options_).folder;
     } catch (const core::Error& e) {
       outcome += std::string(", but ") + e.what();
       ROS_ERROR("stereo_calibrator: %s", e.what());

@@ -16,6 +16,7 @@
 #include "oneshot_calib/io/calibration_output_options_schema.h"
 #include "support/calibration_input.h"
 #include "support/command_line.h"
+#include "support/fault_injection.h"
 
 using namespace oneshot_calib;
 
@@ -30,7 +31,8 @@ tools::ToolUsage usage() {
       "--detections LEFT.json[,RIGHT.json]) --out DIR [options]",
       "One-shot stereo calibration (mono with --left alone or without --right-topic): detects the boards,\n"
       "calibrates, prints a summary and writes DIR/calib_cam_to_cam.txt (stereo), DIR/left.yaml,\n"
-      "DIR/right.yaml (stereo) and DIR/report.yaml.");
+      "DIR/right.yaml (stereo) and DIR/report.yaml: links into DIR/latest, the newest complete folder of\n"
+      "DIR/calibrations/ (the one before it: DIR/previous).");
   tools::addCalibrationInputOptions(usage)
       .option("out", "DIR", "output folder, created if missing (required)")
       .option("fix", "NAME,...",
@@ -65,6 +67,7 @@ std::map<std::string, std::string> fixedFromShorthand(const tools::CommandLine& 
 
 int run(const tools::CommandLine& args) {
   const std::string out = args.value("out");
+  const core::CalibrationWriteHook write_hook = tools::calibrationWriteHookFromEnvironment();
   core::CalibrationProblem problem;
   core::CalibrationOutputOptions output_options;
   args.apply(&problem.options, fixedFromShorthand(args));
@@ -78,9 +81,10 @@ int run(const tools::CommandLine& args) {
   std::printf("%s", core::calibrationSummary(result).c_str());
   for (const core::LeftOutBoard& board : result.left_out_boards)
     std::fprintf(stderr, "warning: %s: left out\n", core::leftOutText(board).c_str());
-  for (const std::string& path : core::writeCalibrationOutputs(out, result, output_options)) {
-    std::printf("wrote %s\n", path.c_str());
-  }
+  const core::PublishedCalibration published =
+      core::writeCalibrationOutputs(out, result, output_options, write_hook);
+  for (const std::string& path : published.paths) std::printf("wrote %s\n", path.c_str());
+  std::printf("calibration folder %s (now %s/latest)\n", published.folder.c_str(), out.c_str());
   return tools::kExitSuccess;
 }
 

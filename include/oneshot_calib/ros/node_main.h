@@ -2,8 +2,8 @@
 /// The main of a standalone node (src/nodes): ros::init, the node class on the
 /// global and private NodeHandles, ros::spin. A node that cannot start logs
 /// ROS_FATAL with the reason and exits with the tools' codes (README, "Exit codes"):
-/// 2 for a file that cannot be read (core::IoError), 1 for anything else (a bad
-/// parameter, most often).
+/// 2 for a file that cannot be read (core::IoError), 4 out of memory (std::bad_alloc),
+/// 1 for anything else (a bad parameter, most often).
 ///
 /// Before anything else it tells glibc's malloc to keep the memory a node frees
 /// (keepFreedMemory): a node at 10 Hz frees and allocates the same image-sized buffers
@@ -14,6 +14,7 @@
 #include <malloc.h>
 
 #include <exception>
+#include <new>
 
 #include <ros/ros.h>
 
@@ -23,6 +24,7 @@ namespace oneshot_calib {
 
 constexpr int kNodeExitBadParameter = 1;
 constexpr int kNodeExitUnreadableFile = 2;
+constexpr int kNodeExitOutOfMemory = 4;
 
 /// Allocations up to this size come from the heap, not from a mapping of their own [bytes]
 /// (glibc's largest: 32 MB on 64-bit; a 1392x512 float image is 2.9 MB).
@@ -52,8 +54,14 @@ int runNode(int argc, char** argv, const char* name) {
   } catch (const core::IoError& e) {
     ROS_FATAL("%s: %s", name, e.what());
     return kNodeExitUnreadableFile;
+  } catch (const std::bad_alloc&) {
+    ROS_FATAL("%s: out of memory", name);
+    return kNodeExitOutOfMemory;
   } catch (const std::exception& e) {
     ROS_FATAL("%s: %s", name, e.what());
+    return kNodeExitBadParameter;
+  } catch (...) {
+    ROS_FATAL("%s: unknown exception", name);
     return kNodeExitBadParameter;
   }
   return 0;

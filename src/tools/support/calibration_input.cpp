@@ -5,6 +5,7 @@
 #include "oneshot_calib/detection/detector_options_schema.h"
 #include "oneshot_calib/io/board_catalogue_yaml.h"
 #include "oneshot_calib/io/detection_json.h"
+#include "oneshot_calib/io/encoded_image.h"
 #include "oneshot_calib/io/grey_image.h"
 #include "image_sources.h"
 #include "stereo_bag.h"
@@ -76,14 +77,14 @@ std::vector<core::CalibrationFrame> readCalibrationFrames(const CommandLine& arg
   std::vector<core::CalibrationFrame> frames;
   if (args.has("left")) {
     *stereo = args.has("right");
-    const cv::Mat left = core::toGrey(readImageFile(args.value("left")));
-    const cv::Mat right = *stereo ? core::toGrey(readImageFile(args.value("right"))) : cv::Mat();
+    const cv::Mat left = core::toGrey(core::readImageFile(args.value("left")));
+    const cv::Mat right = *stereo ? core::toGrey(core::readImageFile(args.value("right"))) : cv::Mat();
     frames.push_back(detectFrame(detector, left, right));
   } else if (args.has("kitti-raw")) {
     *stereo = true;
     for (const ImagePairPaths& pair : kittiRawPairs(args.value("kitti-raw"))) {
-      frames.push_back(detectFrame(detector, core::toGrey(readImageFile(pair.left)),
-                                   core::toGrey(readImageFile(pair.right))));
+      frames.push_back(detectFrame(detector, core::toGrey(core::readImageFile(pair.left)),
+                                   core::toGrey(core::readImageFile(pair.right))));
     }
   } else {
     *stereo = args.has("right-topic");

@@ -1,6 +1,7 @@
 #include "stereo_frame_source.h"
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/encoded_image.h"
 #include "oneshot_calib/io/grey_image.h"
 
 namespace oneshot_calib::tools {
@@ -31,8 +32,8 @@ void StereoFrameSource::frame(int i, cv::Mat* left, cv::Mat* right) {
   const size_t k = static_cast<size_t>(i);
   const std::string left_name = files_.empty() ? "left image of frame " + std::to_string(i) : files_[k].left;
   const std::string right_name = files_.empty() ? "right image of frame " + std::to_string(i) : files_[k].right;
-  *left = grey8(files_.empty() ? left_[k] : readImageFile(files_[k].left), left_name);
-  *right = grey8(files_.empty() ? right_[k] : readImageFile(files_[k].right), right_name);
+  *left = grey8(files_.empty() ? left_[k] : core::readImageFile(files_[k].left), left_name);
+  *right = grey8(files_.empty() ? right_[k] : core::readImageFile(files_[k].right), right_name);
   if (i == 0) size_px_ = left->size();
   for (const auto& [image, name] : {std::pair<const cv::Mat*, const std::string*>{left, &left_name},
                                     std::pair<const cv::Mat*, const std::string*>{right, &right_name}}) {
