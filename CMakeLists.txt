@@ -9,7 +9,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 set(ROS_COMPONENTS
-  roscpp rosbag sensor_msgs std_msgs std_srvs geometry_msgs visualization_msgs
+  roscpp rosbag sensor_msgs std_msgs std_srvs geometry_msgs visualization_msgs nav_msgs
   image_transport cv_bridge tf2_ros message_generation
   message_filters nodelet pluginlib dynamic_reconfigure)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
@@ -39,7 +39,7 @@ get_target_property(CERES_EXPORT_INCLUDE_DIRS Ceres::ceres INTERFACE_INCLUDE_DIR
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES oneshot_calib_core oneshot_calib_sim oneshot_calib_ros
-  CATKIN_DEPENDS roscpp rosbag sensor_msgs std_msgs std_srvs geometry_msgs visualization_msgs
+  CATKIN_DEPENDS roscpp rosbag sensor_msgs std_msgs std_srvs geometry_msgs visualization_msgs nav_msgs
                  image_transport cv_bridge tf2_ros message_runtime message_filters nodelet
                  dynamic_reconfigure
   DEPENDS OpenCV EIGEN3 CERES_EXPORT)

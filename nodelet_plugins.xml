@@ -14,4 +14,8 @@
          base_class_type="nodelet::Nodelet">
     <description>Rectified cameras left/rect and right/rect from raw images (stereo_rectifier_node).</description>
   </class>
+  <class name="oneshot_calib/StereoOdometry" type="oneshot_calib::StereoOdometryNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Stereo visual odometry from left/rect and right/rect: odometry, path, tf (stereo_odometry_node).</description>
+  </class>
 </library>

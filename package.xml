@@ -23,6 +23,7 @@
   <depend>std_srvs</depend>
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>nav_msgs</depend>
   <depend>image_transport</depend>
   <depend>cv_bridge</depend>
   <depend>tf2_ros</depend>

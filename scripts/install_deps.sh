@@ -9,7 +9,7 @@ PACKAGES=(
   libcamera-calibration-parsers-dev librosbag-dev python3-rosbag python3-rostest
   libmessage-filters-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
-  libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
+  libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libnav-msgs-dev
   libceres-dev libopencv-dev libeigen3-dev libgtest-dev rosbash python3-roslaunch
   python3-rospy python3-rosnode python3-std-srvs
   slurm-wlm munge  # test_sensitivity_cli runs a local Slurm cluster (scripts/slurm_local_cluster.sh)

@@ -36,6 +36,8 @@ TEST_F(NodeStartupTest, UnusableParametersEndTheNodeWithAFatalMessage) {
        "~size_rect_px: 1242x0 must be positive on both sides, or 0x0"},
       {"stereo_rectifier_node", "__name:=bad_rectifier_file _calibration_file:=/nonexistent.txt", 2,
        "/nonexistent.txt"},
+      {"stereo_odometry_node", "__name:=bad_odometry _min_inliers:=1", 1, "option min_inliers = 1 is out of its range"},
+      {"stereo_odometry_node", "__name:=bad_odometry_queue _queue_size:=0", 1, "~queue_size must be >= 1"},
   };
   for (const Case& c : cases) {
     const testing_support::ToolRun run = this->run(c.node, c.args);
