@@ -12,12 +12,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <string>
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/io/kitti_calibration.h"
+#include "oneshot_calib/io/text_file.h"
 #include "oneshot_calib/simulation/drive_trajectory.h"
 #include "oneshot_calib/simulation/scene_layout.h"
 #include "oneshot_calib/simulation/street_renderer.h"
@@ -96,12 +96,6 @@ std::string kittiTimestamp(double time_s) {
   return text;
 }
 
-void writeLines(const std::filesystem::path& path, const std::vector<std::string>& lines) {
-  std::ofstream out(path);
-  for (const std::string& line : lines) out << line << "\n";
-  if (!out) throw core::IoError("cannot write " + path.string());
-}
-
 int run(const tools::CommandLine& command_line) {
   const Arguments args = parseArguments(command_line);
   const core::StereoRig rig =
@@ -117,9 +111,9 @@ int run(const tools::CommandLine& command_line) {
   const core::StereoRectification rectification = core::computeRectification(rig);
   core::writePoseFile((dir / "poses.txt").string(), core::rectifiedCameraPoses(frames, rectification.R_rect_00));
   tools::writeTrueCalibration((dir / "true_calib_cam_to_cam.txt").string(), rig);
-  std::vector<std::string> stamps;
-  for (const core::DriveFrame& f : frames) stamps.push_back(kittiTimestamp(f.time_s));
-  for (const char* camera : {"image_00", "image_01"}) writeLines(dir / camera / "timestamps.txt", stamps);
+  std::string stamps;
+  for (const core::DriveFrame& f : frames) stamps += kittiTimestamp(f.time_s) + "\n";
+  for (const char* camera : {"image_00", "image_01"}) core::writeTextFile((dir / camera / "timestamps.txt").string(), stamps);
 
   core::LayoutOptions layout;
   layout.seed = args.seed;
