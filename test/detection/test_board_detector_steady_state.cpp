@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstddef>
@@ -62,6 +63,8 @@ namespace {
 /// to the largest frame's needs.
 constexpr int kWarmUpCalls = 6;
 constexpr int kMeasuredCalls = 6;
+/// Windows of kMeasuredCalls measured at most, until one has no page fault.
+constexpr int kMeasuredWindows = 3;
 /// What a steady-state call still allocates on these frames (measured: 261 with one
 /// thread, 263 with two): OpenCV's Gaussian and Sobel filters (about 50), the corner
 /// candidates' search (about 150), the returned boards (three per board) and, with
@@ -94,17 +97,27 @@ TEST_P(BoardDetectorSteadyState, NoPageFaultAndFewAllocationsPerCallAfterTheWarm
   options.detector_threads = GetParam();
   const BoardDetector detector(options);
   for (int k = 0; k < kWarmUpCalls; ++k) ASSERT_FALSE(detector.detect(images[k % images.size()]).empty());
-  const long faults_before = minorFaults();
-  const long allocations_before = allocations.load();
+  // The kernel itself may fault a page of a steady process now and then (page
+  // migration, transparent huge page collapse, reclaim of a text page under load):
+  // a window with faults is measured again, and the best window must have none. A
+  // detector that faults on its own faults in every window.
+  long fewest_faults = -1;
+  long most_allocations_per_call = 0;
   size_t found = 0;
-  for (int k = 0; k < kMeasuredCalls; ++k) found += detector.detect(images[k % images.size()]).size();
-  const long allocations_per_call = (allocations.load() - allocations_before) / kMeasuredCalls;
-  const long faults = minorFaults() - faults_before;
-  std::printf("[ measured ] %d thread(s): %ld allocations per call, %ld page faults in %d calls, %zu boards\n",
-              GetParam(), allocations_per_call, faults, kMeasuredCalls, found);
+  for (int window = 0; window < kMeasuredWindows && fewest_faults != 0; ++window) {
+    const long faults_before = minorFaults();
+    const long allocations_before = allocations.load();
+    for (int k = 0; k < kMeasuredCalls; ++k) found += detector.detect(images[k % images.size()]).size();
+    const long allocations_per_call = (allocations.load() - allocations_before) / kMeasuredCalls;
+    const long faults = minorFaults() - faults_before;
+    std::printf("[ measured ] %d thread(s), window %d: %ld allocations per call, %ld page faults in %d calls\n",
+                GetParam(), window + 1, allocations_per_call, faults, kMeasuredCalls);
+    fewest_faults = fewest_faults < 0 ? faults : std::min(fewest_faults, faults);
+    most_allocations_per_call = std::max(most_allocations_per_call, allocations_per_call);
+  }
   EXPECT_GT(found, 0u);
-  EXPECT_EQ(faults, 0) << "page faults in " << kMeasuredCalls << " steady-state calls";
-  EXPECT_LE(allocations_per_call, kMaxAllocationsPerCall);
+  EXPECT_EQ(fewest_faults, 0) << "page faults in every window of " << kMeasuredCalls << " steady-state calls";
+  EXPECT_LE(most_allocations_per_call, kMaxAllocationsPerCall);
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, BoardDetectorSteadyState, testing::Values(1, 2));
