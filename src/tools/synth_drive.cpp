@@ -7,7 +7,8 @@
 // Writes KITTI raw's layout (DIR/image_00/data/%010d.png, DIR/image_01/data/...,
 // DIR/image_0X/timestamps.txt), DIR/poses.txt (KITTI odometry ground truth of the
 // rectified left camera), DIR/true_calib_cam_to_cam.txt, the rig's one-shot calibration
-// scene DIR/calib_scene/ (as synth_scene writes it) and with --bag DIR/drive.bag.
+// scene DIR/calib_scene/ (as synth_scene writes it) and with --bag DIR/drive.bag (the
+// raw pairs and their camera_info, kitti2bag's topics).
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -52,7 +53,7 @@ tools::ToolUsage usage() {
       "Renders a synthetic KITTI-like stereo drive through a seeded street world with exact ground truth:\n"
       "DIR/image_00/data/%010d.png, DIR/image_01/data/..., timestamps.txt per camera, DIR/poses.txt (rectified\n"
       "left camera, KITTI odometry format), DIR/true_calib_cam_to_cam.txt, the rig's calibration scene\n"
-      "DIR/calib_scene/ and with --bag DIR/drive.bag.");
+      "DIR/calib_scene/ and with --bag DIR/drive.bag (the raw pairs and their camera_info).");
   usage.option("out", "DIR", "output folder, created if missing (required)")
       .option("seed", "N", "seed of the world, the drive and the noise", "1")
       .option("length-m", "M", "distance driven [m]", core::optionText(d.drive.length_m))
@@ -62,7 +63,7 @@ tools::ToolUsage usage() {
       .option("gain", "G", "exposure gain; > 1 over-exposes (clips at 255)", core::optionText(d.render.gain))
       .option("supersampling", "N", "N x N samples per pixel", std::to_string(d.render.supersampling))
       .option("rig", "FILE", "calib_cam_to_cam.txt of the rig (cameras 00, 01)", "KITTI 2011_09_26, built in")
-      .flag("bag", "also write DIR/drive.bag");
+      .flag("bag", "also write DIR/drive.bag: raw pairs and camera_info on kitti2bag's topics");
   return usage;
 }
 
@@ -126,7 +127,12 @@ int run(const tools::CommandLine& command_line) {
   tools::writeSceneFiles((dir / "calib_scene").string(), core::makeKittiLikeScene(layout), scene_render);
 
   std::unique_ptr<tools::StereoBagWriter> bag;
-  if (args.bag) bag = std::make_unique<tools::StereoBagWriter>((dir / "drive.bag").string());
+  if (args.bag) {
+    core::StereoCalibration calibration;
+    calibration.rig = rig;
+    calibration.rectification = rectification;
+    bag = std::make_unique<tools::StereoBagWriter>((dir / "drive.bag").string(), calibration);
+  }
   const auto render_start = std::chrono::steady_clock::now();
   const int count = static_cast<int>(frames.size());
   tools::ProgressBar progress(count);

@@ -11,6 +11,8 @@
 #include <sensor_msgs/image_encodings.h>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/camera_info_yaml.h"
+#include "oneshot_calib/ros/camera_info_conversions.h"
 #include "oneshot_calib/ros/grey_image.h"
 
 namespace oneshot_calib::tools {
@@ -42,9 +44,15 @@ std::map<ros::Time, cv::Mat> topicImages(rosbag::Bag& bag, const std::string& pa
 
 struct StereoBagWriter::Bag {
   rosbag::Bag bag;
+  std::optional<sensor_msgs::CameraInfo> left_info, right_info;
 };
 
-StereoBagWriter::StereoBagWriter(const std::string& path) : path_(path), bag_(std::make_unique<Bag>()) {
+StereoBagWriter::StereoBagWriter(const std::string& path, const std::optional<core::StereoCalibration>& calibration)
+    : path_(path), bag_(std::make_unique<Bag>()) {
+  if (calibration) {
+    bag_->left_info = toMsg(core::cameraInfoFromStereo(*calibration, core::CameraId::kLeft, kLeftFrameId));
+    bag_->right_info = toMsg(core::cameraInfoFromStereo(*calibration, core::CameraId::kRight, kRightFrameId));
+  }
   try {
     bag_->bag.open(path, rosbag::bagmode::Write);
   } catch (const rosbag::BagException& e) {
@@ -56,8 +64,16 @@ StereoBagWriter::~StereoBagWriter() = default;
 
 void StereoBagWriter::write(const cv::Mat& left, const cv::Mat& right, const ros::Time& stamp) {
   try {
-    bag_->bag.write(kLeftImageTopic, stamp, monoMessage(left, kLeftFrameId, stamp));
-    bag_->bag.write(kRightImageTopic, stamp, monoMessage(right, kRightFrameId, stamp));
+    const sensor_msgs::ImagePtr left_image = monoMessage(left, kLeftFrameId, stamp);
+    const sensor_msgs::ImagePtr right_image = monoMessage(right, kRightFrameId, stamp);
+    if (bag_->left_info) {
+      bag_->left_info->header = left_image->header;
+      bag_->right_info->header = right_image->header;
+      bag_->bag.write(kLeftCameraInfoTopic, stamp, *bag_->left_info);
+      bag_->bag.write(kRightCameraInfoTopic, stamp, *bag_->right_info);
+    }
+    bag_->bag.write(kLeftImageTopic, stamp, left_image);
+    bag_->bag.write(kRightImageTopic, stamp, right_image);
   } catch (const rosbag::BagException& e) {
     throw core::IoError("cannot write bag " + path_ + ": " + e.what());
   }

@@ -3,16 +3,21 @@
 /// from any two topics (rosbag C++ API, no ROS master needed).
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 #include <ros/time.h>
 
+#include "oneshot_calib/geometry/stereo_calibration.h"
+
 namespace oneshot_calib::tools {
 
 constexpr const char* kLeftImageTopic = "/kitti/camera_gray_left/image_raw";
 constexpr const char* kRightImageTopic = "/kitti/camera_gray_right/image_raw";
+constexpr const char* kLeftCameraInfoTopic = "/kitti/camera_gray_left/camera_info";
+constexpr const char* kRightCameraInfoTopic = "/kitti/camera_gray_right/camera_info";
 constexpr const char* kLeftFrameId = "camera_gray_left";
 constexpr const char* kRightFrameId = "camera_gray_right";
 /// Header stamp and bag time of the first frame of the synthetic bags (synth_scene,
@@ -23,10 +28,15 @@ constexpr std::uint32_t kSyntheticFirstStampSec = 1316995200;
 /// Writes stereo pairs one at a time, as writeStereoBag does (a drive's frames).
 class StereoBagWriter {
  public:
-  /// Opens path for writing; throws core::IoError naming the file on failure.
-  explicit StereoBagWriter(const std::string& path);
+  /// Opens path for writing; throws core::IoError naming the file on failure. With a
+  /// calibration, every pair also gets each camera's camera_info on kitti2bag's
+  /// topics (kLeftCameraInfoTopic, kRightCameraInfoTopic): raw size, K, D, R = R_rect,
+  /// P = P_rect (core::cameraInfoFromStereo), the image's header.
+  explicit StereoBagWriter(const std::string& path,
+                           const std::optional<core::StereoCalibration>& calibration = std::nullopt);
   ~StereoBagWriter();
-  /// left and right (CV_8UC1) as mono8 images with header stamp and bag time `stamp`.
+  /// left and right (CV_8UC1) as mono8 images with header stamp and bag time `stamp`,
+  /// and their camera_info when the writer has a calibration.
   void write(const cv::Mat& left, const cv::Mat& right, const ros::Time& stamp);
   /// Flushes and closes the bag; throws core::IoError on failure.
   void close();
