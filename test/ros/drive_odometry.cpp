@@ -12,14 +12,10 @@
 #include <string>
 
 #include <Eigen/Geometry>
-#include <nav_msgs/Odometry.h>
-#include <nav_msgs/Path.h>
-#include <ros/ros.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
-#include <sensor_msgs/CameraInfo.h>
-#include <sensor_msgs/Image.h>
 
+#include "odometry_topics.h"
 #include "oneshot_calib/odometry/pose_file.h"
 #include "spin_until.h"
 #include "support/temp_dir.h"
@@ -80,56 +76,45 @@ TEST_F(DriveOdometry, PathOfTheRectifiedRenderedDriveFollowsTheTruth) {
   ASSERT_EQ(truth.size(), static_cast<size_t>(kFrames));
 
   ros::NodeHandle nh;
-  nav_msgs::PathConstPtr path;
-  nav_msgs::OdometryConstPtr odometry;
-  const ros::Subscriber path_sub =
-      nh.subscribe<nav_msgs::Path>("path", 10, [&](const nav_msgs::PathConstPtr& msg) { path = msg; });
-  const ros::Subscriber odometry_sub =
-      nh.subscribe<nav_msgs::Odometry>("odometry", 10, [&](const nav_msgs::OdometryConstPtr& msg) { odometry = msg; });
-  ros::Publisher left_pub = nh.advertise<sensor_msgs::Image>("/kitti/camera_gray_left/image_raw", 2);
-  ros::Publisher right_pub = nh.advertise<sensor_msgs::Image>("/kitti/camera_gray_right/image_raw", 2);
-  ros::Publisher left_info_pub = nh.advertise<sensor_msgs::CameraInfo>("/kitti/camera_gray_left/camera_info", 2);
-  ros::Publisher right_info_pub = nh.advertise<sensor_msgs::CameraInfo>("/kitti/camera_gray_right/camera_info", 2);
+  testing_support::OdometryListener out(nh);
+  testing_support::StereoPublishers pub(nh, "/kitti/camera_gray_left/image_raw", "/kitti/camera_gray_right/image_raw",
+                                        "/kitti/camera_gray_left/camera_info", "/kitti/camera_gray_right/camera_info");
   // The rectifier subscribes to the raw images once the odometry subscribes to its output.
-  ASSERT_TRUE(testing_support::spinUntil(
-      [&] {
-        return left_pub.getNumSubscribers() > 0 && right_pub.getNumSubscribers() > 0 &&
-               left_info_pub.getNumSubscribers() > 0 && right_info_pub.getNumSubscribers() > 0 &&
-               path_sub.getNumPublishers() > 0;
-      },
-      60.0));
+  ASSERT_TRUE(testing_support::spinUntil([&] { return pub.connected() && out.path_sub.getNumPublishers() > 0; },
+                                         60.0));
   // The calibration first, so that the rectifier has it for the first pair.
-  left_info_pub.publish(frames[0].left_info);
-  right_info_pub.publish(frames[0].right_info);
+  pub.left_info.publish(frames[0].left_info);
+  pub.right_info.publish(frames[0].right_info);
   ros::WallDuration(1.0).sleep();
 
   const auto hasFrame = [&](int k) {
-    return path && !path->poses.empty() && frameOf(path->poses.back().header.stamp) == k;
+    return out.path && !out.path->poses.empty() && frameOf(out.path->poses.back().header.stamp) == k;
   };
   for (int k = 0; k < kFrames; ++k) {
-    left_info_pub.publish(frames[k].left_info);
-    right_info_pub.publish(frames[k].right_info);
-    left_pub.publish(frames[k].left);
-    right_pub.publish(frames[k].right);
+    pub.left_info.publish(frames[k].left_info);
+    pub.right_info.publish(frames[k].right_info);
+    pub.left.publish(frames[k].left);
+    pub.right.publish(frames[k].right);
     // The odometry drops pairs that come before the rectified camera_info (its first,
     // usually): a short wait while it has no path yet.
-    testing_support::spinUntil([&] { return hasFrame(k); }, path ? 60.0 : 5.0);
+    testing_support::spinUntil([&] { return hasFrame(k); }, out.path ? 60.0 : 5.0);
   }
-  ASSERT_TRUE(path);
-  ASSERT_GE(path->poses.size(), static_cast<size_t>(kFrames - 2)) << "more than two pairs dropped";
-  EXPECT_EQ(path->header.frame_id, "odom");
+  ASSERT_TRUE(out.path);
+  const nav_msgs::Path& path = *out.path;
+  ASSERT_GE(path.poses.size(), static_cast<size_t>(kFrames - 2)) << "more than two pairs dropped";
+  EXPECT_EQ(path.header.frame_id, "odom");
   ASSERT_TRUE(testing_support::spinUntil(
-      [&] { return odometry && odometry->header.stamp == path->poses.back().header.stamp; }, 5.0));
-  EXPECT_EQ(odometry->header.frame_id, "odom");
-  EXPECT_EQ(odometry->child_frame_id, "camera_gray_left");
+      [&] { return out.odometry && out.odometry->header.stamp == path.poses.back().header.stamp; }, 5.0));
+  EXPECT_EQ(out.odometry->header.frame_id, "odom");
+  EXPECT_EQ(out.odometry->child_frame_id, "camera_gray_left");
 
   // The path's poses against the truth, both relative to the path's first frame.
-  const int first = frameOf(path->poses.front().header.stamp);
+  const int first = frameOf(path.poses.front().header.stamp);
   ASSERT_GE(first, 0);
-  EXPECT_LT((poseMatrix(path->poses.front().pose) - Eigen::Matrix4d::Identity()).norm(), 1e-9);
+  EXPECT_LT((poseMatrix(path.poses.front().pose) - Eigen::Matrix4d::Identity()).norm(), 1e-9);
   double length_m = 0.0, worst_m = 0.0;
   int previous = first;
-  for (const geometry_msgs::PoseStamped& pose : path->poses) {
+  for (const geometry_msgs::PoseStamped& pose : path.poses) {
     const int k = frameOf(pose.header.stamp);
     ASSERT_GE(k, previous);
     ASSERT_LT(k, kFrames);
@@ -138,11 +123,11 @@ TEST_F(DriveOdometry, PathOfTheRectifiedRenderedDriveFollowsTheTruth) {
     const Eigen::Matrix4d expected = truth[first].inverse() * truth[k];
     worst_m = std::max(worst_m, (poseMatrix(pose.pose).block<3, 1>(0, 3) - expected.block<3, 1>(0, 3)).norm());
   }
-  const Eigen::Matrix4d error = poseMatrix(path->poses.back().pose).inverse() * truth[first].inverse() * truth[previous];
+  const Eigen::Matrix4d error = poseMatrix(path.poses.back().pose).inverse() * truth[first].inverse() * truth[previous];
   const double end_percent = 100.0 * error.block<3, 1>(0, 3).norm() / length_m;
   const double end_deg = Eigen::AngleAxisd(Eigen::Matrix3d(error.block<3, 3>(0, 0))).angle() * 180.0 / M_PI;
   std::printf("path: frames %d..%d (%zu poses), %.1f m, end point %.3f %% and %.3f deg off, worst position %.3f m\n",
-              first, previous, path->poses.size(), length_m, end_percent, end_deg, worst_m);
+              first, previous, path.poses.size(), length_m, end_percent, end_deg, worst_m);
   // Measured (seed 1, frames 1..29, 39.2 m): end point 0.116 % and 0.015 deg, worst position
   // 0.048 m; the bounds leave a margin for changes to the odometry's accuracy.
   EXPECT_GT(length_m, 25.0);

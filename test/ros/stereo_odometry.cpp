@@ -5,13 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cv_bridge/cv_bridge.h>
-#include <nav_msgs/Odometry.h>
-#include <nav_msgs/Path.h>
-#include <ros/ros.h>
-#include <sensor_msgs/CameraInfo.h>
-#include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
 
+#include "odometry_topics.h"
 #include "spin_until.h"
 #include "support/textured_images.h"
 
@@ -36,25 +32,13 @@ sensor_msgs::CameraInfo rectInfo(const std::string& frame_id, double tx) {
 
 TEST(StereoOdometryNode, PathFollowsTheKnownMotion) {
   ros::NodeHandle nh;
-  nav_msgs::PathConstPtr path;
-  nav_msgs::OdometryConstPtr odometry;
-  const ros::Subscriber path_sub =
-      nh.subscribe<nav_msgs::Path>("path", 10, [&](const nav_msgs::PathConstPtr& msg) { path = msg; });
-  const ros::Subscriber odometry_sub =
-      nh.subscribe<nav_msgs::Odometry>("odometry", 10, [&](const nav_msgs::OdometryConstPtr& msg) { odometry = msg; });
-  ros::Publisher left_pub = nh.advertise<sensor_msgs::Image>("left/rect/image", 10);
-  ros::Publisher right_pub = nh.advertise<sensor_msgs::Image>("right/rect/image", 10);
-  ros::Publisher left_info_pub = nh.advertise<sensor_msgs::CameraInfo>("left/rect/camera_info", 1, true);
-  ros::Publisher right_info_pub = nh.advertise<sensor_msgs::CameraInfo>("right/rect/camera_info", 1, true);
-  ASSERT_TRUE(testing_support::spinUntil(
-      [&] {
-        return left_pub.getNumSubscribers() > 0 && right_pub.getNumSubscribers() > 0 &&
-               left_info_pub.getNumSubscribers() > 0 && right_info_pub.getNumSubscribers() > 0 &&
-               path_sub.getNumPublishers() > 0;
-      },
-      20.0));
-  left_info_pub.publish(rectInfo("left_camera", 0.0));
-  right_info_pub.publish(rectInfo("right_camera", -kFx * kBaseline));
+  testing_support::OdometryListener out(nh);
+  testing_support::StereoPublishers pub(nh, "left/rect/image", "right/rect/image", "left/rect/camera_info",
+                                        "right/rect/camera_info");
+  ASSERT_TRUE(testing_support::spinUntil([&] { return pub.connected() && out.path_sub.getNumPublishers() > 0; },
+                                         20.0));
+  pub.left_info.publish(rectInfo("left_camera", 0.0));
+  pub.right_info.publish(rectInfo("right_camera", -kFx * kBaseline));
   ros::WallDuration(0.5).sleep();
 
   const cv::Mat world = test::texture(cv::Size(800, 300), 11);
@@ -64,29 +48,29 @@ TEST(StereoOdometryNode, PathFollowsTheKnownMotion) {
     std_msgs::Header header;
     header.stamp = ros::Time(1000.0 + 0.1 * k);
     header.frame_id = "left_camera";
-    left_pub.publish(
+    pub.left.publish(
         cv_bridge::CvImage(header, sensor_msgs::image_encodings::MONO8, test::shifted(world, du, 0.0)(view).clone())
             .toImageMsg());
     header.frame_id = "right_camera";
-    right_pub.publish(cv_bridge::CvImage(header, sensor_msgs::image_encodings::MONO8,
+    pub.right.publish(cv_bridge::CvImage(header, sensor_msgs::image_encodings::MONO8,
                                          test::shifted(world, du - disparity, 0.0)(view).clone())
                           .toImageMsg());
     ASSERT_TRUE(testing_support::spinUntil(
-        [&] { return path && path->poses.size() == static_cast<size_t>(k + 1); }, 10.0))
+        [&] { return out.path && out.path->poses.size() == static_cast<size_t>(k + 1); }, 10.0))
         << "no path with " << k + 1 << " poses";
   }
-  ASSERT_EQ(path->poses.size(), static_cast<size_t>(kFrames));
-  EXPECT_EQ(path->header.frame_id, "odom");
-  EXPECT_EQ(path->poses.back().header.stamp, ros::Time(1000.0 + 0.1 * (kFrames - 1)));
-  const geometry_msgs::Point end = path->poses.back().pose.position;
+  ASSERT_EQ(out.path->poses.size(), static_cast<size_t>(kFrames));
+  EXPECT_EQ(out.path->header.frame_id, "odom");
+  EXPECT_EQ(out.path->poses.back().header.stamp, ros::Time(1000.0 + 0.1 * (kFrames - 1)));
+  const geometry_msgs::Point end = out.path->poses.back().pose.position;
   EXPECT_NEAR(end.x, kStep * (kFrames - 1), 0.02);
   EXPECT_NEAR(end.y, 0.0, 0.02);
   EXPECT_NEAR(end.z, 0.0, 0.02);
   ASSERT_TRUE(testing_support::spinUntil(
-      [&] { return odometry && odometry->header.stamp == path->poses.back().header.stamp; }, 5.0));
-  EXPECT_EQ(odometry->header.frame_id, "odom");
-  EXPECT_EQ(odometry->child_frame_id, "left_camera");
-  EXPECT_NEAR(odometry->pose.pose.position.x, end.x, 1e-9);
+      [&] { return out.odometry && out.odometry->header.stamp == out.path->poses.back().header.stamp; }, 5.0));
+  EXPECT_EQ(out.odometry->header.frame_id, "odom");
+  EXPECT_EQ(out.odometry->child_frame_id, "left_camera");
+  EXPECT_NEAR(out.odometry->pose.pose.position.x, end.x, 1e-9);
 }
 
 }  // namespace
