@@ -112,6 +112,10 @@ tools::StereoFrameSource frameSource(const tools::CommandLine& args) {
   }
   tools::BagImages bag = tools::readBagImages(args.value("bag"), args.valueOr("left-topic", tools::kLeftImageTopic),
                                               args.valueOr("right-topic", tools::kRightImageTopic));
+  if (bag.unpaired > 0) {
+    throw core::IoError(args.value("bag") + ": images without a partner of the same stamp on the other topic: " +
+                        std::to_string(bag.unpaired) + " (the odometry needs every frame's pair)");
+  }
   return tools::StereoFrameSource(std::move(bag.left), std::move(bag.right));
 }
 

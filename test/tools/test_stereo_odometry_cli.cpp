@@ -109,6 +109,22 @@ TEST_F(StereoOdometryCli, BagOfAStaticSceneStaysStill) {
   for (const Eigen::Matrix4d& pose : poses) EXPECT_LT((pose.block<3, 1>(0, 3).norm()), 0.01) << pose;
 }
 
+TEST_F(StereoOdometryCli, BagWithUnpairedImagesIsAnErrorNamingTheBag) {
+  ASSERT_EQ(run("synth_scene", "--out " + path("scene") + " --seed 3 --supersampling 1 --bag --bag-frames 4").exit_code,
+            0);
+  // The right image of the last stamp left out (rosbag's own filter, no master).
+  const std::string filter = "rosbag filter " + path("scene/scene.bag") + " " + path("uneven.bag") +
+                             " \"topic != '/kitti/camera_gray_right/image_raw' or m.header.stamp.to_sec() < "
+                             "1316995200.25\" > /dev/null 2>&1";
+  ASSERT_EQ(std::system(filter.c_str()), 0) << filter;
+  const ToolRun r = run("stereo_odometry", "--calib " + path("scene/true_calib_cam_to_cam.txt") + " --bag " +
+                                               path("uneven.bag") + " --out " + path("poses.txt"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(path("uneven.bag") + ": images without a partner of the same stamp on the other topic: 1"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(path("poses.txt")));
+}
+
 TEST_F(StereoOdometryCli, UnusableInputsAreErrorsNamingTheFile) {
   const std::string raw = "--calib " + path("calib_cam_to_cam.txt") + " --left-dir " + path("seq/image_0") +
                           " --right-dir " + path("seq/image_1") + " --out " + path("poses.txt");
@@ -124,6 +140,10 @@ TEST_F(StereoOdometryCli, UnusableInputsAreErrorsNamingTheFile) {
   std::ofstream(path("tracks.bin")) << "not a track file";
   expectError(raw + " --tracks " + path("tracks.bin"), 2, path("tracks.bin") + ": not a track file");
 
+  std::ofstream(path("seq/image_0/000003.png")) << "not a png";
+  expectError(raw, 2, path("seq/image_0/000003.png") + ": ");
+  fs::copy_file(path("seq/image_1/000003.png"), path("seq/image_0/000003.png"), fs::copy_options::overwrite_existing);
+
   fs::remove(path("seq/image_1/000011.png"));
   expectError(raw, 2, path("seq/image_0") + " holds 12 images, " + path("seq/image_1") + " 11");
   fs::remove(path("seq/image_0/000011.png"));
@@ -132,6 +152,8 @@ TEST_F(StereoOdometryCli, UnusableInputsAreErrorsNamingTheFile) {
   expectError(raw, 2, "000006.png follows 000004.png, a gap in the frame numbers");
   fs::remove_all(path("seq/image_1"));
   expectError(raw, 2, path("seq/image_1") + ": no such directory");
+  fs::create_directories(path("seq/image_1"));
+  expectError(raw, 2, path("seq/image_1") + ": no .png images");
 }
 
 }  // namespace
