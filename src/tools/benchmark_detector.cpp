@@ -26,11 +26,12 @@
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <sys/resource.h>
 
 #include "oneshot_calib/detection/board_detector.h"
 #include "oneshot_calib/evaluation/detection_evaluation.h"
+#include "oneshot_calib/io/encoded_image.h"
+#include "oneshot_calib/io/grey_image.h"
 #include "oneshot_calib/simulation/deterministic_rng.h"
 #include "oneshot_calib/errors.h"
 #include "support/command_line.h"
@@ -395,8 +396,7 @@ std::optional<bool> runKitti(const std::string& path, const core::BoardDetector&
     std::printf("skipped: %s not found\n\n", path.c_str());
     return std::nullopt;
   }
-  const cv::Mat grey = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (grey.empty()) throw core::IoError("cannot read " + path);
+  const cv::Mat grey = core::toGrey(core::readImageFile(path));
   std::vector<core::Board> ours;
   const double ms = elapsedMs([&] { ours = detector.detect(grey); });
   const bool sizes_ok = kittiSizesAsExpected(ours);
@@ -506,8 +506,8 @@ int run(const tools::CommandLine& args) {
   // Speed first, so that the first call on the real frame is the process's first detection.
   const std::string kitti_path = args.valueOr("kitti", defaultKittiPath());
   std::vector<std::pair<std::string, cv::Mat>> speed_images;
-  const cv::Mat kitti = cv::imread(kitti_path, cv::IMREAD_GRAYSCALE);
-  if (!kitti.empty()) speed_images.emplace_back("real KITTI frame", kitti);
+  const bool have_kitti = std::filesystem::exists(kitti_path);
+  if (have_kitti) speed_images.emplace_back("real KITTI frame", core::toGrey(core::readImageFile(kitti_path)));
   speed_images.emplace_back("synthetic (" + conditions.front().imaging.name + ", seed 1)",
                             tools::renderStereoFrames(conditions.front().imaging, 1).front().image);
   const std::vector<SpeedRow> speed = printSpeed(speed_images);
@@ -545,7 +545,7 @@ int run(const tools::CommandLine& args) {
                   r.ratio(), ratio_target);
     all = target(r.ratio() <= ratio_target, text) && all;
   }
-  if (!kitti.empty()) {
+  if (have_kitti) {
     char text[160];
     std::snprintf(text, sizeof text, "real KITTI frame: first call / warm %.2f <= %.0f", speed.front().cold_ms /
                   speed.front().warm_ms, kTargetColdOverWarm);

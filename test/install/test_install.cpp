@@ -53,7 +53,9 @@ int InstallTest::install_status_ = -1;
 TEST_F(InstallTest, InstallsToolsLibrariesHeadersAndShareFilesButNoBenchmarks) {
   ASSERT_EQ(exitCode(install_status_), 0) << readFile(destdir_ / "install.log");
   for (const char* tool : {"detect_boards", "calibrate", "rectify", "convert_points", "synth_scene", "synth_drive",
-                           "board_detector_node", "stereo_calibrator_node", "stereo_rectifier_node"}) {
+                           "board_detector_node", "stereo_calibrator_node", "stereo_rectifier_node",
+                           "stereo_odometry_node", "stereo_odometry", "evaluate_odometry", "sensitivity",
+                           "refine_worker"}) {
     EXPECT_TRUE(fs::exists(prefix_ / "lib/oneshot_calib" / tool)) << tool;
   }
   for (const char* library : {"liboneshot_calib_core.so", "liboneshot_calib_sim.so", "liboneshot_calib_ros.so",

@@ -51,7 +51,7 @@ class Soak : public oneshot_calib::testing_support::ToolTest {};
 TEST_F(Soak, SixtySecondsEveryNodeAliveMemoryFlatMostFramesAnswered) {
   const std::string command = "SOAK_DEVEL='" + std::string(ONESHOT_DEVEL_DIR) +
                               "' SOAK_CALIBRATE_PERIOD_S=15 SOAK_SEEDS='1 2' '" + std::string(ONESHOT_SOURCE_DIR) +
-                              "/scripts/soak.sh' " + std::to_string(kSoakS) + " '" + dir_ + "' >'" + path("out.txt") +
+                              "/scripts/soak.sh' " + std::to_string(kSoakS) + " '" + dir_.string() + "' >'" + path("out.txt") +
                               "' 2>&1";
   const int status = std::system(command.c_str());
   const std::string output = oneshot_calib::testing_support::slurp(path("out.txt"));

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/temp_dir.h"
 #include "support/text_file.h"
 
 namespace oneshot_calib::testing_support {
@@ -22,17 +23,10 @@ struct ToolRun {
   std::string out, err;
 };
 
-/// A fixture with a fresh temporary folder (removed afterwards) and run().
-class ToolTest : public ::testing::Test {
+/// TempDirTest's fresh temporary folder, and run().
+class ToolTest : public oneshot_calib::test::TempDirTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (std::filesystem::temp_directory_path() / "oneshot_calib_tool_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
   /// `TOOL ARGS`, stdout and stderr captured in the folder; stdout to `stdout_path`
   /// instead when given (e.g. /dev/full), after the shell commands `shell_prefix`
@@ -50,8 +44,6 @@ class ToolTest : public ::testing::Test {
     r.err = slurp(path("err.txt"));
     return r;
   }
-
-  std::string dir_;
 };
 
 }  // namespace oneshot_calib::testing_support
