@@ -13,6 +13,7 @@
 #include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "oneshot_calib/ros/board_conversions.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
+#include "oneshot_calib/ros/node_options_schema.h"
 #include "oneshot_calib/ros/option_parameters.h"
 #include "oneshot_calib/io/board_catalogue_yaml.h"
 #include "oneshot_calib/io/calibration_output_options_schema.h"
@@ -95,24 +96,15 @@ visualization_msgs::MarkerArray boardMarkers(const core::CalibrationResult& resu
 void StereoCalibratorNode::readParameters() {
   readOptionParameters(pnh_, &options_);
   readOptionParameters(pnh_, &output_options_);
-  const std::string boards = pnh_.param<std::string>("boards", "");
-  if (!boards.empty()) {
+  readOptionParameters(pnh_, &node_options_);
+  readOptionParameters(pnh_, &sync_options_);
+  if (!node_options_.boards.empty()) {
     if (pnh_.hasParam("square_m"))
       throw core::InvalidInputError("give ~boards (a board catalogue) or ~square_m, not both");
-    boards_ = core::readBoardCatalogue(boards);
+    boards_ = core::readBoardCatalogue(node_options_.boards);
   }
-  min_frames_ = pnh_.param("min_frames", min_frames_);
-  max_frames_ = pnh_.param("max_frames", max_frames_);
-  output_dir_ = pnh_.param<std::string>("output_dir", "");
-  left_frame_id_ = pnh_.param<std::string>("left_frame_id", "camera_gray_left");
-  right_frame_id_ = pnh_.param<std::string>("right_frame_id", "camera_gray_right");
-  sync_options_.approximate = pnh_.param("approximate_sync", sync_options_.approximate);
-  sync_options_.queue_size = pnh_.param("queue_size", sync_options_.queue_size);
-  commit_to_driver_ = pnh_.param("commit_to_driver", commit_to_driver_);
-  mono_ = pnh_.param("mono", mono_);
-  if (min_frames_ < 0) throw core::InvalidInputError("~min_frames must be >= 0");
-  if (max_frames_ < 1) throw core::InvalidInputError("~max_frames must be >= 1");
-  if (min_frames_ > max_frames_) throw core::InvalidInputError("~min_frames must not exceed ~max_frames");
+  if (node_options_.min_frames > node_options_.max_frames)
+    throw core::InvalidInputError("~min_frames must not exceed ~max_frames");
 }
 
 StereoCalibratorNode::StereoCalibratorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
@@ -120,10 +112,10 @@ StereoCalibratorNode::StereoCalibratorNode(const ros::NodeHandle& nh, const ros:
   readParameters();
 
   left_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("left/camera_info", 1, true);
-  if (!mono_) right_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("right/camera_info", 1, true);
+  if (!node_options_.mono) right_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("right/camera_info", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("board_markers", 1, true);
   const auto queue = static_cast<uint32_t>(sync_options_.queue_size);
-  if (mono_) {
+  if (node_options_.mono) {
     left_sub_.registerCallback(&StereoCalibratorNode::onMono, this);
   } else {
     sync_ = std::make_unique<StereoSynchronizer<BoardDetections>>(
@@ -167,10 +159,10 @@ void StereoCalibratorNode::addFrame(const DetectionsPtr& left, const DetectionsP
   size_t received = 0;
   {
     const std::lock_guard<std::mutex> lock(frames_mutex_);
-    if (frames_.size() >= static_cast<size_t>(max_frames_)) {
+    if (frames_.size() >= static_cast<size_t>(node_options_.max_frames)) {
       frames_.pop_front();
       ROS_WARN_THROTTLE(kWarnPeriodS, "stereo_calibrator: %d frames kept (~max_frames): the oldest frame dropped",
-                        max_frames_);
+                        node_options_.max_frames);
     }
     frames_.push_back(std::move(frame));
     received = ++frames_received_;
@@ -178,7 +170,7 @@ void StereoCalibratorNode::addFrame(const DetectionsPtr& left, const DetectionsP
     ROS_INFO("stereo_calibrator: frame %zu (%zu kept): %zu left, %zu right boards", received, frames_.size(),
              frames_.back().left.size(), frames_.back().right.size());
   }
-  if (min_frames_ > 0 && received == static_cast<size_t>(min_frames_)) {
+  if (node_options_.min_frames > 0 && received == static_cast<size_t>(node_options_.min_frames)) {
     std::string message;
     requestSolve(&message);
     ROS_INFO("stereo_calibrator: %s", message.c_str());
@@ -220,7 +212,7 @@ bool StereoCalibratorNode::requestSolve(std::string* message) {
 
 void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& frames, const ros::Time& stamp) {
   core::CalibrationProblem problem;
-  problem.stereo = !mono_;
+  problem.stereo = !node_options_.mono;
   problem.frames = frames;
   problem.options = options_;
   problem.boards = boards_;
@@ -243,7 +235,7 @@ void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& fram
                       result.left_out_boards.size(), core::leftOutText(result.left_out_boards.front()).c_str());
   }
   char text[128];
-  if (mono_) {
+  if (node_options_.mono) {
     std::snprintf(text, sizeof(text), "rms %.4f px (left camera alone), %zu frame(s)", result.rms_total_px,
                   frames.size());
   } else {
@@ -252,9 +244,9 @@ void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& fram
   }
   std::string outcome = text;
   // Files first: whoever sees the camera_info finds them written.
-  if (!output_dir_.empty()) {
+  if (!node_options_.output_dir.empty()) {
     try {
-      outcome += ", written to " + core::writeCalibrationOutputs(output_dir_, result, output_options_).folder;
+      outcome += ", written to " + core::writeCalibrationOutputs(node_options_.output_dir, result, output_options_).folder;
     } catch (const core::Error& e) {
       outcome += std::string(", but ") + e.what();
       ROS_ERROR("stereo_calibrator: %s", e.what());
@@ -265,16 +257,16 @@ void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& fram
     last_outcome_ = outcome;
   }
   sensor_msgs::CameraInfo left = toMsg(outputs.left);
-  left.header.frame_id = left_frame_id_;
+  left.header.frame_id = node_options_.left_frame_id;
   left.header.stamp = stamp;
   std::optional<sensor_msgs::CameraInfo> right;
   if (outputs.right) {
     right = toMsg(*outputs.right);
-    right->header.frame_id = right_frame_id_;
+    right->header.frame_id = node_options_.right_frame_id;
     right->header.stamp = stamp;
   }
   publish(result, left, right, stamp);
-  if (commit_to_driver_) {
+  if (node_options_.commit_to_driver) {
     commitToDriver("left", left);
     if (right) commitToDriver("right", *right);
   }
@@ -283,7 +275,7 @@ void StereoCalibratorNode::solve(const std::vector<core::CalibrationFrame>& fram
 void StereoCalibratorNode::publish(const core::CalibrationResult& result, const sensor_msgs::CameraInfo& left,
                                    const std::optional<sensor_msgs::CameraInfo>& right, const ros::Time& stamp) {
   left_info_pub_.publish(left);
-  markers_pub_.publish(boardMarkers(result, left_frame_id_, stamp));
+  markers_pub_.publish(boardMarkers(result, node_options_.left_frame_id, stamp));
   if (!right) return;
   right_info_pub_.publish(*right);
 
@@ -293,8 +285,8 @@ void StereoCalibratorNode::publish(const core::CalibrationResult& result, const 
   const Eigen::Vector3d t_left_right_m = -R_left_right * result.rig.t_right_left_m;
   geometry_msgs::TransformStamped transform;
   transform.header.stamp = stamp;
-  transform.header.frame_id = left_frame_id_;
-  transform.child_frame_id = right_frame_id_;
+  transform.header.frame_id = node_options_.left_frame_id;
+  transform.child_frame_id = node_options_.right_frame_id;
   transform.transform.translation.x = t_left_right_m.x();
   transform.transform.translation.y = t_left_right_m.y();
   transform.transform.translation.z = t_left_right_m.z();

@@ -7,6 +7,7 @@
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/odometry/odometry_options_schema.h"
+#include "oneshot_calib/ros/node_options_schema.h"
 #include "oneshot_calib/ros/option_parameters.h"
 
 namespace oneshot_calib {
@@ -40,10 +41,9 @@ void StereoOdometryNode::readParameters() {
   readOptionParameters(private_nh_, &back_end_options_);
   core::checkOptions(front_end_options_);
   core::checkOptions(back_end_options_);
-  odom_frame_ = private_nh_.param<std::string>("odom_frame", odom_frame_);
-  if (odom_frame_.empty()) throw core::InvalidInputError("~odom_frame must not be empty");
-  sync_options_.approximate = private_nh_.param("approximate_sync", sync_options_.approximate);
-  sync_options_.queue_size = private_nh_.param("queue_size", sync_options_.queue_size);
+  readOptionParameters(private_nh_, &node_options_);
+  readOptionParameters(private_nh_, &sync_options_);
+  if (node_options_.odom_frame.empty()) throw core::InvalidInputError("~odom_frame must not be empty");
 }
 
 StereoOdometryNode::StereoOdometryNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
@@ -121,7 +121,7 @@ void StereoOdometryNode::publish(const std_msgs::Header& header, const Eigen::Is
   const geometry_msgs::Pose pose = poseMsg(T_odom_left);
   nav_msgs::Odometry odometry;
   odometry.header.stamp = header.stamp;
-  odometry.header.frame_id = odom_frame_;
+  odometry.header.frame_id = node_options_.odom_frame;
   odometry.child_frame_id = header.frame_id;
   odometry.pose.pose = pose;
   odometry_pub_.publish(odometry);

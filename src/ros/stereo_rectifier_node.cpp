@@ -11,6 +11,7 @@
 #include "oneshot_calib/io/stereo_calibration_file.h"
 #include "oneshot_calib/geometry/rectification_options_schema.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
+#include "oneshot_calib/ros/node_options_schema.h"
 #include "oneshot_calib/ros/option_parameters.h"
 
 namespace oneshot_calib {
@@ -26,23 +27,19 @@ bool sameCalibration(const sensor_msgs::CameraInfo& a, const sensor_msgs::Camera
 
 void StereoRectifierNode::readParameters() {
   readOptionParameters(private_nh_, &options_);
-  row_lines_px_ = private_nh_.param<int>("row_lines_px", 0);
-  const std::string size_text = private_nh_.param<std::string>("size_rect_px", core::optionText(rect_size_px_));
-  if (!core::parseOptionText(size_text, &rect_size_px_)) {
-    throw core::InvalidInputError("~size_rect_px: '" + size_text + "' is not WIDTHxHEIGHT");
-  }
-  sync_options_.approximate = private_nh_.param("approximate_sync", sync_options_.approximate);
-  sync_options_.queue_size = private_nh_.param("queue_size", sync_options_.queue_size);
-  const std::string input_file = private_nh_.param<std::string>("input_calibration", "");
-  calibration_file_ = private_nh_.param<std::string>("calibration_file", "");
-  if (rect_size_px_.width < 0 || rect_size_px_.height < 0 || (rect_size_px_.width == 0) != (rect_size_px_.height == 0)) {
+  readOptionParameters(private_nh_, &node_options_);
+  readOptionParameters(private_nh_, &sync_options_);
+  const cv::Size& size = node_options_.size_rect_px;
+  const std::string size_text = core::optionText(size);
+  if ((size.width == 0) != (size.height == 0)) {
     throw core::InvalidInputError("~size_rect_px: " + size_text + " must be positive on both sides, or 0x0");
   }
-  if (static_cast<double>(rect_size_px_.width) * rect_size_px_.height > options_.max_image_pixels) {
+  if (static_cast<double>(size.width) * size.height > options_.max_image_pixels) {
     throw core::InvalidInputError("~size_rect_px: " + size_text + " has more than ~max_image_pixels = " +
                                   core::optionText(options_.max_image_pixels) + " pixels");
   }
-  if (!input_file.empty()) input_calibration_ = core::readStereoCalibration(input_file);
+  if (!node_options_.input_calibration.empty())
+    input_calibration_ = core::readStereoCalibration(node_options_.input_calibration);
 }
 
 StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
@@ -60,11 +57,11 @@ StereoRectifierNode::StereoRectifierNode(ros::NodeHandle nh, ros::NodeHandle pri
       });
   setUpCamera(left_, core::CameraId::kLeft);
   setUpCamera(right_, core::CameraId::kRight);
-  if (!calibration_file_.empty()) {
-    const core::StereoCalibration calibration = core::readStereoCalibration(calibration_file_);
+  if (!node_options_.calibration_file.empty()) {
+    const core::StereoCalibration calibration = core::readStereoCalibration(node_options_.calibration_file);
     setCalibration(left_, core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kLeft));
     setCalibration(right_, core::RectifiedCamera::fromCalibration(calibration, core::CameraId::kRight));
-    ROS_INFO("stereo_rectifier: calibration from %s", calibration_file_.c_str());
+    ROS_INFO("stereo_rectifier: calibration from %s", node_options_.calibration_file.c_str());
   } else {
     for (Camera* camera : {&left_, &right_}) {
       camera->info_sub = nh_.subscribe<sensor_msgs::CameraInfo>(
@@ -85,7 +82,7 @@ void StereoRectifierNode::setUpCamera(Camera& camera, core::CameraId side) {
   const auto info_status = [this](const ros::SingleSubscriberPublisher&) { updateSubscriptions(); };
   camera.rect_pub =
       transport_.advertiseCamera(camera.name + "/rect/image", 1, image_status, image_status, info_status, info_status);
-  if (row_lines_px_ > 0) {
+  if (node_options_.row_lines_px > 0) {
     camera.lines_pub = transport_.advertise(camera.name + "/rect/image_lines", 1, image_status, image_status);
   }
 }
@@ -124,8 +121,8 @@ void StereoRectifierNode::onCameraInfo(Camera& camera, const sensor_msgs::Camera
 StereoRectifierNode::Calibration StereoRectifierNode::makeCalibration(const Camera& camera,
                                                                       const core::RectifiedCamera& calibrated) const {
   const core::RectifiedCamera target =
-      rect_size_px_.area() > 0
-          ? core::RectifiedCamera(calibrated.raw(), calibrated.R_rect(), calibrated.P_rect(), rect_size_px_)
+      node_options_.size_rect_px.area() > 0
+          ? core::RectifiedCamera(calibrated.raw(), calibrated.R_rect(), calibrated.P_rect(), node_options_.size_rect_px)
           : calibrated;
   std::shared_ptr<const core::CameraRectifier> rectifier =
       input_calibration_
@@ -208,7 +205,7 @@ void StereoRectifierNode::publishRowLines(Camera& camera, const cv_bridge::CvIma
     ROS_ERROR_THROTTLE(5.0, "stereo_rectifier: %s rect/image_lines: %s", camera.name.c_str(), e.what());
     return;
   }
-  for (int row = 0; row < lines->image.rows; row += row_lines_px_) {
+  for (int row = 0; row < lines->image.rows; row += node_options_.row_lines_px) {
     cv::line(lines->image, cv::Point(0, row), cv::Point(lines->image.cols - 1, row), cv::Scalar(0, 255, 0), 1);
   }
   camera.lines_pub.publish(lines->toImageMsg());

@@ -25,7 +25,7 @@ TEST_F(NodeStartupTest, UnusableParametersEndTheNodeWithAFatalMessage) {
   const Case cases[] = {
       {"board_detector_node", "__name:=bad_detector _gaussian_sigma_px:=-1.0", 1, "gaussian_sigma_px"},
       {"stereo_calibrator_node", "__name:=bad_calibrator _square_m:=-1.0", 1, "option square_m = -1 is out of its range"},
-      {"stereo_calibrator_node", "__name:=bad_calibrator_queue _queue_size:=0", 1, "~queue_size must be >= 1"},
+      {"stereo_calibrator_node", "__name:=bad_calibrator_queue _queue_size:=0", 1, "option queue_size = 0 is out of its range [1, 10000]"},
       {"stereo_calibrator_node", "__name:=bad_calibrator_boards _boards:=/nonexistent_boards.yaml", 2,
        "/nonexistent_boards.yaml"},
       {"stereo_calibrator_node", "__name:=bad_calibrator_both _boards:=/nonexistent_boards.yaml _square_m:=0.05", 1,
@@ -37,7 +37,7 @@ TEST_F(NodeStartupTest, UnusableParametersEndTheNodeWithAFatalMessage) {
       {"stereo_rectifier_node", "__name:=bad_rectifier_file _calibration_file:=/nonexistent.txt", 2,
        "/nonexistent.txt"},
       {"stereo_odometry_node", "__name:=bad_odometry _min_inliers:=1", 1, "option min_inliers = 1 is out of its range"},
-      {"stereo_odometry_node", "__name:=bad_odometry_queue _queue_size:=0", 1, "~queue_size must be >= 1"},
+      {"stereo_odometry_node", "__name:=bad_odometry_queue _queue_size:=0", 1, "option queue_size = 0 is out of its range [1, 10000]"},
   };
   for (const Case& c : cases) {
     const testing_support::ToolRun run = this->run(c.node, c.args);

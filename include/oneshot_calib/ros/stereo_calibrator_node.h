@@ -63,6 +63,7 @@
 #include "oneshot_calib/io/calibration_outputs.h"
 #include "oneshot_calib/ros/callback_guard.h"
 #include "oneshot_calib/ros/one_slot_worker.h"
+#include "oneshot_calib/ros/node_options.h"
 #include "oneshot_calib/ros/stereo_synchronizer.h"
 
 namespace oneshot_calib {
@@ -106,14 +107,8 @@ class StereoCalibratorNode {
   core::CalibrationOptions options_;
   core::CalibrationOutputOptions output_options_;
   core::BoardCatalogue boards_;  ///< of ~boards; empty: ~square_m for every board
-  int min_frames_ = 1;
-  int max_frames_ = 100;
-  std::string output_dir_;
-  std::string left_frame_id_;
-  std::string right_frame_id_;
+  CalibratorNodeOptions node_options_;
   StereoSyncOptions sync_options_;
-  bool commit_to_driver_ = false;
-  bool mono_ = false;
 
   CallbackGuard guard_{"stereo_calibrator"};
   std::mutex frames_mutex_;  ///< guards frames_, frames_received_, last_stamp_

@@ -40,6 +40,7 @@
 #include "oneshot_calib/odometry/incremental_odometry.h"
 #include "oneshot_calib/odometry/odometry_front_end.h"
 #include "oneshot_calib/ros/callback_guard.h"
+#include "oneshot_calib/ros/node_options.h"
 #include "oneshot_calib/ros/stereo_synchronizer.h"
 
 namespace oneshot_calib {
@@ -64,7 +65,7 @@ class StereoOdometryNode {
   core::OdometryFrontEndOptions front_end_options_;
   core::OdometryBackEndOptions back_end_options_;
   StereoSyncOptions sync_options_;
-  std::string odom_frame_ = "odom";
+  OdometryNodeOptions node_options_;
   CallbackGuard guard_{"stereo_odometry"};
   image_transport::SubscriberFilter left_sub_;
   image_transport::SubscriberFilter right_sub_;

@@ -57,6 +57,7 @@
 #include "oneshot_calib/geometry/camera_id.h"
 #include "oneshot_calib/geometry/stereo_calibration.h"
 #include "oneshot_calib/ros/callback_guard.h"
+#include "oneshot_calib/ros/node_options.h"
 #include "oneshot_calib/ros/stereo_synchronizer.h"
 
 namespace oneshot_calib {
@@ -105,10 +106,8 @@ class StereoRectifierNode {
   image_transport::ImageTransport transport_;
   image_transport::TransportHints hints_;
   core::RectifierOptions options_;
-  int row_lines_px_ = 0;
-  cv::Size rect_size_px_{0, 0};
+  RectifierNodeOptions node_options_;
   StereoSyncOptions sync_options_;
-  std::string calibration_file_;
   std::optional<core::StereoCalibration> input_calibration_;
   CallbackGuard guard_{"stereo_rectifier"};
   mutable std::mutex mutex_;  ///< guards options_ and the cameras' calibration

@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include <boost/shared_ptr.hpp>
 #include <message_filters/sync_policies/approximate_time.h>
@@ -13,14 +14,9 @@
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/geometry/camera_id.h"
+#include "oneshot_calib/ros/node_options.h"
 
 namespace oneshot_calib {
-
-/// How the two streams are paired (the nodes' ~approximate_sync and ~queue_size).
-struct StereoSyncOptions {
-  bool approximate = false;  ///< approximate time instead of exact time
-  int queue_size = 10;       ///< messages per side kept waiting for a partner [messages]
-};
 
 template <typename M>
 class StereoSynchronizer {
@@ -33,7 +29,7 @@ class StereoSynchronizer {
 
   /// left, right: message_filters inputs (e.g. message_filters::Subscriber,
   /// image_transport::SubscriberFilter), which must outlive this object.
-  /// Throws core::InvalidInputError if queue_size < 1.
+  /// Throws core::InvalidInputError if queue_size < 1 or max_interval_s < 0.
   template <class LeftInput, class RightInput>
   StereoSynchronizer(LeftInput& left, RightInput& right, const StereoSyncOptions& options, PairCallback on_pair,
                      DropCallback on_drop)
@@ -41,9 +37,14 @@ class StereoSynchronizer {
     if (options.queue_size < 1) {
       throw core::InvalidInputError("~queue_size must be >= 1, not " + std::to_string(options.queue_size));
     }
+    if (!(options.max_interval_s >= 0.0)) {
+      throw core::InvalidInputError("~max_interval_s must be >= 0, not " + std::to_string(options.max_interval_s));
+    }
     const auto queue = static_cast<uint32_t>(options.queue_size);
-    if (options.approximate) {
-      approximate_ = std::make_unique<Approximate>(ApproximatePolicy(queue), left, right);
+    if (options.approximate_sync) {
+      ApproximatePolicy policy(queue);
+      if (options.max_interval_s > 0.0) policy.setMaxIntervalDuration(ros::Duration(options.max_interval_s));
+      approximate_ = std::make_unique<Approximate>(std::as_const(policy), left, right);
       approximate_->registerCallback(&StereoSynchronizer::onPair, this);
     } else {
       exact_ = std::make_unique<Exact>(ExactPolicy(queue), left, right);
