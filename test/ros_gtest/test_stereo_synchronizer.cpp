@@ -73,6 +73,47 @@ TEST(StereoSynchronizer, ApproximateTimePairsTheClosestStampsWithinTheMaximumInt
   EXPECT_TRUE(feed(options, 0.05).pairs.empty()) << "pairs 50 ms apart with max_interval_s 0.01";
 }
 
+/// Two passes of a looped bag, stamps 1..5 s each, the right images one message behind
+/// the left ones (L1 L2 R1 L3 R2 ...): at the wrap, L1 of the second pass comes before
+/// R5 of the first.
+std::vector<std::pair<double, double>> loopedBag(const StereoSyncOptions& options, int* dropped, int* jumps) {
+  ros::Time::init();
+  message_filters::PassThrough<Image> left, right;
+  std::vector<std::pair<double, double>> pairs;
+  StereoSynchronizer<Image> sync(
+      left, right, options,
+      [&](const sensor_msgs::ImageConstPtr& l, const sensor_msgs::ImageConstPtr& r) {
+        pairs.emplace_back(l->header.stamp.toSec(), r->header.stamp.toSec());
+      },
+      [&](const sensor_msgs::ImageConstPtr&, core::CameraId) { ++*dropped; });
+  std::vector<double> stamps;
+  for (int pass = 0; pass < 2; ++pass)
+    for (int k = 1; k <= 5; ++k) stamps.push_back(k);
+  for (size_t i = 0; i <= stamps.size(); ++i) {
+    if (i < stamps.size()) left.add(image(stamps[i]));
+    if (i > 0) right.add(image(stamps[i - 1]));
+  }
+  *jumps = sync.timeJumps();
+  return pairs;
+}
+
+TEST(StereoSynchronizer, PairsEveryFrameAcrossAJumpBackInTime) {
+  for (const bool approximate : {false, true}) {
+    StereoSyncOptions options;
+    options.approximate_sync = approximate;
+    int dropped = 0, jumps = 0;
+    const auto pairs = loopedBag(options, &dropped, &jumps);
+    EXPECT_EQ(jumps, 2) << "approximate " << approximate;
+    EXPECT_EQ(dropped, 0) << "approximate " << approximate;
+    // Approximate time holds the newest pair back until a later message shows it is
+    // the closest: the last frame of the second pass stays pending.
+    ASSERT_GE(pairs.size(), approximate ? 9u : 10u) << "approximate " << approximate;
+    for (const auto& [l, r] : pairs) EXPECT_EQ(l, r);
+    EXPECT_EQ(pairs[4], std::make_pair(5.0, 5.0)) << "the first pass's last frame, paired after the jump";
+    EXPECT_EQ(pairs[5], std::make_pair(1.0, 1.0)) << "the second pass's first frame";
+  }
+}
+
 TEST(StereoSynchronizer, RejectsAnEmptyQueueAndANegativeInterval) {
   message_filters::PassThrough<Image> left, right;
   const auto nothing = [](const sensor_msgs::ImageConstPtr&, const sensor_msgs::ImageConstPtr&) {};
