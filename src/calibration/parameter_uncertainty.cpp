@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "oneshot_calib/errors.h"
+
 namespace oneshot_calib::core {
 namespace {
 
@@ -34,12 +36,17 @@ std::string formatNumber(double value) {
   return text;
 }
 
+/// Flags weak parameters by their reported (the larger) sigma; clears earlier flags.
 void flagWeakParameters(const CalibrationOptions& options, CalibrationResult* result) {
   std::vector<ParameterEstimate>& parameters = result->parameters;
+  result->weakly_constrained.clear();
   for (size_t i = 0; i < parameters.size(); ++i) {
     ParameterEstimate& p = parameters[i];
+    p.weak_reason.clear();
+    p.weakly_constrained = false;
     if (p.fixed) continue;
-    const double relative = std::abs(p.value) > 0.0 ? p.sigma / std::abs(p.value) : INFINITY;
+    const double sigma = p.reportedSigma();
+    const double relative = std::abs(p.value) > 0.0 ? sigma / std::abs(p.value) : INFINITY;
     int partner = -1;
     for (size_t j = 0; j < parameters.size(); ++j) {
       if (j == i || parameters[j].fixed) continue;
@@ -48,8 +55,8 @@ void flagWeakParameters(const CalibrationOptions& options, CalibrationResult* re
         partner = static_cast<int>(j);
     }
     const double limit = sigmaLimit(p.name, options);
-    if (p.sigma > limit)
-      p.weak_reason = "sigma " + formatNumber(p.sigma) + " exceeds " + formatNumber(limit);
+    if (sigma > limit)
+      p.weak_reason = "sigma " + formatNumber(sigma) + " exceeds " + formatNumber(limit);
     else if (relative > options.max_relative_sigma)
       p.weak_reason = "sigma is " + formatNumber(100.0 * relative) + "% of the value";
     else if (partner >= 0)
@@ -87,7 +94,6 @@ void fillParameterUncertainty(const CalibrationParameters& parameters, const Eig
   const std::vector<std::string> names = reportedParameterNames(stereo);
   const int n = static_cast<int>(values.size());
   result->parameters.clear();
-  result->weakly_constrained.clear();
   for (int i = 0; i < n; ++i) {
     ParameterEstimate p;
     p.group = groups[i];
@@ -103,6 +109,20 @@ void fillParameterUncertainty(const CalibrationParameters& parameters, const Eig
       const double sigmas = result->parameters[i].sigma * result->parameters[j].sigma;
       if (sigmas > 0.0) result->correlation(i, j) = result->covariance(i, j) / sigmas;
     }
+  }
+  flagWeakParameters(problem.options, result);
+}
+
+void fillBoardSigmas(const BoardCovariance& board, const CalibrationProblem& problem, CalibrationResult* result) {
+  const Eigen::Index n = static_cast<Eigen::Index>(result->parameters.size());
+  if (board.covariance.rows() != n || board.covariance.cols() != n)
+    throw InvalidInputError("a board-level covariance of size " + std::to_string(board.covariance.rows()) + " for " +
+                            std::to_string(n) + " parameters");
+  result->board_covariance = board.covariance;
+  result->board_sigmas = true;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    ParameterEstimate& p = result->parameters[i];
+    p.board_sigma = p.fixed ? 0.0 : std::sqrt(std::max(0.0, board.covariance(i, i)));
   }
   flagWeakParameters(problem.options, result);
 }

@@ -68,6 +68,9 @@ IfOptionsOf<Options, CalibrationOptions> forEachOption(Options& options, Visitor
   visit(OptionSpec{"outlier_min_rms_px", "px", "... and above this", 0.0, 1e6}, options.outlier_min_rms_px);
   visit(OptionSpec{"leave_one_board_out", "", "re-solve once without each board and report the shifts"},
         options.leave_one_board_out);
+  visit(OptionSpec{"board_sigmas", "",
+                   "board-level sigmas (jackknife over the leave-one-board-out re-solves) next to the formal ones"},
+        options.board_sigmas);
 }
 
 }  // namespace oneshot_calib::core

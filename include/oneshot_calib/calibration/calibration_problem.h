@@ -106,6 +106,9 @@ struct CalibrationOptions {
   double outlier_min_rms_px = 0.05;
   /// Re-solve once without each board and report every parameter's shift.
   bool leave_one_board_out = false;
+  /// Board-level sigmas next to the formal ones: the delete-one-board jackknife over
+  /// those re-solves (board_jackknife.h); the weak flags go by the larger sigma.
+  bool board_sigmas = true;
 };
 
 /// The boards detected in one left/right image pair.

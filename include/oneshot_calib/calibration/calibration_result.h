@@ -16,13 +16,18 @@ struct ParameterEstimate {
   std::string group;  ///< "left", "right" or "extrinsics"
   std::string name;   ///< "fx" ... "k3", "tx" ... "rz"
   double value = 0.0;
-  /// Standard deviation, scaled by the residual variance; 0 when fixed.
+  /// Standard deviation, scaled by the residual variance (the formal one); 0 when fixed.
   double sigma = 0.0;
+  /// Board-level standard deviation (board_jackknife.h); 0 when fixed or not computed
+  /// (CalibrationResult::board_sigmas false).
+  double board_sigma = 0.0;
   bool fixed = false;
   bool weakly_constrained = false;
   std::string weak_reason;  ///< why it is weakly constrained, empty otherwise
 
   std::string fullName() const { return group + "." + name; }
+  /// The larger of sigma and board_sigma: what the weak flags and a user should go by.
+  double reportedSigma() const { return sigma > board_sigma ? sigma : board_sigma; }
 };
 
 /// Reprojection error of one board in one camera.
@@ -86,6 +91,10 @@ struct CalibrationResult {
   std::vector<ParameterEstimate> parameters;
   Eigen::MatrixXd covariance;   ///< of the reported parameters (zero rows when fixed)
   Eigen::MatrixXd correlation;  ///< of the reported parameters (0 when fixed)
+  /// Whether board_covariance and every ParameterEstimate::board_sigma were computed
+  /// (option board_sigmas, and enough boards that can be left out).
+  bool board_sigmas = false;
+  Eigen::MatrixXd board_covariance;  ///< board-level (jackknife) covariance of the reported parameters
   std::vector<std::string> weakly_constrained;  ///< full names, e.g. "left.k3"
 
   double rms_left_px = 0.0;
