@@ -3,6 +3,7 @@
 #include <chrono>
 #include <limits>
 
+#include "oneshot_calib/calibration/board_jackknife.h"
 #include "oneshot_calib/calibration/board_pose_reseeder.h"
 #include "oneshot_calib/calibration/bundle_adjustment.h"
 #include "oneshot_calib/calibration/calibration_checks.h"
@@ -50,6 +51,22 @@ std::vector<BoardInfluence> leaveOneBoardOut(const std::vector<CalibrationTarget
     influences.push_back(influence);
   }
   return influences;
+}
+
+/// The board-level sigmas from the re-solves without each board; a warning instead
+/// when too few boards can be left out.
+void addBoardSigmas(const std::vector<BoardInfluence>& influences, const CalibrationProblem& problem,
+                    CalibrationResult* result) {
+  try {
+    const BoardCovariance board = boardJackknife(influences);
+    fillBoardSigmas(board, problem, result);
+    if (board.unsolved > 0)
+      result->warnings.push_back("board-level sigmas from " + std::to_string(board.boards) + " of " +
+                                 std::to_string(influences.size()) +
+                                 " boards: without each of the others the problem is degenerate");
+  } catch (const CalibrationError& e) {
+    result->warnings.push_back(std::string("no board-level sigmas: ") + e.what());
+  }
 }
 
 /// From the homography start (zero distortion), strong lens distortion such as
@@ -157,7 +174,11 @@ CalibrationResult solveFrom(const std::vector<CalibrationTarget>& targets, const
       adjustment.sumSquaredResiduals() / (result.num_residuals - result.num_free_parameters);
   fillParameterUncertainty(parameters, adjustment.blockCovariance(), result.residual_variance, problem, &result);
   fillResidualDiagnostics(targets, parameters, problem, &result);
-  if (options.leave_one_board_out) result.leave_one_out = leaveOneBoardOut(targets, parameters, problem, weighted);
+  if (options.leave_one_board_out || options.board_sigmas) {
+    std::vector<BoardInfluence> influences = leaveOneBoardOut(targets, parameters, problem, weighted);
+    if (options.board_sigmas) addBoardSigmas(influences, problem, &result);
+    if (options.leave_one_board_out) result.leave_one_out = std::move(influences);
+  }
 
   const cv::Size left_size = problem.frames.front().left_size_px;
   const cv::Size right_size = problem.frames.front().right_size_px;

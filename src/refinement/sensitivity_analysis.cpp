@@ -69,6 +69,7 @@ std::vector<double> sensitivityGrid(const SensitivityOptions& options, double fr
 SensitivityAnalysis::SensitivityAnalysis(CalibrationProblem problem) : problem_(std::move(problem)) {
   if (!problem_.stereo) throw InvalidInputError("the sensitivity analysis needs a stereo problem");
   problem_.options.leave_one_board_out = false;
+  problem_.options.board_sigmas = false;
   free_ = StereoCalibrator().calibrate(problem_);
 }
 
