@@ -33,13 +33,16 @@ std::string quoted(const std::string& text) {
   return out + "\"";
 }
 
-/// "{fx: {value: v, sigma: s}, ...}" for the parameters of one group.
+/// "{fx: {value: v, sigma: s, board_sigma: b}, ...}" for the parameters of one group
+/// (board_sigma when computed).
 std::string parameterGroup(const CalibrationResult& result, const std::string& group) {
   std::string out = "{";
   for (const ParameterEstimate& p : result.parameters) {
     if (p.group != group) continue;
     if (out.size() > 1) out += ", ";
-    out += p.name + ": {value: " + number(p.value) + ", sigma: " + number(p.sigma) + "}";
+    out += p.name + ": {value: " + number(p.value) + ", sigma: " + number(p.sigma);
+    if (result.board_sigmas) out += ", board_sigma: " + number(p.board_sigma);
+    out += "}";
   }
   return out + "}";
 }

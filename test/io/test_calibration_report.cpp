@@ -40,7 +40,12 @@ TEST(CalibrationReport, StereoReportReadsBackWithFileStorage) {
     ASSERT_FALSE(node.empty()) << p.fullName();
     EXPECT_NEAR(static_cast<double>(node["value"]), p.value, 1e-9 * std::max(1.0, std::abs(p.value))) << p.fullName();
     EXPECT_NEAR(static_cast<double>(node["sigma"]), p.sigma, 1e-9 * std::max(1.0, p.sigma)) << p.fullName();
+    ASSERT_FALSE(node["board_sigma"].empty()) << p.fullName();
+    EXPECT_NEAR(static_cast<double>(node["board_sigma"]), p.board_sigma, 1e-9 * std::max(1.0, p.board_sigma))
+        << p.fullName();
   }
+  ASSERT_TRUE(result.board_sigmas);
+  EXPECT_GT(result.parameter("left.fx").board_sigma, 0.0);
   EXPECT_NEAR(static_cast<double>(fs["rms_px"]["left"]), result.rms_left_px, 1e-9);
   EXPECT_NEAR(static_cast<double>(fs["rms_px"]["right"]), result.rms_right_px, 1e-9);
   EXPECT_NEAR(static_cast<double>(fs["rms_px"]["total"]), result.rms_total_px, 1e-9);

@@ -3,7 +3,8 @@
 /// camera, per board, the weakly constrained parameters and the warnings.
 ///
 ///   parameters:
-///     left:  {fx: {value: 984.2, sigma: 0.4}, fy: ..., k3: ...}
+///     left:  {fx: {value: 984.2, sigma: 0.4, board_sigma: 0.9}, fy: ..., k3: ...}
+///            (board_sigma when computed: CalibrationResult::board_sigmas)
 ///     right: {... same keys ...}
 ///     extrinsics: {tx: ..., ty: ..., tz: ..., rx: ..., ry: ..., rz: ...}
 ///   rms_px: {left: ..., right: ..., total: ...}
