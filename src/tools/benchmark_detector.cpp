@@ -84,13 +84,17 @@ struct Condition {
   double target_rms_px;
 };
 
-const std::vector<Condition>& allConditions() {
-  static const std::vector<Condition> conditions = {
-      {{"nominal", 0.7, 1.5, 1.0, 10.0}, 0.03},
-      {{"blurred", 1.3, 3.0, 1.0, 10.0}, 0.06},
-      {{"overexposed", 0.7, 1.5, 1.6, 10.0}, 0.04},
-      {{"rolled", 0.7, 1.5, 1.0, 30.0}, 0.0},
-  };
+/// Corner RMS targets of the standard conditions by name [px]; 0: none.
+double targetRmsPx(const std::string& condition) {
+  if (condition == "nominal") return 0.03;
+  if (condition == "blurred") return 0.06;
+  if (condition == "overexposed") return 0.04;
+  return 0.0;
+}
+
+std::vector<Condition> withTargets(const std::vector<tools::ImagingCondition>& imaging) {
+  std::vector<Condition> conditions;
+  for (const tools::ImagingCondition& c : imaging) conditions.push_back({c, targetRmsPx(c.name)});
   return conditions;
 }
 
@@ -480,18 +484,8 @@ bool target(bool met, const std::string& what) {
 }
 
 std::vector<Condition> selectConditions(const tools::CommandLine& args) {
-  if (!args.has("conditions")) return allConditions();
-  std::vector<Condition> selected;
-  std::stringstream list(args.value("conditions"));
-  std::string name;
-  while (std::getline(list, name, ',')) {
-    const auto it = std::find_if(allConditions().begin(), allConditions().end(),
-                                 [&](const Condition& c) { return c.imaging.name == name; });
-    if (it == allConditions().end()) throw tools::UsageError("unknown condition '" + name + "'");
-    selected.push_back(*it);
-  }
-  if (selected.empty()) throw tools::UsageError("--conditions needs at least one name");
-  return selected;
+  return withTargets(args.has("conditions") ? tools::imagingConditions(args.value("conditions"))
+                                            : tools::standardImagingConditions());
 }
 
 int run(const tools::CommandLine& args) {

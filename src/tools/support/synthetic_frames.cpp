@@ -1,9 +1,38 @@
 #include "synthetic_frames.h"
 
+#include <algorithm>
+#include <sstream>
+
+#include "command_line.h"
+
 #include "oneshot_calib/simulation/scene_layout.h"
 #include "oneshot_calib/simulation/scene_renderer.h"
 
 namespace oneshot_calib::tools {
+
+const std::vector<ImagingCondition>& standardImagingConditions() {
+  static const std::vector<ImagingCondition> conditions = {
+      {"nominal", 0.7, 1.5, 1.0, 10.0},
+      {"blurred", 1.3, 3.0, 1.0, 10.0},
+      {"overexposed", 0.7, 1.5, 1.6, 10.0},
+      {"rolled", 0.7, 1.5, 1.0, 30.0},
+  };
+  return conditions;
+}
+
+std::vector<ImagingCondition> imagingConditions(const std::string& names) {
+  std::vector<ImagingCondition> selected;
+  std::stringstream list(names);
+  std::string name;
+  while (std::getline(list, name, ',')) {
+    const std::vector<ImagingCondition>& all = standardImagingConditions();
+    const auto it = std::find_if(all.begin(), all.end(), [&](const ImagingCondition& c) { return c.name == name; });
+    if (it == all.end()) throw UsageError("unknown condition '" + name + "'");
+    selected.push_back(*it);
+  }
+  if (selected.empty()) throw UsageError("--conditions needs at least one name");
+  return selected;
+}
 
 std::vector<SyntheticFrame> renderStereoFrames(const ImagingCondition& condition, std::uint64_t seed) {
   core::LayoutOptions layout;
@@ -21,6 +50,7 @@ std::vector<SyntheticFrame> renderStereoFrames(const ImagingCondition& condition
     SyntheticFrame frame;
     frame.seed = seed;
     frame.camera = camera;
+    frame.rig = scene.rig;
     frame.image = core::renderView(scene, camera, render);
     frame.truth = core::trueBoardsInImage(truth, camera);
     frames.push_back(std::move(frame));

@@ -9,6 +9,7 @@
 
 #include "oneshot_calib/detection/board.h"
 #include "oneshot_calib/evaluation/ground_truth.h"
+#include "oneshot_calib/geometry/camera_model.h"
 
 namespace oneshot_calib::tools {
 
@@ -21,10 +22,19 @@ struct ImagingCondition {
   double max_roll_deg = 10.0;  ///< |in-plane rotation| of the boards [deg]
 };
 
+/// The benchmarks' conditions: nominal (blur 0.7 px, noise 1.5), blurred (blur 1.3 px,
+/// noise 3.0), overexposed (gain 1.6), rolled (in-plane rotation up to 30 deg).
+const std::vector<ImagingCondition>& standardImagingConditions();
+
+/// The standard conditions named in a comma-separated list ("nominal,blurred"), in
+/// its order; throws UsageError naming an unknown one, or for an empty list.
+std::vector<ImagingCondition> imagingConditions(const std::string& names);
+
 /// One rendered camera view and the boards it shows.
 struct SyntheticFrame {
   std::uint64_t seed = 0;
   core::CameraId camera = core::CameraId::kLeft;
+  core::StereoRig rig;             ///< the rig it was rendered through (the truth)
   cv::Mat image;                   ///< CV_8UC1
   std::vector<core::Board> truth;  ///< rows, cols and exact corners_px, board-frame order
 };
