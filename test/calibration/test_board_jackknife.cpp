@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -124,6 +125,8 @@ TEST(BoardJackknife, BoardSigmasCoverTheTruthWhenCornerErrorsAreCorrelatedWithin
       ++count;
     }
   }
+  std::printf("[ measured ] within 3 sigma: formal %d, reported %d of %d; mean board / formal sigma %.2f\n",
+              formal_within, reported_within, count, sum_board_over_formal / count);
   EXPECT_GE(reported_within, 0.95 * count) << reported_within << " of " << count;
   EXPECT_LT(formal_within, 0.9 * count) << formal_within << " of " << count;  // the case the board sigmas are for
   EXPECT_GT(sum_board_over_formal / count, 1.5);
