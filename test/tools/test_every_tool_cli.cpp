@@ -17,7 +17,7 @@ namespace {
 using oneshot_calib::testing_support::ToolRun;
 
 const std::vector<std::string> kTools = {
-    "benchmark_calibration", "benchmark_detector",  "benchmark_matcher",   "benchmark_odometry",
+    "benchmark_board_loss",  "benchmark_calibration", "benchmark_detector",  "benchmark_matcher",   "benchmark_odometry",
     "benchmark_rectify",     "benchmark_sigmas",    "benchmark_stereo_opencv",
     "calibrate",             "compare_calibration", "convert_points",      "detect_boards",
     "evaluate_detections",   "evaluate_odometry",   "rectification_error", "rectify",

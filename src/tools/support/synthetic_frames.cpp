@@ -34,8 +34,9 @@ std::vector<ImagingCondition> imagingConditions(const std::string& names) {
   return selected;
 }
 
-std::vector<SyntheticFrame> renderStereoFrames(const ImagingCondition& condition, std::uint64_t seed) {
-  core::LayoutOptions layout;
+std::vector<SyntheticFrame> renderStereoFrames(const ImagingCondition& condition, std::uint64_t seed,
+                                               const core::LayoutOptions& base) {
+  core::LayoutOptions layout = base;
   layout.seed = seed;
   layout.max_roll_deg = condition.max_roll_deg;
   core::RenderOptions render;

@@ -10,6 +10,7 @@
 #include "oneshot_calib/detection/board.h"
 #include "oneshot_calib/evaluation/ground_truth.h"
 #include "oneshot_calib/geometry/camera_model.h"
+#include "oneshot_calib/simulation/scene_layout.h"
 
 namespace oneshot_calib::tools {
 
@@ -40,7 +41,9 @@ struct SyntheticFrame {
 };
 
 /// Scene `seed` (layout and render seed alike, as synth_scene --seed) under the
-/// condition, both cameras: {left, right}.
-std::vector<SyntheticFrame> renderStereoFrames(const ImagingCondition& condition, std::uint64_t seed);
+/// condition, both cameras: {left, right}. The layout is `layout` with the seed and the
+/// condition's roll (by default synth_scene's).
+std::vector<SyntheticFrame> renderStereoFrames(const ImagingCondition& condition, std::uint64_t seed,
+                                               const core::LayoutOptions& layout = core::LayoutOptions());
 
 }  // namespace oneshot_calib::tools
