@@ -1,6 +1,8 @@
 // compare_calibration: the parameters of a calibration report (report.yaml, written by
 // calibrate or stereo_calibrator_node) against the true rig of a synthetic scene
-// (ground_truth.yaml, written by synth_scene): estimate, sigma, truth, error, error/sigma.
+// (ground_truth.yaml, written by synth_scene): estimate, sigma, truth, error, error/sigma
+// (and, where the report has them, the board-level sigma and error / the larger sigma).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/core.hpp>
@@ -45,7 +47,11 @@ int run(const tools::CommandLine& args) {
   const std::vector<std::string> names = core::reportedParameterNames(stereo);
   const Eigen::VectorXd truth = truthValues(rig, stereo);
 
-  std::printf("%-14s %14s %11s %14s %12s %8s\n", "parameter", "estimate", "sigma", "truth", "error", "err/sig");
+  // Reports with board-level sigmas: those too, and the error over the larger sigma.
+  const bool board = !report["parameters"][groups[0]][names[0]]["board_sigma"].empty();
+  std::printf("%-14s %14s %11s %14s %12s %8s", "parameter", "estimate", "sigma", "truth", "error", "err/sig");
+  if (board) std::printf(" %11s %8s", "board sigma", "err/max");
+  std::printf("\n");
   Eigen::Vector3d T_estimated = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < names.size(); ++i) {
     const cv::FileNode node = report["parameters"][groups[i]][names[i]];
@@ -54,7 +60,15 @@ int run(const tools::CommandLine& args) {
     const double error = value - truth[i];
     const std::string name = groups[i] + "." + names[i];
     std::printf("%-14s %14.7g %11.3g %14.7g %12.4g", name.c_str(), value, sigma, truth[i], error);
-    if (sigma > 0.0) std::printf(" %8.2f", error / sigma);
+    if (sigma > 0.0)
+      std::printf(" %8.2f", error / sigma);
+    else if (board)
+      std::printf(" %8s", "-");
+    if (board) {
+      const double board_sigma = node["board_sigma"], larger = std::max(sigma, board_sigma);
+      std::printf(" %11.3g", board_sigma);
+      if (larger > 0.0) std::printf(" %8.2f", error / larger);
+    }
     std::printf("\n");
     if (groups[i] == "extrinsics" && names[i][0] == 't') T_estimated[names[i][1] - 'x'] = value;
   }

@@ -72,6 +72,7 @@ TEST_F(CalibrateCli, PairAndBagGiveTheSameCalibrationCloseToTheTruth) {
   ASSERT_EQ(compared.exit_code, 0) << compared.err;
   EXPECT_NE(compared.out.find("baseline_m"), std::string::npos) << compared.out;
   EXPECT_NE(compared.out.find("extrinsics.tx"), std::string::npos) << compared.out;
+  EXPECT_NE(compared.out.find("board sigma"), std::string::npos) << compared.out;  // the report has board sigmas
 }
 
 TEST_F(CalibrateCli, LeftImageAloneCalibratesTheLeftCamera) {
