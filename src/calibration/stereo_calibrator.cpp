@@ -62,8 +62,8 @@ void addBoardSigmas(const std::vector<BoardInfluence>& influences, const Calibra
     fillBoardSigmas(board, problem, result);
     if (board.unsolved > 0)
       result->warnings.push_back("board-level sigmas from " + std::to_string(board.boards) + " of " +
-                                 std::to_string(influences.size()) +
-                                 " boards: without each of the others the problem is degenerate");
+                                 std::to_string(influences.size()) + " boards: " + std::to_string(board.unsolved) +
+                                 " cannot be left out without a degenerate problem");
   } catch (const CalibrationError& e) {
     result->warnings.push_back(std::string("no board-level sigmas: ") + e.what());
   }

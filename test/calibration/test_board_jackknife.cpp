@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
 
 #include "oneshot_calib/calibration/board_jackknife.h"
+#include "oneshot_calib/calibration/calibration_parameters.h"
 #include "oneshot_calib/calibration/calibration_summary.h"
 #include "oneshot_calib/calibration/parameter_uncertainty.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
@@ -130,4 +132,21 @@ TEST(BoardJackknife, BoardSigmasCoverTheTruthWhenCornerErrorsAreCorrelatedWithin
   EXPECT_GE(reported_within, 0.95 * count) << reported_within << " of " << count;
   EXPECT_LT(formal_within, 0.9 * count) << formal_within << " of " << count;  // the case the board sigmas are for
   EXPECT_GT(sum_board_over_formal / count, 1.5);
+}
+
+TEST(BoardJackknife, BoardsThatCannotBeLeftOutAreNamedInAWarning) {
+  // The right camera sees two boards (its intrinsics fixed at the truth): without
+  // either of them it has fewer than two.
+  synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(4, 0.03);
+  scene.frame.right.resize(2);
+  CalibrationProblem problem = synthetic::makeProblem(scene);
+  const IntrinsicBlock right = intrinsicBlock(scene.rig.right);
+  for (int i = 0; i < kNumIntrinsics; ++i) problem.options.fixed.right.fix(static_cast<Intrinsic>(i), right[i]);
+  const CalibrationResult result = StereoCalibrator().calibrate(problem);
+  ASSERT_TRUE(result.board_sigmas);
+  const std::string expected = "board-level sigmas from " + std::to_string(result.board_poses.size() - 2) + " of " +
+                               std::to_string(result.board_poses.size()) +
+                               " boards: 2 cannot be left out without a degenerate problem";
+  EXPECT_NE(std::find(result.warnings.begin(), result.warnings.end(), expected), result.warnings.end())
+      << (result.warnings.empty() ? "no warning" : result.warnings.front());
 }
