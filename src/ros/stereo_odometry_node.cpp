@@ -63,11 +63,17 @@ StereoOdometryNode::StereoOdometryNode(ros::NodeHandle nh, ros::NodeHandle priva
   path_pub_ = nh_.advertise<nav_msgs::Path>("path", 1, true);
   left_info_sub_ = nh_.subscribe<sensor_msgs::CameraInfo>(
       "left/rect/camera_info", 1, [this](const sensor_msgs::CameraInfoConstPtr& msg) {
-        guard_.run("camera_info", [&] { left_info_ = msg; });
+        guard_.run("camera_info", [&] {
+          left_info_ = msg;
+          processWaitingPair();
+        });
       });
   right_info_sub_ = nh_.subscribe<sensor_msgs::CameraInfo>(
       "right/rect/camera_info", 1, [this](const sensor_msgs::CameraInfoConstPtr& msg) {
-        guard_.run("camera_info", [&] { right_info_ = msg; });
+        guard_.run("camera_info", [&] {
+          right_info_ = msg;
+          processWaitingPair();
+        });
       });
   const auto queue = static_cast<uint32_t>(sync_options_.queue_size);
   left_sub_.subscribe(transport_, "left/rect/image", queue, hints_);
@@ -87,10 +93,24 @@ void StereoOdometryNode::useCamera(const sensor_msgs::CameraInfo& left, const se
            camera.cx_px, camera.cy_px, camera.baseline_m);
 }
 
+void StereoOdometryNode::processWaitingPair() {
+  if (!waiting_left_ || !left_info_ || !right_info_) return;
+  const sensor_msgs::ImageConstPtr left = waiting_left_, right = waiting_right_;
+  waiting_left_.reset();
+  waiting_right_.reset();
+  onPair(left, right);
+}
+
 void StereoOdometryNode::onPair(const sensor_msgs::ImageConstPtr& left, const sensor_msgs::ImageConstPtr& right) {
   if (!left_info_ || !right_info_) {
-    ROS_ERROR_THROTTLE(5.0, "stereo_odometry: no camera_info yet on %s and %s; pair dropped",
-                       left_info_sub_.getTopic().c_str(), right_info_sub_.getTopic().c_str());
+    // A rectifier's camera_info travels beside its images: the first pair may come first.
+    if (waiting_left_) {
+      ROS_ERROR_THROTTLE(5.0, "stereo_odometry: no camera_info yet on %s and %s; pair at %.6f dropped",
+                         left_info_sub_.getTopic().c_str(), right_info_sub_.getTopic().c_str(),
+                         waiting_left_->header.stamp.toSec());
+    }
+    waiting_left_ = left;
+    waiting_right_ = right;
     return;
   }
   useCamera(*left_info_, *right_info_);

@@ -95,22 +95,20 @@ TEST_F(DriveOdometry, PathOfTheRectifiedRenderedDriveFollowsTheTruth) {
     pub.right_info.publish(frames[k].right_info);
     pub.left.publish(frames[k].left);
     pub.right.publish(frames[k].right);
-    // The odometry drops pairs that come before the rectified camera_info (its first,
-    // usually): a short wait while it has no path yet.
-    testing_support::spinUntil([&] { return hasFrame(k); }, out.path ? 60.0 : 5.0);
+    // The first pair reaches the odometry before the rectifier's camera_info; it waits.
+    ASSERT_TRUE(testing_support::spinUntil([&] { return hasFrame(k); }, 60.0)) << "no pose of frame " << k;
   }
-  ASSERT_TRUE(out.path);
   const nav_msgs::Path& path = *out.path;
-  ASSERT_GE(path.poses.size(), static_cast<size_t>(kFrames - 2)) << "more than two pairs dropped";
+  ASSERT_EQ(path.poses.size(), static_cast<size_t>(kFrames));
   EXPECT_EQ(path.header.frame_id, "odom");
   ASSERT_TRUE(testing_support::spinUntil(
       [&] { return out.odometry && out.odometry->header.stamp == path.poses.back().header.stamp; }, 5.0));
   EXPECT_EQ(out.odometry->header.frame_id, "odom");
   EXPECT_EQ(out.odometry->child_frame_id, "camera_gray_left");
 
-  // The path's poses against the truth, both relative to the path's first frame.
+  // The path's poses against the truth (relative to the path's first frame, which is 0).
   const int first = frameOf(path.poses.front().header.stamp);
-  ASSERT_GE(first, 0);
+  ASSERT_EQ(first, 0);
   EXPECT_LT((poseMatrix(path.poses.front().pose) - Eigen::Matrix4d::Identity()).norm(), 1e-9);
   double length_m = 0.0, worst_m = 0.0;
   int previous = first;
@@ -128,8 +126,8 @@ TEST_F(DriveOdometry, PathOfTheRectifiedRenderedDriveFollowsTheTruth) {
   const double end_deg = Eigen::AngleAxisd(Eigen::Matrix3d(error.block<3, 3>(0, 0))).angle() * 180.0 / M_PI;
   std::printf("path: frames %d..%d (%zu poses), %.1f m, end point %.3f %% and %.3f deg off, worst position %.3f m\n",
               first, previous, path.poses.size(), length_m, end_percent, end_deg, worst_m);
-  // Measured (seed 1, frames 1..29, 39.2 m): end point 0.116 % and 0.015 deg, worst position
-  // 0.048 m; the bounds leave a margin for changes to the odometry's accuracy.
+  // Measured (seed 1, frames 0..29, 40.6 m): end point 0.107 % and 0.046 deg, worst position
+  // 0.045 m; the bounds leave a margin for changes to the odometry's accuracy.
   EXPECT_GT(length_m, 25.0);
   EXPECT_LT(end_percent, 1.0);
   EXPECT_LT(end_deg, 0.3);

@@ -22,9 +22,11 @@
 ///   ~image_transport    transport of the input images (default raw)
 ///   ~approximate_sync   false: pair images of the same stamp; true: the closest stamps
 ///   ~queue_size         10: images per side waiting for a partner
-/// A pair without camera_info yet, or of another size than the odometry's first:
-/// a throttled error, the pair is dropped; any other failure: a throttled error; the
-/// node keeps running.
+/// A pair before both camera_info: the latest such pair waits for them (a rectifier's
+/// camera_info travels beside its images, so its first pair may arrive first), older
+/// ones are dropped with a throttled error. A pair of another size than the odometry's
+/// first: a throttled error, the pair is dropped; any other failure: a throttled error;
+/// the node keeps running.
 #include <image_transport/image_transport.h>
 #include <image_transport/subscriber_filter.h>
 #include <nav_msgs/Path.h>
@@ -54,6 +56,8 @@ class StereoOdometryNode {
   /// Every private parameter (the two option schemas' fields and the node's own).
   void readParameters();
   void onPair(const sensor_msgs::ImageConstPtr& left, const sensor_msgs::ImageConstPtr& right);
+  /// The pair that came before the camera_info, once both camera_info are there.
+  void processWaitingPair();
   /// Starts the odometry again if the camera_info's P differ from the ones in use.
   void useCamera(const sensor_msgs::CameraInfo& left, const sensor_msgs::CameraInfo& right);
   void publish(const std_msgs::Header& header, const Eigen::Isometry3d& T_odom_left);
@@ -73,6 +77,7 @@ class StereoOdometryNode {
   ros::Subscriber right_info_sub_;
   sensor_msgs::CameraInfoConstPtr left_info_;
   sensor_msgs::CameraInfoConstPtr right_info_;
+  sensor_msgs::ImageConstPtr waiting_left_, waiting_right_;  ///< a pair waiting for camera_info
   std::unique_ptr<StereoSynchronizer<sensor_msgs::Image>> sync_;
   ros::Publisher odometry_pub_;
   ros::Publisher path_pub_;
