@@ -3,6 +3,7 @@
 /// the progress bar, the bag, and that the images have trackable texture.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -94,6 +95,13 @@ TEST_F(SynthDriveCli, SameSeedSameImagesOtherSeedOthersAndABagOnRequest) {
   EXPECT_GT(cv::countNonZero(image("a") != image("c")), 100000);
   ASSERT_TRUE(fs::is_regular_file(path("a") + "/drive.bag"));
   EXPECT_GT(fs::file_size(path("a") + "/drive.bag"), 4u * 1392u * 512u);  // two stereo pairs, uncompressed
+  // Each image with its camera's camera_info (what the rectifier node takes).
+  const std::string info = path("bag_info.txt");
+  ASSERT_EQ(std::system(("rosbag info " + path("a") + "/drive.bag > " + info + " 2>&1").c_str()), 0);
+  const std::string topics = oneshot_calib::testing_support::slurp(info);
+  for (const char* topic : {"/kitti/camera_gray_left/camera_info ", "/kitti/camera_gray_right/camera_info "})
+    EXPECT_NE(topics.find(topic), std::string::npos) << topics;
+  EXPECT_NE(topics.find("messages:    8"), std::string::npos) << topics;  // 2 frames x (2 images + 2 camera_info)
   EXPECT_EQ(lines(path("a") + "/poses.txt"), lines(path("b") + "/poses.txt"));
 }
 
