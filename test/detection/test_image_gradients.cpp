@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <utility>
 
 #include "oneshot_calib/detection/image_gradients.h"
 #include "oneshot_calib/errors.h"
@@ -73,6 +75,36 @@ TEST(ImageGradients, RefusesImagesItCannotRead) {
   EXPECT_THROW(computeImageGradients(cv::Mat(), kSigmaPx), InvalidInputError);
   EXPECT_THROW(computeImageGradients(cv::Mat(10, 10, CV_8UC3, cv::Scalar(1, 2, 3)), kSigmaPx), InvalidInputError);
   EXPECT_THROW(computeImageGradients(cv::Mat(10, 10, CV_64FC1, cv::Scalar(1)), kSigmaPx), InvalidInputError);
+}
+
+/// Rows [k rows / bands, (k + 1) rows / bands) of band k.
+cv::Range bandRows(int rows, int k, int bands) { return cv::Range(rows * k / bands, rows * (k + 1) / bands); }
+
+TEST(ImageGradients, BandsOfRowsGiveTheWholeImagesBitForBit) {
+  cv::Mat noise(61, 47, CV_8UC1);
+  cv::RNG rng(7);  // fixed seed
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
+  const ImageGradients whole = computeImageGradients(noise, kSigmaPx);
+  for (const int bands : {2, 3, 7}) {
+    ImageGradients banded;
+    for (cv::Mat* image : {&banded.smoothed, &banded.gx, &banded.gy, &banded.magnitude}) image->create(noise.size(), CV_32F);
+    for (const GradientStep step : {GradientStep::Convert, GradientStep::Smooth, GradientStep::Differentiate})
+      for (int k = bands - 1; k >= 0; --k)  // any order of the bands within a step
+        computeImageGradientRows(noise, kSigmaPx, step, bandRows(noise.rows, k, bands), &banded);
+    const std::pair<const cv::Mat*, const cv::Mat*> pairs[] = {{&whole.smoothed, &banded.smoothed},
+                                                               {&whole.gx, &banded.gx},
+                                                               {&whole.gy, &banded.gy},
+                                                               {&whole.magnitude, &banded.magnitude}};
+    for (const auto& [a, b] : pairs)
+      EXPECT_EQ(std::memcmp(a->data, b->data, a->total() * a->elemSize()), 0) << bands << " bands";
+  }
+}
+
+TEST(ImageGradients, CheckGreyImageNamesWhatIsWrong) {
+  EXPECT_NO_THROW(checkGreyImage(cv::Mat(4, 4, CV_16UC1, cv::Scalar(1))));
+  EXPECT_THROW(checkGreyImage(cv::Mat()), InvalidInputError);
+  EXPECT_THROW(checkGreyImage(cv::Mat(4, 4, CV_8UC3)), InvalidInputError);
+  EXPECT_THROW(checkGreyImage(cv::Mat(4, 4, CV_64FC1)), InvalidInputError);
 }
 
 }  // namespace

@@ -22,4 +22,16 @@ ImageGradients computeImageGradients(const cv::Mat& grey, double gaussian_sigma_
 /// conversion borrows `magnitude`, so no fifth full-size image exists.
 void computeImageGradients(const cv::Mat& grey, double gaussian_sigma_px, ImageGradients* out);
 
+/// Throws InvalidInputError unless `grey` is a non-empty CV_8UC1, CV_16UC1 or CV_32FC1 image.
+void checkGreyImage(const cv::Mat& grey);
+
+/// The steps of computeImageGradients, in order; each must be done for every row
+/// before the next starts (a step reads the previous step's rows around its own).
+enum class GradientStep { Convert, Smooth, Differentiate };
+/// One step for the rows `rows` of a checked image (checkGreyImage): bands of rows
+/// on several threads give the same images, to the last bit, as the whole image.
+/// out's four images must already have the image's size and CV_32FC1.
+void computeImageGradientRows(const cv::Mat& grey, double gaussian_sigma_px, GradientStep step, const cv::Range& rows,
+                              ImageGradients* out);
+
 }  // namespace oneshot_calib::core
