@@ -1,5 +1,6 @@
 #include "oneshot_calib/detection/edge_pixels.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace oneshot_calib::core {
@@ -25,19 +26,24 @@ EdgePixels extractEdgePixels(const ImageGradients& gradients, double min_gradien
 }
 
 void extractEdgePixels(const ImageGradients& gradients, double min_gradient, EdgePixels* edges) {
+  edges->index.create(gradients.magnitude.size(), CV_32SC1);
+  extractEdgePixelRows(gradients, min_gradient, cv::Range(0, gradients.magnitude.rows), &edges->pixels, &edges->index);
+}
+
+void extractEdgePixelRows(const ImageGradients& gradients, double min_gradient, const cv::Range& rows,
+                          std::vector<EdgePixel>* pixels, cv::Mat* index_image) {
   const cv::Mat& mag = gradients.magnitude;
-  EdgePixels& out = *edges;
-  out.pixels.clear();
-  out.index.create(mag.size(), CV_32SC1);
-  out.index.setTo(cv::Scalar(-1));
+  std::vector<EdgePixel>& out = *pixels;
+  out.clear();
+  index_image->rowRange(rows).setTo(cv::Scalar(-1));
   const float threshold = static_cast<float>(min_gradient);
-  for (int y = 1; y < mag.rows - 1; ++y) {
+  for (int y = std::max(rows.start, 1); y < std::min(rows.end, mag.rows - 1); ++y) {
     const float* m_prev = mag.ptr<float>(y - 1);
     const float* m = mag.ptr<float>(y);
     const float* m_next = mag.ptr<float>(y + 1);
     const float* gx = gradients.gx.ptr<float>(y);
     const float* gy = gradients.gy.ptr<float>(y);
-    int* index = out.index.ptr<int>(y);
+    int* index = index_image->ptr<int>(y);
     for (int x = 1; x < mag.cols - 1; ++x) {
       const float m0 = m[x];
       if (m0 < threshold) continue;
@@ -54,10 +60,15 @@ void extractEdgePixels(const ImageGradients& gradients, double min_gradient, Edg
         p.point_px = {x + logParabolaPeak(m[x - 1], m0, m[x + 1]), static_cast<float>(y)};
         p.edge_class = gx[x] > 0.0f ? EdgeClass::VPos : EdgeClass::VNeg;
       }
-      index[x] = static_cast<int>(out.pixels.size());
-      out.pixels.push_back(p);
+      index[x] = static_cast<int>(out.size());
+      out.push_back(p);
     }
   }
+}
+
+void placeEdgePixelRows(const std::vector<EdgePixel>& band, size_t offset, EdgePixels* edges) {
+  std::copy(band.begin(), band.end(), edges->pixels.begin() + static_cast<std::ptrdiff_t>(offset));
+  for (const EdgePixel& p : band) edges->index.at<int>(p.y, p.x) += static_cast<int>(offset);
 }
 
 }  // namespace oneshot_calib::core

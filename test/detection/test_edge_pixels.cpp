@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "oneshot_calib/detection/edge_pixels.h"
 
@@ -95,6 +96,38 @@ TEST(EdgePixels, FaintEdgesBelowTheThresholdAreIgnored) {
   const ImageGradients faint = computeImageGradients(stepEdge({30, 20}, 12.3, true, true, 10.0), kSigmaPx);
   EXPECT_TRUE(extractEdgePixels(faint, kMinGradient).pixels.empty());
   EXPECT_EQ(extractEdgePixels(faint, 1.0).pixels.size(), 18u);
+}
+
+TEST(EdgePixels, BandsOfRowsPlacedInOrderGiveTheWholeImagesPixels) {
+  cv::Mat image = stepEdge({50, 41}, 20.4, true, true);
+  cv::Mat noise(image.size(), CV_8UC1);
+  cv::RNG rng(11);  // fixed seed
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 40);
+  image += noise;
+  const ImageGradients g = computeImageGradients(image, kSigmaPx);
+  const EdgePixels whole = extractEdgePixels(g, kMinGradient);
+  ASSERT_GT(whole.pixels.size(), 20u);
+  constexpr int kBands = 4;
+  EdgePixels banded;
+  banded.index.create(image.size(), CV_32SC1);
+  std::vector<std::vector<EdgePixel>> bands(kBands);
+  size_t total = 0;
+  std::vector<size_t> offsets;
+  for (int k = 0; k < kBands; ++k) {
+    extractEdgePixelRows(g, kMinGradient, cv::Range(image.rows * k / kBands, image.rows * (k + 1) / kBands), &bands[k],
+                         &banded.index);
+    offsets.push_back(total);
+    total += bands[k].size();
+  }
+  banded.pixels.resize(total);
+  for (int k = kBands - 1; k >= 0; --k) placeEdgePixelRows(bands[k], offsets[k], &banded);
+  ASSERT_EQ(banded.pixels.size(), whole.pixels.size());
+  for (size_t i = 0; i < whole.pixels.size(); ++i) {
+    EXPECT_EQ(banded.pixels[i].x, whole.pixels[i].x) << i;
+    EXPECT_EQ(banded.pixels[i].y, whole.pixels[i].y) << i;
+    EXPECT_EQ(banded.pixels[i].point_px, whole.pixels[i].point_px) << i;
+  }
+  EXPECT_EQ(cv::countNonZero(banded.index != whole.index), 0);
 }
 
 }  // namespace

@@ -39,4 +39,15 @@ EdgePixels extractEdgePixels(const ImageGradients& gradients, double min_gradien
 /// The same into *out, reusing its pixel list and index image.
 void extractEdgePixels(const ImageGradients& gradients, double min_gradient, EdgePixels* out);
 
+/// The same for the rows `rows` only, so that bands of rows can run on several
+/// threads: sets those rows of *index (already of the image's size, CV_32SC1) and
+/// puts the band's edge pixels, in row order, into *pixels, with index entries
+/// counted from the band's first pixel. Reads the magnitude one row around the band.
+void extractEdgePixelRows(const ImageGradients& gradients, double min_gradient, const cv::Range& rows,
+                          std::vector<EdgePixel>* pixels, cv::Mat* index);
+/// Copies one band's pixels to edges->pixels[offset, ...) (sized beforehand) and adds
+/// `offset` to their index entries: bands placed one after the other in row order
+/// give exactly what extractEdgePixels gives for the whole image.
+void placeEdgePixelRows(const std::vector<EdgePixel>& band, size_t offset, EdgePixels* edges);
+
 }  // namespace oneshot_calib::core
