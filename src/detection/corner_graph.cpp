@@ -19,7 +19,8 @@ struct Junction {
 /// points contiguous, in the order they were added) and covers the points' bounding box.
 class PointBuckets {
  public:
-  explicit PointBuckets(double cell_px) : cell_(cell_px) {}
+  /// `expected`: about how many points will be added (their list is sized once).
+  PointBuckets(double cell_px, size_t expected) : cell_(cell_px) { points_.reserve(expected); }
   void add(const cv::Point2d& p, int id) { points_.push_back({cellOf(p.x), cellOf(p.y), id}); }
   void finish() {
     if (points_.empty()) return;
@@ -69,7 +70,7 @@ constexpr double kBucketCell = 16.0;
 /// Pairs H (or V) segments whose end meets the start of a collinear one of the
 /// opposite sign, greedily by gap.
 std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool horizontal, const DetectorOptions& o) {
-  PointBuckets starts(kBucketCell);
+  PointBuckets starts(kBucketCell, segs.size());
   double max_length = 0.0;
   for (size_t i = 0; i < segs.size(); ++i)
     if (isHorizontal(segs[i].edge_class) == horizontal) {
@@ -83,6 +84,7 @@ std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool h
     int a, b;
   };
   std::vector<Pair> pairs;
+  pairs.reserve(segs.size());
   for (size_t ia = 0; ia < segs.size(); ++ia) {
     const EdgeSegment& a = segs[ia];
     if (isHorizontal(a.edge_class) != horizontal) continue;
@@ -106,6 +108,7 @@ std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool h
   std::sort(pairs.begin(), pairs.end(), [](const Pair& l, const Pair& r) { return l.score < r.score; });
   std::vector<bool> end_used(segs.size(), false), start_used(segs.size(), false);
   std::vector<Junction> junctions;
+  junctions.reserve(pairs.size());
   for (const Pair& p : pairs) {
     if (end_used[p.a] || start_used[p.b]) continue;
     end_used[p.a] = start_used[p.b] = true;
@@ -132,7 +135,7 @@ void addThreeSegmentCorners(const std::vector<EdgeSegment>& segs, const std::vec
     for (int s : {c.left, c.up}) if (s >= 0) high_end_used[s] = true;
     for (int s : {c.right, c.down}) if (s >= 0) low_end_used[s] = true;
   }
-  PointBuckets ends(kBucketCell);
+  PointBuckets ends(kBucketCell, 2 * segs.size());
   for (size_t i = 0; i < segs.size(); ++i)
     if (isHorizontal(segs[i].edge_class) == vertical) {
       ends.add(segs[i].start_px, static_cast<int>(2 * i));
@@ -189,7 +192,7 @@ std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>
                                                   const DetectorOptions& options) {
   const std::vector<Junction> h = findJunctions(segments, true, options);
   const std::vector<Junction> v = findJunctions(segments, false, options);
-  PointBuckets v_points(kBucketCell);
+  PointBuckets v_points(kBucketCell, v.size());
   for (size_t i = 0; i < v.size(); ++i) v_points.add(v[i].point_px, static_cast<int>(i));
   v_points.finish();
   struct Match {
@@ -198,6 +201,7 @@ std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>
     cv::Point2d point;
   };
   std::vector<Match> matches;
+  matches.reserve(h.size());
   for (size_t ih = 0; ih < h.size(); ++ih) {
     const Junction& jh = h[ih];
     const bool positive = isPositive(segments[jh.first].edge_class);
@@ -217,7 +221,9 @@ std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>
   }
   std::sort(matches.begin(), matches.end(), [](const Match& l, const Match& r) { return l.distance < r.distance; });
   std::vector<bool> h_used(h.size(), false), v_used(v.size(), false);
+  // At most one corner per H junction and per V junction: the list is sized once.
   std::vector<CornerCandidate> corners;
+  corners.reserve(h.size() + v.size());
   for (const Match& m : matches) {
     if (h_used[m.h] || v_used[m.v]) continue;
     h_used[m.h] = v_used[m.v] = true;
