@@ -13,6 +13,7 @@
 
 #include "oneshot_calib/detection/corner_graph.h"
 #include "oneshot_calib/detection/corner_refiner.h"
+#include "oneshot_calib/detection/detector_thread_pool.h"
 #include "oneshot_calib/detection/edge_pixels.h"
 #include "oneshot_calib/detection/edge_segments.h"
 #include "oneshot_calib/errors.h"
@@ -63,9 +64,12 @@ class ImageBlock {
 
 struct DetectorWorkspace {
   std::mutex in_use;
+  DetectorThreadPool pool;  ///< helper threads of every stage, kept between calls
   ImageBlock block;  ///< holds the images of gradients and edges.index
   ImageGradients gradients;
   EdgePixels edges;
+  std::vector<std::vector<EdgePixel>> edge_bands;  ///< band k > 0's edge pixels (band 0 writes edges.pixels)
+  std::vector<size_t> band_offsets;                 ///< where band k's edge pixels go in edges.pixels
   EdgeSegmentBuffers segment_buffers;
   std::vector<EdgeSegment> segments;
   std::vector<CornerRefiner::Workspace> refiners;  ///< one per thread
@@ -109,17 +113,36 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   std::unique_lock<std::mutex> kept(workspace_->in_use, std::try_to_lock);
   DetectorWorkspace own;
   DetectorWorkspace& ws = kept.owns_lock() ? *workspace_ : own;
-  if (!grey.empty())
-    ws.block.assign(grey.size(), {{&ws.gradients.smoothed, CV_32FC1},
-                                  {&ws.gradients.gx, CV_32FC1},
-                                  {&ws.gradients.gy, CV_32FC1},
-                                  {&ws.gradients.magnitude, CV_32FC1},
-                                  {&ws.edges.index, CV_32SC1}});
+  checkGreyImage(grey);
+  ws.block.assign(grey.size(), {{&ws.gradients.smoothed, CV_32FC1},
+                                {&ws.gradients.gx, CV_32FC1},
+                                {&ws.gradients.gy, CV_32FC1},
+                                {&ws.gradients.magnitude, CV_32FC1},
+                                {&ws.edges.index, CV_32SC1}});
+  // Stages 1 and 2 in horizontal bands, one per thread; each step reads the previous
+  // step's rows around its band, so the threads meet between steps.
+  const int bands = threadCount(options_.detector_threads, static_cast<size_t>(grey.rows));
+  const auto band = [&](int k) { return cv::Range(grey.rows * k / bands, grey.rows * (k + 1) / bands); };
   const ImageGradients& gradients = ws.gradients;
-  computeImageGradients(grey, options_.gaussian_sigma_px, &ws.gradients);
+  for (const GradientStep step : {GradientStep::Convert, GradientStep::Smooth, GradientStep::Differentiate})
+    ws.pool.run(bands, [&](int k) { computeImageGradientRows(grey, options_.gaussian_sigma_px, step, band(k), &ws.gradients); });
   t.gradients_ms = lapMs(&clock);
   const EdgePixels& edges = ws.edges;
-  extractEdgePixels(gradients, options_.min_gradient, &ws.edges);
+  ws.edge_bands.resize(static_cast<size_t>(bands));
+  const auto band_pixels = [&](int k) { return k == 0 ? &ws.edges.pixels : &ws.edge_bands[k]; };
+  ws.pool.run(bands, [&](int k) {
+    extractEdgePixelRows(gradients, options_.min_gradient, band(k), band_pixels(k), &ws.edges.index);
+  });
+  ws.band_offsets.resize(static_cast<size_t>(bands));
+  size_t edge_count = 0;
+  for (int k = 0; k < bands; ++k) {
+    ws.band_offsets[k] = edge_count;
+    edge_count += band_pixels(k)->size();
+  }
+  ws.edges.pixels.resize(edge_count);
+  ws.pool.run(bands, [&](int k) {
+    if (k > 0) placeEdgePixelRows(ws.edge_bands[k], ws.band_offsets[k], &ws.edges);
+  });
   t.edge_pixels_ms = lapMs(&clock);
   groupEdgeSegments(edges, options_.min_segment_length_px, &ws.segment_buffers, &ws.segments);
   const std::vector<EdgeSegment>& segments = ws.segments;
@@ -141,10 +164,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
     for (size_t i = next++; i < candidates.size(); i = next++)
       dropped[i] = !refiner.refine(candidates[i], &refined[i], workspace);
   };
-  std::vector<std::thread> helpers;
-  for (int k = 1; k < threads; ++k) helpers.emplace_back(work, &ws.refiners[k]);
-  work(&ws.refiners[0]);
-  for (std::thread& helper : helpers) helper.join();
+  ws.pool.run(threads, [&](int k) { work(&ws.refiners[k]); });
   t.refine_ms = lapMs(&clock);
   ws.dropped_flags.assign(dropped.begin(), dropped.end());
   linkCornerCandidates(&candidates, ws.dropped_flags, segments.size());

@@ -57,8 +57,9 @@ struct DetectorOptions {
   /// Smallest board returned [inner corners].
   int min_rows = 3;
   int min_cols = 3;
-  /// Threads refining the corner candidates; 0: one per core. The output is the same
-  /// for any number of threads.
+  /// Threads of the detector: stages 1 and 2 in horizontal bands, stage 6 one
+  /// candidate at a time; 0: one per core. The output is the same, to the last bit,
+  /// for any number of threads. The helper threads are kept between calls.
   int detector_threads = 0;
   /// The grid-consistency stage (with repair_grid_outliers).
   GridConsistencyOptions grid_consistency;
