@@ -119,35 +119,35 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
                                 {&ws.gradients.gy, CV_32FC1},
                                 {&ws.gradients.magnitude, CV_32FC1},
                                 {&ws.edges.index, CV_32SC1}});
-  // Stages 1 and 2 in horizontal bands, one per thread; each step reads the previous
-  // step's rows around its band, so the threads meet between steps.
-  const int bands = threadCount(options_.detector_threads, static_cast<size_t>(grey.rows));
-  const auto band = [&](int k) { return cv::Range(grey.rows * k / bands, grey.rows * (k + 1) / bands); };
+  // Stages 1 and 2 in horizontal bands of rows, one per worker thread; each step reads
+  // the previous step's rows around its band, so the threads meet between steps.
+  const int workers = threadCount(options_.detector_threads, static_cast<size_t>(grey.rows));
+  const auto band = [&](int k) { return cv::Range(grey.rows * k / workers, grey.rows * (k + 1) / workers); };
   const ImageGradients& gradients = ws.gradients;
   for (const GradientStep step : {GradientStep::Convert, GradientStep::Smooth, GradientStep::Differentiate})
-    ws.pool.run(bands, [&](int k) { computeImageGradientRows(grey, options_.gaussian_sigma_px, step, band(k), &ws.gradients); });
+    ws.pool.run(workers, [&](int k) { computeImageGradientRows(grey, options_.gaussian_sigma_px, step, band(k), &ws.gradients); });
   t.gradients_ms = lapMs(&clock);
   const EdgePixels& edges = ws.edges;
-  ws.edge_bands.resize(static_cast<size_t>(bands));
+  ws.edge_bands.resize(static_cast<size_t>(workers));
   const auto band_pixels = [&](int k) { return k == 0 ? &ws.edges.pixels : &ws.edge_bands[k]; };
-  ws.pool.run(bands, [&](int k) {
+  ws.pool.run(workers, [&](int k) {
     extractEdgePixelRows(gradients, options_.min_gradient, band(k), band_pixels(k), &ws.edges.index);
   });
-  ws.band_offsets.resize(static_cast<size_t>(bands));
+  ws.band_offsets.resize(static_cast<size_t>(workers));
   size_t edge_count = 0;
-  for (int k = 0; k < bands; ++k) {
+  for (int k = 0; k < workers; ++k) {
     ws.band_offsets[k] = edge_count;
     edge_count += band_pixels(k)->size();
   }
   ws.edges.pixels.resize(edge_count);
-  ws.pool.run(bands, [&](int k) {
+  ws.pool.run(workers, [&](int k) {
     if (k > 0) placeEdgePixelRows(ws.edge_bands[k], ws.band_offsets[k], &ws.edges);
   });
   t.edge_pixels_ms = lapMs(&clock);
-  groupEdgeSegments(edges, options_.min_segment_length_px, &ws.segment_buffers, &ws.segments);
+  groupEdgeSegments(edges, options_.min_segment_length_px, &ws.segment_buffers, &ws.segments, &ws.pool, workers);
   const std::vector<EdgeSegment>& segments = ws.segments;
   t.segments_ms = lapMs(&clock);
-  std::vector<CornerCandidate> candidates = findCornerCandidates(segments, options_);
+  std::vector<CornerCandidate> candidates = findCornerCandidates(segments, options_, &ws.pool, workers);
   t.candidates_ms = lapMs(&clock);
 
   // Each candidate refines on its own: the threads take the next one in turn and the

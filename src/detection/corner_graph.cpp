@@ -189,9 +189,15 @@ void addThreeSegmentCorners(const std::vector<EdgeSegment>& segs, const std::vec
 }  // namespace
 
 std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>& segments,
-                                                  const DetectorOptions& options) {
-  const std::vector<Junction> h = findJunctions(segments, true, options);
-  const std::vector<Junction> v = findJunctions(segments, false, options);
+                                                  const DetectorOptions& options, DetectorThreadPool* pool,
+                                                  int threads) {
+  std::vector<Junction> h, v;
+  const auto search = [&](int k) {
+    if (k == 0) h = findJunctions(segments, true, options);
+    if (k == 1 || threads < 2 || pool == nullptr) v = findJunctions(segments, false, options);
+  };
+  if (threads >= 2 && pool != nullptr) pool->run(2, search);
+  else search(0);
   PointBuckets v_points(kBucketCell, v.size());
   for (size_t i = 0; i < v.size(); ++i) v_points.add(v[i].point_px, static_cast<int>(i));
   v_points.finish();

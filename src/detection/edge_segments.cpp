@@ -1,5 +1,6 @@
 #include "oneshot_calib/detection/edge_segments.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -76,7 +77,7 @@ std::vector<EdgeSegment> groupEdgeSegments(const EdgePixels& edges, double min_l
 }
 
 void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmentBuffers* b,
-                       std::vector<EdgeSegment>* segments) {
+                       std::vector<EdgeSegment>* segments, DetectorThreadPool* pool, int threads) {
   const int n = static_cast<int>(edges.pixels.size());
   std::vector<int>& parent = b->parent;
   parent.resize(static_cast<size_t>(n));
@@ -118,9 +119,17 @@ void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmen
     }
     groups[segment_of_root[r]].pixels.push_back(i);
   }
+  // Thread k fits the k-th block of groups.
+  const int fitters = pool != nullptr ? std::max(threads, 1) : 1;
+  if (b->core_pixels.size() < static_cast<size_t>(fitters)) b->core_pixels.resize(static_cast<size_t>(fitters));
+  const auto fit = [&](int k) {
+    const size_t begin = group_count * k / fitters, end = group_count * (k + 1) / fitters;
+    for (size_t g = begin; g < end; ++g) fitSegment(edges, &groups[g], &b->core_pixels[k]);
+  };
+  if (fitters > 1) pool->run(fitters, fit);
+  else fit(0);
   size_t kept = 0;
   for (size_t g = 0; g < group_count; ++g) {
-    fitSegment(edges, &groups[g], &b->core_pixels);
     if (groups[g].length_px < min_length_px) continue;
     if (kept == segments->size()) {
       if (b->spare.empty()) {

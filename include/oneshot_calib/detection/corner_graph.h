@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "oneshot_calib/detection/board_detector.h"
+#include "oneshot_calib/detection/detector_thread_pool.h"
 #include "oneshot_calib/detection/edge_segments.h"
 
 namespace oneshot_calib::core {
@@ -25,9 +26,11 @@ struct CornerCandidate {
 /// Finds X-junctions among the segments (options: max_end_gap_ratio,
 /// max_segment_length_ratio, max_collinear_angle_deg). Each segment end takes part
 /// in at most one corner. Where a junction finds no partner junction, a single
-/// perpendicular segment ending at it makes a three-segment corner.
+/// perpendicular segment ending at it makes a three-segment corner. With a pool and
+/// threads > 1, the H and the V junctions are searched on two threads (the same output).
 std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>& segments,
-                                                  const DetectorOptions& options);
+                                                  const DetectorOptions& options, DetectorThreadPool* pool = nullptr,
+                                                  int threads = 1);
 
 /// Sets right_neighbour / down_neighbour: two corners are neighbours when one's
 /// right (down) segment is the other's left (up) segment. Candidates flagged in

@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "oneshot_calib/detection/detector_thread_pool.h"
 #include "oneshot_calib/detection/edge_pixels.h"
 
 namespace oneshot_calib::core {
@@ -29,13 +30,15 @@ std::vector<EdgeSegment> groupEdgeSegments(const EdgePixels& edges, double min_l
 /// the output segments of earlier calls beyond the current output's size, all with
 /// their pixel lists' memory, so that a call on a similar image allocates nothing.
 struct EdgeSegmentBuffers {
-  std::vector<int> parent, size_of_root, segment_of_root, core_pixels;
+  std::vector<int> parent, size_of_root, segment_of_root;
+  std::vector<std::vector<int>> core_pixels;  ///< one per thread
   std::vector<EdgeSegment> groups;
   std::vector<EdgeSegment> spare;
 };
 /// The same into *segments (replacing its contents; its elements' memory is reused),
-/// in the given buffers.
+/// in the given buffers. With a pool and threads > 1, the groups' line fits are split
+/// among that many threads (each group's fit is its own: the same output).
 void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmentBuffers* buffers,
-                       std::vector<EdgeSegment>* segments);
+                       std::vector<EdgeSegment>* segments, DetectorThreadPool* pool = nullptr, int threads = 1);
 
 }  // namespace oneshot_calib::core
