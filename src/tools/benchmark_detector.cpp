@@ -14,6 +14,7 @@
 // 1 a target missed (or another failure), 2 bad arguments.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -102,6 +103,14 @@ std::vector<Condition> withTargets(const std::vector<tools::ImagingCondition>& i
 /// KITTI's garage frame (../shared/data/README.md): board sizes as (short, long) side.
 const std::vector<std::pair<int, int>> kKittiBoardSizes = {{7, 11}, {7, 11}, {5, 15}, {5, 7}, {5, 7}, {5, 7},
                                                            {5, 7},  {5, 7},  {5, 7},  {5, 7}, {5, 7}, {5, 7}};
+
+/// CPU time of every thread of this process so far [ms]: unlike wall time, about
+/// the same on a loaded machine (each thread is only charged while it runs).
+double processCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
 
 template <typename F>
 double elapsedMs(F&& f) {
@@ -276,6 +285,7 @@ struct SpeedRow {
   std::string image;
   int threads = 1;
   double cold_ms = 0.0, warm_ms = 0.0, pass_ms = 0.0;
+  double warm_cpu_ms = 0.0, pass_cpu_ms = 0.0;  ///< medians of the same calls' CPU time
   long cold_faults = 0;
   double warm_faults = 0.0;  ///< per call
   core::DetectorTimings cold_stages;  ///< of the first call
@@ -293,19 +303,25 @@ SpeedRow measureSpeed(const std::string& name, const cv::Mat& image, int threads
   long faults = pageFaults();
   row.cold_ms = elapsedMs([&] { detector.detect(image, &row.cold_stages); });
   row.cold_faults = pageFaults() - faults;
-  std::vector<double> pass_ms, detect_ms;
+  std::vector<double> pass_ms, detect_ms, pass_cpu_ms, detect_cpu_ms;
   std::vector<core::DetectorTimings> stages(kSpeedRuns);
   long warm_faults = 0;
   tools::GradientPassImages pass_images;
   tools::gradientPass(image, &pass_images);
   for (int i = 0; i < kSpeedRuns; ++i) {
+    double cpu = processCpuMs();
     pass_ms.push_back(elapsedMs([&] { tools::gradientPass(image, &pass_images); }));
+    pass_cpu_ms.push_back(processCpuMs() - cpu);
     faults = pageFaults();
+    cpu = processCpuMs();
     detect_ms.push_back(elapsedMs([&] { detector.detect(image, &stages[i]); }));
+    detect_cpu_ms.push_back(processCpuMs() - cpu);
     warm_faults += pageFaults() - faults;
   }
   row.pass_ms = median(pass_ms);
   row.warm_ms = median(detect_ms);
+  row.pass_cpu_ms = median(pass_cpu_ms);
+  row.warm_cpu_ms = median(detect_cpu_ms);
   row.warm_faults = static_cast<double>(warm_faults) / kSpeedRuns;
   const auto stage = [&](double core::DetectorTimings::*field) {
     std::vector<double> v;
@@ -342,6 +358,11 @@ std::vector<SpeedRow> printSpeed(const std::vector<std::pair<std::string, cv::Ma
     std::printf("| %s | %d | %.2f ms | %.2f ms | %ld | %.2f ms | %.1f | %.2f | %.2f | %s |\n", r.image.c_str(),
                 r.threads, r.pass_ms, r.cold_ms, r.cold_faults, r.warm_ms, r.warm_faults, r.ratio(),
                 r.cold_ms / r.warm_ms, stage_columns(r.stages).c_str());
+  std::printf("\nCPU time of the same warm calls (all threads; medians), robust to other processes' load:\n\n"
+              "| image | threads | gradient pass CPU | warm CPU | warm CPU / pass CPU |\n| --- | --- | --- | --- | --- |\n");
+  for (const SpeedRow& r : rows)
+    std::printf("| %s | %d | %.2f ms | %.2f ms | %.2f |\n", r.image.c_str(), r.threads, r.pass_cpu_ms, r.warm_cpu_ms,
+                r.warm_cpu_ms / r.pass_cpu_ms);
   std::printf("\nFirst calls by stage [ms]:\n\n| image | threads | gradients | edge pixels | segments | candidates | "
               "refine | boards |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const SpeedRow& r : rows)
