@@ -70,7 +70,9 @@ target_link_libraries(oneshot_calib_nodelets PUBLIC oneshot_calib_ros)
 # oneshot_calib_tool_support: the command line, image files, plots and progress bars (core only).
 add_library(oneshot_calib_tool_support src/tools/support/command_line.cpp src/tools/support/fault_injection.cpp
   src/tools/support/image_sources.cpp src/tools/support/line_plot.cpp src/tools/support/progress_bar.cpp
-  src/tools/support/sequence_tracker.cpp src/tools/support/stereo_frame_source.cpp)
+  src/tools/support/sequence_tracker.cpp src/tools/support/stereo_frame_source.cpp
+  src/tools/support/stage_execution.cpp src/tools/support/heat_map.cpp src/tools/support/kitti_odometry_sequences.cpp
+  src/tools/support/refinement_drives.cpp src/tools/support/drive_track_cache.cpp)
 target_link_libraries(oneshot_calib_tool_support PUBLIC oneshot_calib_core)
 # oneshot_calib_tool_bag: stereo pairs in rosbags (rosbag API, no master) and the
 # calibration's input from images, drives, bags or detections.
@@ -102,6 +104,7 @@ endforeach()
 # Benchmarks (benchmark_*) are built for developers and not installed.
 set(TOOL_LIBS_calibrate oneshot_calib_tool_bag)
 set(TOOL_LIBS_sensitivity oneshot_calib_tool_bag)
+set(TOOL_LIBS_refine_calibration oneshot_calib_tool_bag)
 set(TOOL_LIBS_synth_scene oneshot_calib_tool_synthetic oneshot_calib_tool_bag)
 set(TOOL_LIBS_synth_drive oneshot_calib_tool_synthetic oneshot_calib_tool_bag)
 set(TOOL_LIBS_evaluate_detections oneshot_calib_sim)

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "oneshot_calib/calibration/calibration_options_schema.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/io/option_schema.h"
 
@@ -80,6 +81,18 @@ CandidateResult parseResultText(const std::string& text, std::string* inputs_has
   }
   if (!has_candidate || !has_inputs) throw InvalidInputError("a result needs the lines candidate: and inputs:");
   return result;
+}
+
+FixedParameters fixedWithCandidate(FixedParameters fixed, const Candidate& candidate) {
+  FixedParameters added;
+  if (!parseOptionText(candidate.text(), &added))
+    throw InvalidInputError("candidate " + candidate.text() + " names a parameter that cannot be fixed");
+  for (int i = 0; i < kNumIntrinsics; ++i) {
+    if (added.left.values[i]) fixed.left.values[i] = added.left.values[i];
+    if (added.right.values[i]) fixed.right.values[i] = added.right.values[i];
+  }
+  if (added.baseline_m) fixed.baseline_m = added.baseline_m;
+  return fixed;
 }
 
 }  // namespace oneshot_calib::core

@@ -21,19 +21,6 @@ std::string leftParameterName(const std::string& name) {
   return "left." + name.substr(0, name.size() - 1);
 }
 
-/// `fixed` with the candidate's values fixed too.
-FixedParameters withCandidate(FixedParameters fixed, const Candidate& candidate) {
-  FixedParameters added;
-  if (!parseOptionText(candidate.text(), &added))
-    throw InvalidInputError("candidate " + candidate.text() + " names a parameter that cannot be fixed");
-  for (int i = 0; i < kNumIntrinsics; ++i) {
-    if (added.left.values[i]) fixed.left.values[i] = added.left.values[i];
-    if (added.right.values[i]) fixed.right.values[i] = added.right.values[i];
-  }
-  if (added.baseline_m) fixed.baseline_m = added.baseline_m;
-  return fixed;
-}
-
 /// What the solver minimises: the sum of the squared whitened residuals.
 double cost(const CalibrationResult& result) {
   return result.residual_variance * (result.num_residuals - result.num_free_parameters);
@@ -87,7 +74,7 @@ double SensitivityAnalysis::freeSigma(const std::string& name) const {
 CandidateResult SensitivityAnalysis::evaluate(const Candidate& candidate, const CalibrationResult& start,
                                               CalibrationResult* solution) const {
   CalibrationProblem problem = problem_;
-  problem.options.fixed = withCandidate(problem_.options.fixed, candidate);
+  problem.options.fixed = fixedWithCandidate(problem_.options.fixed, candidate);
   const CalibrationResult result = StereoCalibrator().calibrateFrom(problem, start);
   CandidateResult record;
   record.candidate = candidate;

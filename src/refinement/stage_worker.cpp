@@ -4,17 +4,23 @@
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/refinement/calibration_inputs.h"
+#include "oneshot_calib/refinement/grid_inputs.h"
 #include "oneshot_calib/refinement/sensitivity_analysis.h"
 
 namespace oneshot_calib::core {
 
 CandidateEvaluator stageEvaluator(const CandidateStage& stage) {
-  if (stage.worker != kSensitivityWorker)
+  const bool grid = stage.worker == kGridWorker;
+  if (stage.worker != kSensitivityWorker && !grid)
     throw InvalidInputError("stage " + stage.name + ": unknown worker kind '" + stage.worker + "'");
-  const std::string hash = calibrationInputsHash(stage.inputs_dir);
+  const std::string hash = grid ? gridInputsHash(stage.inputs_dir) : calibrationInputsHash(stage.inputs_dir);
   if (hash != stage.inputs_hash)
     throw IoError(stage.inputs_dir + ": the inputs have hash " + hash + ", stage " + stage.name + " expects " +
                   stage.inputs_hash);
+  if (grid) {
+    const auto evaluator = loadGridEvaluator(stage.inputs_dir);
+    return [evaluator](const Candidate& candidate) { return evaluator->evaluate(candidate); };
+  }
   const auto analysis = std::make_shared<const SensitivityAnalysis>(readCalibrationInputs(stage.inputs_dir));
   return [analysis](const Candidate& candidate) { return analysis->evaluate(candidate); };
 }

@@ -4,8 +4,6 @@
 // The points run one after another, each warm-started from its neighbour, or as
 // candidates of a refinement stage (--executor local|slurm, cached in --cache), each
 // from the free solution. docs/refinement.md. No ROS master needed.
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -16,7 +14,6 @@
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/io/text_file.h"
 #include "oneshot_calib/refinement/calibration_inputs.h"
-#include "oneshot_calib/refinement/local_executor.h"
 #include "oneshot_calib/refinement/sensitivity_options_schema.h"
 #include "oneshot_calib/refinement/slurm_options_schema.h"
 #include "oneshot_calib/refinement/stage_worker.h"
@@ -25,6 +22,7 @@
 #include "support/image_sources.h"
 #include "support/line_plot.h"
 #include "support/progress_bar.h"
+#include "support/stage_execution.h"
 
 using namespace oneshot_calib;
 namespace fs = std::filesystem;
@@ -53,43 +51,11 @@ tools::ToolUsage usage() {
   return usage;
 }
 
-/// The refine_worker binary beside this one.
-std::string workerPath() {
-  return (fs::canonical("/proc/self/exe").parent_path() / "refine_worker").string();
-}
-
-/// The problem written into the cache's inputs/HASH/ and read back from there (what
-/// every worker reads); sets *stage's inputs.
-core::CalibrationProblem stagedProblem(const core::CalibrationProblem& problem, const std::string& cache,
-                                       core::CandidateStage* stage) {
-  const fs::path inputs = fs::path(cache) / "inputs";
-  const fs::path temporary = inputs / ("tmp." + std::to_string(getpid()));
-  const std::string hash = core::writeCalibrationInputs(temporary.string(), problem);
-  const fs::path final_dir = inputs / hash;
-  std::error_code error;
-  if (fs::exists(final_dir)) {
-    fs::remove_all(temporary, error);
-  } else {
-    fs::rename(temporary, final_dir, error);
-    if (error && !fs::exists(final_dir)) throw core::IoError(final_dir.string() + ": cannot create");
-    fs::remove_all(temporary, error);
-  }
-  stage->inputs_dir = fs::absolute(final_dir).string();
-  stage->inputs_hash = hash;
-  return core::readCalibrationInputs(stage->inputs_dir);
-}
-
 std::vector<core::CandidateResult> runStage(const tools::CommandLine& args, const std::string& executor,
                                             const core::CandidateStage& stage) {
   const core::CandidateCache cache(fs::absolute(args.value("cache")).string(), stage.inputs_hash);
-  std::unique_ptr<core::CandidateExecutor> run;
-  if (executor == "local") {
-    run = std::make_unique<core::LocalExecutor>(core::stageEvaluator(stage), args.integer("jobs", 1, 1));
-  } else {
-    core::SlurmOptions slurm;
-    args.apply(&slurm);
-    run = std::make_unique<core::SlurmExecutor>(slurm, std::vector<std::string>{workerPath()});
-  }
+  const std::unique_ptr<core::CandidateExecutor> run =
+      tools::makeExecutor(args, executor, executor == "local" ? core::stageEvaluator(stage) : core::CandidateEvaluator());
   std::vector<core::CandidateResult> results = run->run(stage, cache, tools::printProgress);
   std::printf("cache %s: %d evaluations recorded for inputs %s\n", cache.dir().c_str(), cache.evaluationCount(),
               stage.inputs_hash.c_str());
@@ -163,7 +129,12 @@ int run(const tools::CommandLine& args) {
   core::CandidateStage stage;
   stage.name = "sensitivity_" + name;
   stage.worker = core::kSensitivityWorker;
-  if (executor != "none") problem = stagedProblem(problem, args.value("cache"), &stage);
+  if (executor != "none") {
+    tools::stageInputs(
+        args.value("cache"), [&](const std::string& dir) { return core::writeCalibrationInputs(dir, problem); },
+        &stage);
+    problem = core::readCalibrationInputs(stage.inputs_dir);  // what every worker reads
+  }
   const core::SensitivityAnalysis analysis(problem);
   std::vector<double> values;
   try {

@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "oneshot_calib/calibration/calibration_problem.h"
+
 namespace oneshot_calib::core {
 
 /// Named parameter values, e.g. {{"fx0", 983.5}, {"baseline_m", 0.537}}; the names are
@@ -20,6 +22,10 @@ struct Candidate {
 
 /// Parses Candidate::text(); throws InvalidInputError for anything else.
 Candidate parseCandidate(const std::string& text);
+
+/// `fixed` with the candidate's values held too (they win over fixed's own). Throws
+/// InvalidInputError when the candidate names a parameter that cannot be fixed.
+FixedParameters fixedWithCandidate(FixedParameters fixed, const Candidate& candidate);
 
 /// What a worker computed for a candidate: named numbers in the worker's order, or
 /// the reason the evaluation failed (e.g. a degenerate calibration at that point).

@@ -5,7 +5,8 @@
 ///
 /// Worker kinds: "sensitivity" (inputs: calibration_inputs.h; a candidate is the value
 /// of the probed parameter, evaluated by SensitivityAnalysis from the free solution).
-/// The grid search of fx, cx, cy and the baseline against odometry adds its own kind.
+/// "grid" (inputs: grid_inputs.h; a candidate holds fx0, cx0, cy0 and baseline_m,
+/// evaluated by OdometryCandidateEvaluator: re-solve, rectify, cached-track odometry).
 #include <string>
 
 #include "oneshot_calib/refinement/candidate_executor.h"
@@ -13,6 +14,7 @@
 namespace oneshot_calib::core {
 
 constexpr const char* kSensitivityWorker = "sensitivity";
+constexpr const char* kGridWorker = "grid";
 
 /// The evaluator of stage.worker on stage.inputs_dir. Throws InvalidInputError for an
 /// unknown kind, IoError when the inputs cannot be read or their hash is not

@@ -44,6 +44,8 @@ class ToolUsage {
   /// "--name VALUE"; default_text shown in the help ("" for none).
   ToolUsage& option(const std::string& name, const std::string& value_name, const std::string& help,
                     const std::string& default_text = "");
+  /// "--name VALUE" that may be given several times (CommandLine::values).
+  ToolUsage& repeatable(const std::string& name, const std::string& value_name, const std::string& help);
   /// "--name" without a value.
   ToolUsage& flag(const std::string& name, const std::string& help);
   /// Between min_count and max_count positional arguments (default none).
@@ -87,6 +89,7 @@ class ToolUsage {
   std::vector<Entry> entries_;
   std::vector<std::pair<std::string, std::vector<core::OptionDoc>>> groups_;
   std::set<std::string> schema_names_;
+  std::set<std::string> repeatable_;
   std::map<std::string, Alias> aliases_;
   int min_positionals_ = 0;
   int max_positionals_ = 0;
@@ -107,6 +110,8 @@ class CommandLine {
   /// The option's value; throws UsageError if it was not given.
   const std::string& value(const std::string& name) const;
   std::string valueOr(const std::string& name, const std::string& fallback) const;
+  /// Every value of a repeatable option, in order (empty if not given).
+  std::vector<std::string> values(const std::string& name) const;
   /// The option's value as a number; throws UsageError if it is not one.
   double number(const std::string& name, double fallback) const;
   /// The option's value as an integer of at least min_value; throws UsageError otherwise.
@@ -135,6 +140,7 @@ class CommandLine {
   std::map<std::string, std::string> schemaValues() const;
 
   std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string>> repeated_;
   std::map<std::string, std::string> config_;
   std::vector<std::string> positionals_;
 };

@@ -1,0 +1,233 @@
+// refine_calibration: the grid search of the left camera's fx, cx, cy and the baseline
+// against odometry error (issue 11, the paper's refinement): each candidate holds the
+// four at grid values around the one-shot solution (or --start), re-solves the rest of
+// the rig and runs the cached-track odometry on every training drive. Candidates are
+// cached in --cache (resumable), evaluated by threads or a Slurm job array.
+// docs/refinement.md. No ROS master needed.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "oneshot_calib/calibration/calibration_options_schema.h"
+#include "oneshot_calib/calibration/stereo_calibrator.h"
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/io/calibration_output_options_schema.h"
+#include "oneshot_calib/io/kitti_calibration.h"
+#include "oneshot_calib/io/kitti_odometry_calibration.h"
+#include "oneshot_calib/io/stereo_calibration_file.h"
+#include "oneshot_calib/io/text_file.h"
+#include "oneshot_calib/odometry/odometry_options_schema.h"
+#include "oneshot_calib/refinement/grid_inputs.h"
+#include "oneshot_calib/refinement/grid_search_options_schema.h"
+#include "oneshot_calib/refinement/grid_search_report.h"
+#include "oneshot_calib/refinement/slurm_options_schema.h"
+#include "oneshot_calib/refinement/stage_worker.h"
+#include "support/calibration_input.h"
+#include "support/command_line.h"
+#include "support/drive_track_cache.h"
+#include "support/heat_map.h"
+#include "support/image_sources.h"
+#include "support/progress_bar.h"
+#include "support/refinement_drives.h"
+#include "support/stage_execution.h"
+
+using namespace oneshot_calib;
+namespace fs = std::filesystem;
+
+namespace {
+
+tools::ToolUsage usage() {
+  tools::ToolUsage usage(
+      "refine_calibration (--left L.png --right R.png | --kitti-raw CALIB_DRIVE | --bag BAG --left-topic T "
+      "--right-topic T | --detections LEFT.json,RIGHT.json) (--square M | --boards FILE.yaml) (--drive DIR [--drive "
+      "DIR ...] | --kitti-raw-root DIR --sequences 00,05 --gt-poses DIR) [--start CALIB] [--search "
+      "coarse-to-fine|full|coordinate] [--range-px 10] [--step-px 1] [--baseline-range-mm 10] [--baseline-step-mm 1] "
+      "[--executor local|slurm] [--jobs N] [--cache DIR] --out DIR",
+      "Grid search of the left camera's fx, cx, cy and the baseline against the odometry error on training\n"
+      "drives with ground truth: each candidate holds the four fixed, re-solves the rest of the rig from the\n"
+      "one-shot input and runs the cached-track stereo odometry. Writes DIR/summary.yaml, DIR/candidates.csv,\n"
+      "DIR/heatmap_fx_cx.png, DIR/heatmap_cx_cy.png, the refined calibration in DIR/refined/ and\n"
+      "DIR/refined_calib.txt (KITTI odometry P0/P1); prints start against refined per drive.");
+  tools::addCalibrationInputOptions(usage);
+  tools::addRefinementDriveOptions(usage)
+      .option("start", "CALIB",
+              "centre the grid on this calibration (KITTI calib_cam_to_cam.txt or left.yaml,right.yaml) instead of "
+              "the one-shot solution; the tracks are made under it")
+      .option("odometry", "builtin", "the odometry scoring each candidate: the cached-track back end", "builtin")
+      .option("out", "DIR", "output folder, created if missing (required)")
+      .option("executor", "local|slurm", "threads of this machine, or one Slurm job array per batch", "local")
+      .option("jobs", "N", "threads of --executor local", "1")
+      .option("cache", "DIR", "candidate and front-end cache (shared by every node for slurm)", "DIR/cache")
+      .alias("square", "square_m", "M")
+      .alias("range-px", "range_px", "PX")
+      .alias("step-px", "step_px", "PX")
+      .alias("baseline-range-mm", "baseline_range_mm", "MM")
+      .alias("baseline-step-mm", "baseline_step_mm", "MM")
+      .options("grid search options", core::GridSearchOptions())
+      .options("calibration options", core::CalibrationOptions())
+      .options("output options", core::CalibrationOutputOptions())
+      .options("odometry front end options", core::OdometryFrontEndOptions())
+      .options("odometry back end options", core::OdometryBackEndOptions())
+      .options("Slurm options (--executor slurm)", core::SlurmOptions());
+  return usage;
+}
+
+/// The reference calibration written as a KITTI file in CACHE/references/ and read back,
+/// so that the driver, the track headers and every worker use the same numbers.
+std::string storedReference(const core::StereoCalibration& calibration, const std::string& cache) {
+  const fs::path dir = fs::path(cache) / "references";
+  const std::string temporary = (dir / ("tmp." + std::to_string(getpid()) + ".txt")).string();
+  tools::makeDirectories(dir.string());
+  core::KittiCalibration kitti;
+  kitti.calib_time = "01-Jan-2000 00:00:00";
+  kitti.stereo = calibration;
+  core::writeKittiCalibration(temporary, kitti);
+  const std::string text = core::readTextFile(temporary);
+  std::error_code error;
+  fs::remove(temporary, error);
+  const std::string path = (dir / (core::contentHash(text) + ".txt")).string();
+  if (!fs::exists(path)) core::writeTextFile(path, text);
+  return path;
+}
+
+/// The objective over the slice of the evaluated candidates through `best` in which
+/// only the parameters x and y (indices into gridParameterNames) vary.
+cv::Mat sliceHeatMap(const core::GridSearchOutcome& outcome, int x, int y, core::SearchObjective objective) {
+  std::vector<tools::HeatCell> cells;
+  for (const core::CandidateResult& r : outcome.evaluated) {
+    bool in_slice = true;
+    for (int d = 0; d < 4; ++d)
+      if (d != x && d != y && r.candidate.values[d].second != outcome.best.candidate.values[d].second) in_slice = false;
+    if (!in_slice) continue;
+    cells.push_back({r.candidate.values[x].second, r.candidate.values[y].second,
+                     r.failed() ? NAN : core::objectiveValue(r, objective)});
+  }
+  const char* names[] = {"left fx [px]", "left cx [px]", "left cy [px]", "baseline [m]"};
+  return tools::drawHeatMap(cells,
+                            {std::string(objective == core::SearchObjective::r_err ? "r_err [deg/100m]" : "t_err [%]") +
+                                 " through the best (red frame)",
+                             names[x], names[y]},
+                            {900, 700});
+}
+
+void printTable(const core::CandidateResult& start, const core::CandidateResult& refined,
+                const std::vector<std::string>& drives) {
+  std::printf("\n| drive | start t_err [%%] | start r_err [deg/100m] | refined t_err [%%] | refined r_err "
+              "[deg/100m] |\n|---|---|---|---|---|\n");
+  for (const std::string& d : drives)
+    std::printf("| %s | %.3f | %.4f | %.3f | %.4f |\n", d.c_str(), start.value("t_err_pct." + d),
+                start.value("r_err_deg_per_100m." + d), refined.value("t_err_pct." + d),
+                refined.value("r_err_deg_per_100m." + d));
+  std::printf("| pooled | %.3f | %.4f | %.3f | %.4f |\n\n", start.value("t_err_pct"),
+              start.value("r_err_deg_per_100m"), refined.value("t_err_pct"), refined.value("r_err_deg_per_100m"));
+  std::printf("| | fx [px] | cx [px] | cy [px] | baseline [m] | RMS [px] |\n|---|---|---|---|---|---|\n");
+  for (const auto* r : {&start, &refined})
+    std::printf("| %s | %.4f | %.4f | %.4f | %.6f | %.5f |\n", r == &start ? "start" : "refined", r->value("fx0"),
+                r->value("cx0"), r->value("cy0"), r->value("baseline_m"), r->value("rms_total_px"));
+  std::printf("reprojection RMS change: %+.2f %%\n",
+              100.0 * (refined.value("rms_total_px") / start.value("rms_total_px") - 1.0));
+}
+
+int run(const tools::CommandLine& args) {
+  const auto started = std::chrono::steady_clock::now();
+  const std::string out = args.value("out");
+  const std::string executor = args.choice("executor", {"local", "slurm"}, "local");
+  args.choice("odometry", {"builtin"}, "builtin");
+  const std::string cache_dir = fs::absolute(args.valueOr("cache", (fs::path(out) / "cache").string())).string();
+  core::CalibrationProblem problem;
+  core::CalibrationOutputOptions output_options;
+  core::GridSearchOptions search_options;
+  core::OdometryFrontEndOptions front_end;
+  core::GridInputs inputs;
+  args.apply(&problem.options);
+  args.apply(&output_options);
+  args.apply(&search_options);
+  args.apply(&front_end);
+  args.apply(&inputs.back_end);
+  const core::GridSearch search = [&] {
+    try {
+      return core::GridSearch(search_options);
+    } catch (const core::InvalidInputError& e) {
+      throw tools::UsageError(e.what());
+    }
+  }();
+  const std::vector<tools::DriveSource> drives = tools::readRefinementDrives(args);
+  problem.boards = tools::readBoardCatalogueOption(args);
+  problem.frames = tools::readCalibrationFrames(args, &problem.stereo);
+  if (!problem.stereo) throw tools::UsageError("the grid search needs both cameras");
+  std::printf("%s", tools::boardCountLine(problem.frames, problem.stereo).c_str());
+
+  core::StereoCalibration reference;
+  if (args.has("start")) {
+    reference = core::readStereoCalibration(args.value("start"));
+  } else {
+    reference.rig = core::StereoCalibrator().calibrate(problem).rig;
+    reference.rectification = core::computeRectification(reference.rig, {output_options.size_rect_px,
+                                                                          output_options.alpha});
+  }
+  inputs.reference_path = storedReference(reference, cache_dir);
+  reference = core::readKittiCalibration(inputs.reference_path).stereo;
+  const std::string reference_text = core::readTextFile(inputs.reference_path);
+  std::vector<std::string> drive_names;
+  for (const tools::DriveSource& drive : drives) {
+    inputs.drives.push_back({drive.name, tools::cachedDriveTracks(drive, reference, reference_text, front_end, cache_dir),
+                             drive.ground_truth_path});
+    drive_names.push_back(inputs.drives.back().name);
+  }
+  inputs.problem = problem;
+
+  core::CandidateStage stage;
+  stage.worker = core::kGridWorker;
+  tools::stageInputs(cache_dir, [&](const std::string& dir) { return core::writeGridInputs(dir, inputs); }, &stage);
+  const auto evaluator = core::loadGridEvaluator(stage.inputs_dir);
+  const core::CandidateCache cache(cache_dir, stage.inputs_hash);
+  const auto run_executor = tools::makeExecutor(
+      args, executor, [evaluator](const core::Candidate& candidate) { return evaluator->evaluate(candidate); });
+  const std::array<double, 4> centre = {reference.rig.left.fx, reference.rig.left.cx, reference.rig.left.cy,
+                                        reference.rig.t_right_left_m.norm()};
+  std::printf("centre: fx %.4f, cx %.4f, cy %.4f px, baseline %.6f m; inputs %s\n", centre[0], centre[1], centre[2],
+              centre[3], stage.inputs_hash.c_str());
+  const core::GridSearchOutcome outcome =
+      search.run(centre, [&](const std::string& name, const std::vector<core::Candidate>& candidates) {
+        core::CandidateStage batch = stage;
+        batch.name = "grid_" + name;
+        batch.candidates = candidates;
+        std::printf("batch %s: %zu candidates\n", name.c_str(), candidates.size());
+        std::fflush(stdout);
+        return run_executor->run(batch, cache, tools::printProgress);
+      });
+
+  tools::makeDirectories(out);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const int evaluated = static_cast<int>(outcome.evaluated.size());
+  core::writeTextFile((fs::path(out) / "summary.yaml").string(),
+                      core::gridSummaryYaml(outcome.start, outcome.best, evaluated, wall_s));
+  core::writeTextFile((fs::path(out) / "candidates.csv").string(),
+                      core::gridCandidatesCsv(outcome.evaluated, drive_names));
+  tools::writeImageFile((fs::path(out) / "heatmap_fx_cx.png").string(),
+                        sliceHeatMap(outcome, 0, 1, search_options.intrinsics_objective));
+  tools::writeImageFile((fs::path(out) / "heatmap_cx_cy.png").string(),
+                        sliceHeatMap(outcome, 1, 2, search_options.intrinsics_objective));
+  const core::CalibrationResult refined = evaluator->solve(outcome.best.candidate);
+  const core::PublishedCalibration published =
+      core::writeCalibrationOutputs((fs::path(out) / "refined").string(), refined, output_options);
+  core::writeKittiOdometryCalibration((fs::path(out) / "refined_calib.txt").string(),
+                                      evaluator->rectified(refined.rig).rectification);
+  printTable(outcome.start, outcome.best, drive_names);
+  std::printf("%d candidates in %zu batches, %.1f s; cache %s: %d evaluations recorded for inputs %s\n", evaluated,
+              outcome.batches.size(), wall_s, cache.dir().c_str(), cache.evaluationCount(),
+              stage.inputs_hash.c_str());
+  for (const std::string& path : published.paths) std::printf("wrote %s\n", path.c_str());
+  std::printf("wrote %s/summary.yaml, candidates.csv, heatmap_fx_cx.png, heatmap_cx_cy.png, refined_calib.txt\n",
+              out.c_str());
+  return tools::kExitSuccess;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }
