@@ -21,7 +21,7 @@ const std::vector<std::string> kTools = {
     "benchmark_rectify",     "benchmark_stereo_opencv",
     "calibrate",             "compare_calibration", "convert_points",      "detect_boards",
     "evaluate_detections",   "evaluate_odometry",   "rectification_error", "rectify",
-    "refine_worker",         "sensitivity",         "stereo_odometry",     "synth_drive",
+    "refine_calibration",    "refine_worker",       "sensitivity",         "stereo_odometry",     "synth_drive",
     "synth_scene"};
 
 class EveryToolCli : public oneshot_calib::testing_support::ToolTest {};
@@ -75,6 +75,7 @@ TEST_F(EveryToolCli, UnreadableInputExitsWith2) {
       {"synth_drive", "--out " + path("out") + " --rig " + missing + ".txt"},
       {"sensitivity", "--detections " + missing + ".json," + missing + "_r.json --out " + path("out")},
       {"refine_worker", "--cache " + path("cache") + " --stage " + missing + ".stage --task 0"},
+      {"refine_calibration", "--detections a.json,b.json --drive " + missing + " --out " + path("out")},
       {"stereo_odometry", "--kitti-odometry " + missing + " --out " + path("poses.txt")},
   };
   for (const auto& [tool, args] : runs) {
