@@ -17,6 +17,7 @@
 #include "oneshot_calib/detection/detector_options_schema.h"
 #include "oneshot_calib/geometry/rectification_options_schema.h"
 #include "oneshot_calib/io/calibration_output_options_schema.h"
+#include "oneshot_calib/refinement/grid_search_options_schema.h"
 #include "oneshot_calib/refinement/sensitivity_options_schema.h"
 #include "oneshot_calib/refinement/slurm_options_schema.h"
 #include "oneshot_calib/odometry/odometry_options_schema.h"
@@ -105,6 +106,8 @@ TEST(OptionSchema, EverySchemaListsItsStructsFieldsInOrder) {
       "include/oneshot_calib/refinement/sensitivity_analysis.h", "SensitivityOptions");
   expectSchemaMatchesDeclaration<core::SlurmOptions>("include/oneshot_calib/refinement/slurm_executor.h",
                                                      "SlurmOptions");
+  expectSchemaMatchesDeclaration<core::GridSearchOptions>("include/oneshot_calib/refinement/grid_search.h",
+                                                          "GridSearchOptions");
   expectSchemaMatchesDeclaration<core::OdometryBackEndOptions>("include/oneshot_calib/odometry/odometry_back_end.h",
                                                                "OdometryBackEndOptions");
   expectSchemaMatchesDeclaration<core::OdometryFrontEndOptions>(
@@ -120,6 +123,7 @@ TEST(OptionSchema, DocumentationTablesMatchTheSchemas) {
   expectDocumented<core::RectifierOptions>(docs, "RectifierOptions");
   expectDocumented<core::SensitivityOptions>(docs, "SensitivityOptions");
   expectDocumented<core::SlurmOptions>(docs, "SlurmOptions");
+  expectDocumented<core::GridSearchOptions>(docs, "GridSearchOptions");
   expectDocumented<core::OdometryBackEndOptions>(docs, "OdometryBackEndOptions");
   expectDocumented<core::OdometryFrontEndOptions>(docs, "OdometryFrontEndOptions");
 }
