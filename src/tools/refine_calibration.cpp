@@ -56,8 +56,8 @@ tools::ToolUsage usage() {
   tools::addCalibrationInputOptions(usage);
   tools::addRefinementDriveOptions(usage)
       .option("start", "CALIB",
-              "centre the grid on this calibration (KITTI calib_cam_to_cam.txt or left.yaml,right.yaml) instead of "
-              "the one-shot solution; the tracks are made under it")
+              "centre the grid on this calibration's left fx, cx, cy and baseline (KITTI calib_cam_to_cam.txt or "
+              "left.yaml,right.yaml) instead of the one-shot solution's; the tracks are made under the one-shot")
       .option("odometry", "builtin", "the odometry scoring each candidate: the cached-track back end", "builtin")
       .option("out", "DIR", "output folder, created if missing (required)")
       .option("executor", "local|slurm", "threads of this machine, or one Slurm job array per batch", "local")
@@ -162,14 +162,14 @@ int run(const tools::CommandLine& args) {
   if (!problem.stereo) throw tools::UsageError("the grid search needs both cameras");
   std::printf("%s", tools::boardCountLine(problem.frames, problem.stereo).c_str());
 
+  // The tracks' reference: the one-shot calibration (the builtin odometry);
+  // the grid's centre: --start's values, or the one-shot's.
   core::StereoCalibration reference;
-  if (args.has("start")) {
-    reference = core::readStereoCalibration(args.value("start"));
-  } else {
-    reference.rig = core::StereoCalibrator().calibrate(problem).rig;
-    reference.rectification = core::computeRectification(reference.rig, {output_options.size_rect_px,
-                                                                          output_options.alpha});
-  }
+  reference.rig = core::StereoCalibrator().calibrate(problem).rig;
+  reference.rectification =
+      core::computeRectification(reference.rig, {output_options.size_rect_px, output_options.alpha});
+  const core::StereoRig centre_rig =
+      args.has("start") ? core::readStereoCalibration(args.value("start")).rig : reference.rig;
   inputs.reference_path = storedReference(reference, cache_dir);
   reference = core::readKittiCalibration(inputs.reference_path).stereo;
   const std::string reference_text = core::readTextFile(inputs.reference_path);
@@ -188,8 +188,8 @@ int run(const tools::CommandLine& args) {
   const core::CandidateCache cache(cache_dir, stage.inputs_hash);
   const auto run_executor = tools::makeExecutor(
       args, executor, [evaluator](const core::Candidate& candidate) { return evaluator->evaluate(candidate); });
-  const std::array<double, 4> centre = {reference.rig.left.fx, reference.rig.left.cx, reference.rig.left.cy,
-                                        reference.rig.t_right_left_m.norm()};
+  const std::array<double, 4> centre = {centre_rig.left.fx, centre_rig.left.cx, centre_rig.left.cy,
+                                        centre_rig.t_right_left_m.norm()};
   std::printf("centre: fx %.4f, cx %.4f, cy %.4f px, baseline %.6f m; inputs %s\n", centre[0], centre[1], centre[2],
               centre[3], stage.inputs_hash.c_str());
   const core::GridSearchOutcome outcome =
