@@ -55,7 +55,7 @@ TEST_F(InstallTest, InstallsToolsLibrariesHeadersAndShareFilesButNoBenchmarks) {
   for (const char* tool : {"detect_boards", "calibrate", "rectify", "convert_points", "synth_scene", "synth_drive",
                            "board_detector_node", "stereo_calibrator_node", "stereo_rectifier_node",
                            "stereo_odometry_node", "stereo_odometry", "evaluate_odometry", "sensitivity",
-                           "refine_worker"}) {
+                           "refine_worker", "refine_calibration"}) {
     EXPECT_TRUE(fs::exists(prefix_ / "lib/oneshot_calib" / tool)) << tool;
   }
   for (const char* library : {"liboneshot_calib_core.so", "liboneshot_calib_sim.so", "liboneshot_calib_ros.so",
