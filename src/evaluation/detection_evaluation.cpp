@@ -44,10 +44,12 @@ BoardMatch bestMatch(const Board& truth, const Board& detected) {
   if (truth.corners_px.size() != n || detected.corners_px.size() != n) return best;
   for (const auto& [map, identity] : gridMaps(truth, detected)) {
     std::vector<double> errors(n);
+    std::vector<int> indices(n);
     for (int i = 0; i < detected.rows; ++i) {
       for (int j = 0; j < detected.cols; ++j) {
         const int t = map(i, j);
         errors[t] = cv::norm(detected.corner(i, j) - truth.corners_px[t]);
+        indices[t] = i * detected.cols + j;
       }
     }
     const double r = rms(errors);
@@ -55,6 +57,7 @@ BoardMatch bestMatch(const Board& truth, const Board& detected) {
       best_rms = r;
       best.same_order = identity;
       best.corner_errors_px = std::move(errors);
+      best.detected_corners = std::move(indices);
     }
   }
   return best;

@@ -35,6 +35,9 @@ struct BoardMatch {
   bool same_order = true;
   /// Distance of each detected corner to its true position, in the true board's order [px].
   std::vector<double> corner_errors_px;
+  /// For each true corner, the index of its detected corner in the detection's
+  /// corners_px (full matches only; empty for partial ones).
+  std::vector<int> detected_corners;
 };
 
 struct DetectionEvaluation {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace oneshot_calib::tools {
 
@@ -12,18 +11,9 @@ std::vector<CornerError> matchedCornerErrors(const std::vector<core::Board>& tru
   std::vector<CornerError> errors;
   for (const core::BoardMatch& match : evaluation.matches) {
     const core::Board& found = detected[static_cast<size_t>(match.detected_index)];
-    for (const cv::Point2d& t : truth[static_cast<size_t>(match.truth_index)].corners_px) {
-      double best = std::numeric_limits<double>::infinity();
-      cv::Point2d nearest = t;
-      for (const cv::Point2d& d : found.corners_px) {
-        const double distance = cv::norm(d - t);
-        if (distance < best) {
-          best = distance;
-          nearest = d;
-        }
-      }
-      errors.push_back({t, nearest - t});
-    }
+    const std::vector<cv::Point2d>& true_corners = truth[static_cast<size_t>(match.truth_index)].corners_px;
+    for (size_t k = 0; k < true_corners.size(); ++k)
+      errors.push_back({true_corners[k], found.corners_px[static_cast<size_t>(match.detected_corners[k])] - true_corners[k]});
   }
   return errors;
 }

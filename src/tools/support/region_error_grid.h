@@ -18,9 +18,8 @@ struct CornerError {
   cv::Point2d error_px;  ///< detected - true [px]
 };
 
-/// The error vectors of every matched board's corners. Each true corner is paired with
-/// the nearest corner of its matched detection (unambiguous: matches have corner RMS
-/// well below half a square).
+/// The error vectors of every matched board's corners, each true corner with its
+/// detected corner (BoardMatch::detected_corners).
 std::vector<CornerError> matchedCornerErrors(const std::vector<core::Board>& truth,
                                              const std::vector<core::Board>& detected,
                                              const core::DetectionEvaluation& evaluation);

@@ -1,0 +1,43 @@
+#pragma once
+/// Whether a board's corner errors are white or a whole-board warp (issue 8's
+/// diagnostic): the errors e_k = detected_k - true_k of one board split into the part
+/// a homography absorbs and the rest. The homography H is fitted from the true to the
+/// detected corners (least squares, cv::findHomography method 0); its prediction minus
+/// the truth, H(true_k) - true_k, is the "warp part", detected_k - H(true_k) the rest.
+/// A calibration reads a board's pose and the intrinsics from its homography, so the
+/// warp part is what biases them.
+///
+/// White noise of the same RMS would leave about 8 / (2 n) of its mean square in the
+/// warp part (a homography has 8 degrees of freedom, n corners 2 n coordinates). The
+/// reference here is measured, not assumed: the same errors shuffled among the board's
+/// corners (same distribution, no spatial order), each shuffle fitted like the errors.
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace oneshot_calib::core {
+
+/// Mean squares [px^2] over one board's corners (or, summed with add(), many boards').
+struct BoardErrorSplit {
+  int corners = 0;
+  double total_ms_px2 = 0.0;        ///< mean |e_k|^2
+  double warp_ms_px2 = 0.0;         ///< mean |H(true_k) - true_k|^2
+  double rest_ms_px2 = 0.0;         ///< mean |detected_k - H(true_k)|^2
+  double white_warp_ms_px2 = 0.0;   ///< warp part's mean square of the shuffled errors (mean over shuffles)
+  std::vector<cv::Point2d> warp_px; ///< warp part per corner (empty after add())
+
+  /// Warp part against white noise of the same RMS: 1 for white errors, > 1 for a
+  /// whole-board warp. 0 when there is no error at all.
+  double warpRatio() const { return white_warp_ms_px2 > 0.0 ? warp_ms_px2 / white_warp_ms_px2 : 0.0; }
+  /// Pools another split, weighting each by its corners; drops the per-corner parts.
+  void add(const BoardErrorSplit& other);
+};
+
+/// Splits one board's errors. truth and detected: the same corners in the same order,
+/// at least 5. shuffles >= 1 permutations drawn from DeterministicRng(seed). Throws
+/// InvalidInputError on sizes that differ or fewer than 5 corners.
+BoardErrorSplit splitBoardError(const std::vector<cv::Point2d>& truth, const std::vector<cv::Point2d>& detected,
+                                int shuffles = 20, std::uint64_t seed = 1);
+
+}  // namespace oneshot_calib::core

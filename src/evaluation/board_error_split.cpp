@@ -1,0 +1,76 @@
+#include "oneshot_calib/evaluation/board_error_split.h"
+
+#include <numeric>
+#include <string>
+
+#include <opencv2/calib3d.hpp>
+
+#include "oneshot_calib/errors.h"
+#include "oneshot_calib/simulation/deterministic_rng.h"
+
+namespace oneshot_calib::core {
+namespace {
+
+constexpr size_t kMinCorners = 5;
+
+double meanSquare(const std::vector<cv::Point2d>& v) {
+  double sum = 0.0;
+  for (const cv::Point2d& p : v) sum += p.dot(p);
+  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+}
+
+/// H(true_k) - true_k for the least-squares homography from truth to truth + errors.
+std::vector<cv::Point2d> warpPart(const std::vector<cv::Point2d>& truth, const std::vector<cv::Point2d>& errors) {
+  std::vector<cv::Point2d> moved(truth.size());
+  for (size_t k = 0; k < truth.size(); ++k) moved[k] = truth[k] + errors[k];
+  const cv::Mat H = cv::findHomography(truth, moved, 0);
+  if (H.empty()) throw InvalidInputError("splitBoardError: no homography fits the board's corners (degenerate grid)");
+  std::vector<cv::Point2d> predicted;
+  cv::perspectiveTransform(truth, predicted, H);
+  for (size_t k = 0; k < truth.size(); ++k) predicted[k] -= truth[k];
+  return predicted;
+}
+
+}  // namespace
+
+void BoardErrorSplit::add(const BoardErrorSplit& other) {
+  const double n = corners, m = other.corners;
+  if (n + m == 0) return;
+  const auto pool = [&](double a, double b) { return (n * a + m * b) / (n + m); };
+  total_ms_px2 = pool(total_ms_px2, other.total_ms_px2);
+  warp_ms_px2 = pool(warp_ms_px2, other.warp_ms_px2);
+  rest_ms_px2 = pool(rest_ms_px2, other.rest_ms_px2);
+  white_warp_ms_px2 = pool(white_warp_ms_px2, other.white_warp_ms_px2);
+  corners += other.corners;
+  warp_px.clear();
+}
+
+BoardErrorSplit splitBoardError(const std::vector<cv::Point2d>& truth, const std::vector<cv::Point2d>& detected,
+                                int shuffles, std::uint64_t seed) {
+  if (truth.size() != detected.size() || truth.size() < kMinCorners || shuffles < 1)
+    throw InvalidInputError("splitBoardError: needs the same corners in truth and detection, at least " +
+                            std::to_string(kMinCorners) + " (got " + std::to_string(truth.size()) + " and " +
+                            std::to_string(detected.size()) + "), and at least one shuffle");
+  std::vector<cv::Point2d> errors(truth.size());
+  for (size_t k = 0; k < truth.size(); ++k) errors[k] = detected[k] - truth[k];
+  BoardErrorSplit split;
+  split.corners = static_cast<int>(truth.size());
+  split.total_ms_px2 = meanSquare(errors);
+  split.warp_px = warpPart(truth, errors);
+  std::vector<cv::Point2d> rest(truth.size());
+  for (size_t k = 0; k < truth.size(); ++k) rest[k] = errors[k] - split.warp_px[k];
+  split.warp_ms_px2 = meanSquare(split.warp_px);
+  split.rest_ms_px2 = meanSquare(rest);
+  DeterministicRng rng(seed);
+  std::vector<cv::Point2d> shuffled = errors;
+  double sum = 0.0;
+  for (int s = 0; s < shuffles; ++s) {
+    for (size_t k = shuffled.size() - 1; k > 0; --k)  // Fisher-Yates
+      std::swap(shuffled[k], shuffled[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(k)))]);
+    sum += meanSquare(warpPart(truth, shuffled));
+  }
+  split.white_warp_ms_px2 = sum / shuffles;
+  return split;
+}
+
+}  // namespace oneshot_calib::core
