@@ -1,6 +1,6 @@
 #include "oneshot_calib/evaluation/board_error_split.h"
 
-#include <numeric>
+#include <cmath>
 #include <string>
 
 #include <opencv2/calib3d.hpp>
@@ -19,15 +19,21 @@ double meanSquare(const std::vector<cv::Point2d>& v) {
   return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
 }
 
-/// H(true_k) - true_k for the least-squares homography from truth to truth + errors.
+/// H(true_k) - true_k for the least-squares homography from truth to truth + errors,
+/// fitted about the corners' centroid (findHomography works in float).
 std::vector<cv::Point2d> warpPart(const std::vector<cv::Point2d>& truth, const std::vector<cv::Point2d>& errors) {
-  std::vector<cv::Point2d> moved(truth.size());
-  for (size_t k = 0; k < truth.size(); ++k) moved[k] = truth[k] + errors[k];
-  const cv::Mat H = cv::findHomography(truth, moved, 0);
+  cv::Point2d centre(0.0, 0.0);
+  for (const cv::Point2d& p : truth) centre += p * (1.0 / static_cast<double>(truth.size()));
+  std::vector<cv::Point2d> from(truth.size()), to(truth.size());
+  for (size_t k = 0; k < truth.size(); ++k) {
+    from[k] = truth[k] - centre;
+    to[k] = from[k] + errors[k];
+  }
+  const cv::Mat H = cv::findHomography(from, to, 0);
   if (H.empty()) throw InvalidInputError("splitBoardError: no homography fits the board's corners (degenerate grid)");
   std::vector<cv::Point2d> predicted;
-  cv::perspectiveTransform(truth, predicted, H);
-  for (size_t k = 0; k < truth.size(); ++k) predicted[k] -= truth[k];
+  cv::perspectiveTransform(from, predicted, H);
+  for (size_t k = 0; k < truth.size(); ++k) predicted[k] -= from[k];
   return predicted;
 }
 
@@ -46,11 +52,11 @@ void BoardErrorSplit::add(const BoardErrorSplit& other) {
 }
 
 BoardErrorSplit splitBoardError(const std::vector<cv::Point2d>& truth, const std::vector<cv::Point2d>& detected,
-                                int shuffles, std::uint64_t seed) {
-  if (truth.size() != detected.size() || truth.size() < kMinCorners || shuffles < 1)
+                                int draws, std::uint64_t seed) {
+  if (truth.size() != detected.size() || truth.size() < kMinCorners || draws < 1)
     throw InvalidInputError("splitBoardError: needs the same corners in truth and detection, at least " +
                             std::to_string(kMinCorners) + " (got " + std::to_string(truth.size()) + " and " +
-                            std::to_string(detected.size()) + "), and at least one shuffle");
+                            std::to_string(detected.size()) + "), and at least one draw");
   std::vector<cv::Point2d> errors(truth.size());
   for (size_t k = 0; k < truth.size(); ++k) errors[k] = detected[k] - truth[k];
   BoardErrorSplit split;
@@ -61,15 +67,16 @@ BoardErrorSplit splitBoardError(const std::vector<cv::Point2d>& truth, const std
   for (size_t k = 0; k < truth.size(); ++k) rest[k] = errors[k] - split.warp_px[k];
   split.warp_ms_px2 = meanSquare(split.warp_px);
   split.rest_ms_px2 = meanSquare(rest);
+  // White noise of the same RMS: isotropic, sigma per coordinate rms / sqrt(2).
   DeterministicRng rng(seed);
-  std::vector<cv::Point2d> shuffled = errors;
+  const double sigma = std::sqrt(0.5 * split.total_ms_px2);
+  std::vector<cv::Point2d> white(truth.size());
   double sum = 0.0;
-  for (int s = 0; s < shuffles; ++s) {
-    for (size_t k = shuffled.size() - 1; k > 0; --k)  // Fisher-Yates
-      std::swap(shuffled[k], shuffled[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(k)))]);
-    sum += meanSquare(warpPart(truth, shuffled));
+  for (int s = 0; s < draws; ++s) {
+    for (cv::Point2d& w : white) w = sigma * cv::Point2d(rng.normal(), rng.normal());
+    sum += meanSquare(warpPart(truth, white));
   }
-  split.white_warp_ms_px2 = sum / shuffles;
+  split.white_warp_ms_px2 = sum / draws;
   return split;
 }
 

@@ -8,6 +8,7 @@
 // plus only the warp part, and the exact corners plus the shuffled errors.
 //
 //   benchmark_corner_bias [--seeds N] [--first-seed N] [--conditions a,b,...] [--noise-free]
+//                         [detector options]
 //
 // Prints markdown tables (docs/benchmarks.md, "Corner bias"). Exit codes: 0, 2 bad arguments.
 #include <algorithm>
@@ -19,6 +20,7 @@
 
 #include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "oneshot_calib/detection/board_detector.h"
+#include "oneshot_calib/detection/detector_options_schema.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/evaluation/board_error_split.h"
 #include "oneshot_calib/evaluation/detection_evaluation.h"
@@ -38,7 +40,9 @@ tools::ToolUsage usage() {
   usage.option("seeds", "N", "number of scenes", "20")
       .option("first-seed", "N", "seed of the first scene", "11")
       .option("conditions", "LIST", "comma-separated subset of nominal,blurred,overexposed", "all")
-      .flag("noise-free", "render without sensor noise (8-bit quantisation stays)");
+      .flag("noise-free", "render without sensor noise (8-bit quantisation stays)")
+      .flag("per-seed", "also print each seed's calibration errors (fx, cx, cy of the worse camera) per variant")
+      .options("detector options", core::DetectorOptions());
   return usage;
 }
 
@@ -107,7 +111,7 @@ std::vector<MatchedBoard> matchBoards(const tools::SyntheticFrame& frame, const 
         frame.seed, 1000 * static_cast<std::uint64_t>(frame.camera) + static_cast<std::uint64_t>(match.truth_index));
     core::BoardErrorSplit s = core::splitBoardError(b.truth.corners_px, b.detected.corners_px, 20, seed);
     b.warp_px = s.warp_px;
-    // One shuffle of the errors for the calibration (the split's reference averages many).
+    // The errors shuffled among the board's corners: their distribution (and mean), no spatial order.
     core::DeterministicRng rng(seed);
     b.shuffled_px.resize(b.truth.corners_px.size());
     for (size_t k = 0; k < b.shuffled_px.size(); ++k) b.shuffled_px[k] = b.detected.corners_px[k] - b.truth.corners_px[k];
@@ -190,13 +194,16 @@ int run(const tools::CommandLine& args) {
   const int seeds = args.integer("seeds", 20, 1);
   const int first_seed = args.integer("first-seed", 11, 0);
   const bool noise_free = args.has("noise-free");
+  const bool per_seed = args.has("per-seed");
   std::vector<tools::ImagingCondition> conditions;
   const std::string wanted = args.valueOr("conditions", "all");
   const std::vector<std::string> names = split(wanted);
   for (const tools::ImagingCondition& c : allConditions())
     if (wanted == "all" || std::find(names.begin(), names.end(), c.name) != names.end()) conditions.push_back(c);
   if (conditions.empty()) throw tools::UsageError("--conditions names none of nominal, blurred, overexposed");
-  const core::BoardDetector detector;
+  core::DetectorOptions detector_options;
+  args.apply(&detector_options);
+  const core::BoardDetector detector(detector_options);
   const core::LayoutOptions layout;
   std::vector<Tally> tallies(conditions.size());
   for (size_t ci = 0; ci < conditions.size(); ++ci) {
@@ -217,13 +224,16 @@ int run(const tools::CommandLine& args) {
           tallies[ci].calibrations[v].push_back(e);
         else
           ++tallies[ci].failures[v];
+        if (per_seed)
+          std::printf("seed %d %s, %s: fx %.2f cx %.2f cy %.2f baseline %.3f mm%s\n", seed, condition.name.c_str(),
+                      kVariantNames[v], e.fx, e.cx, e.cy, e.baseline_mm, e.ok ? "" : " (failed)");
       }
     }
   }
   std::printf("### Corner errors: seeds %d to %d, both cameras, %s\n\n", first_seed, first_seed + seeds - 1,
               noise_free ? "noise-free renders" : "with sensor noise");
   std::printf("Warp part: of each board's errors, the part its least-squares homography (true -> detected) absorbs; "
-              "white: the same errors shuffled among the board's corners (20 shuffles). Mahalanobis: mean of "
+              "white: white noise of the same RMS on the same corners (20 draws). Mahalanobis: mean of "
               "e^T S^-1 e with the detector's covariance S (2 when honest).\n\n");
   std::printf("| condition | corners | RMS [px] | warp part RMS [px] | rest RMS [px] | white warp RMS [px] | "
               "warp / white (variance) | mean Mahalanobis^2 | corr(sigma, error) |\n");

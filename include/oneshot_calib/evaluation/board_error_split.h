@@ -9,8 +9,9 @@
 ///
 /// White noise of the same RMS would leave about 8 / (2 n) of its mean square in the
 /// warp part (a homography has 8 degrees of freedom, n corners 2 n coordinates). The
-/// reference here is measured, not assumed: the same errors shuffled among the board's
-/// corners (same distribution, no spatial order), each shuffle fitted like the errors.
+/// reference here is measured, not assumed: isotropic Gaussian noise of the errors'
+/// RMS drawn on the same corners, each draw fitted like the errors. A board's mean
+/// error (a shift) counts as warp: white noise has none.
 #include <cstdint>
 #include <vector>
 
@@ -24,7 +25,7 @@ struct BoardErrorSplit {
   double total_ms_px2 = 0.0;        ///< mean |e_k|^2
   double warp_ms_px2 = 0.0;         ///< mean |H(true_k) - true_k|^2
   double rest_ms_px2 = 0.0;         ///< mean |detected_k - H(true_k)|^2
-  double white_warp_ms_px2 = 0.0;   ///< warp part's mean square of the shuffled errors (mean over shuffles)
+  double white_warp_ms_px2 = 0.0;   ///< warp part's mean square of white noise of the same RMS (mean over draws)
   std::vector<cv::Point2d> warp_px; ///< warp part per corner (empty after add())
 
   /// Warp part against white noise of the same RMS: 1 for white errors, > 1 for a
@@ -35,9 +36,9 @@ struct BoardErrorSplit {
 };
 
 /// Splits one board's errors. truth and detected: the same corners in the same order,
-/// at least 5. shuffles >= 1 permutations drawn from DeterministicRng(seed). Throws
+/// at least 5. draws >= 1 white-noise draws from DeterministicRng(seed). Throws
 /// InvalidInputError on sizes that differ or fewer than 5 corners.
 BoardErrorSplit splitBoardError(const std::vector<cv::Point2d>& truth, const std::vector<cv::Point2d>& detected,
-                                int shuffles = 20, std::uint64_t seed = 1);
+                                int draws = 20, std::uint64_t seed = 1);
 
 }  // namespace oneshot_calib::core
