@@ -45,6 +45,7 @@ void BoardErrorSplit::add(const BoardErrorSplit& other) {
   const auto pool = [&](double a, double b) { return (n * a + m * b) / (n + m); };
   total_ms_px2 = pool(total_ms_px2, other.total_ms_px2);
   warp_ms_px2 = pool(warp_ms_px2, other.warp_ms_px2);
+  shift_ms_px2 = pool(shift_ms_px2, other.shift_ms_px2);
   rest_ms_px2 = pool(rest_ms_px2, other.rest_ms_px2);
   white_warp_ms_px2 = pool(white_warp_ms_px2, other.white_warp_ms_px2);
   corners += other.corners;
@@ -62,6 +63,9 @@ BoardErrorSplit splitBoardError(const std::vector<cv::Point2d>& truth, const std
   BoardErrorSplit split;
   split.corners = static_cast<int>(truth.size());
   split.total_ms_px2 = meanSquare(errors);
+  cv::Point2d mean(0.0, 0.0);
+  for (const cv::Point2d& e : errors) mean += e * (1.0 / static_cast<double>(errors.size()));
+  split.shift_ms_px2 = mean.dot(mean);
   split.warp_px = warpPart(truth, errors);
   std::vector<cv::Point2d> rest(truth.size());
   for (size_t k = 0; k < truth.size(); ++k) rest[k] = errors[k] - split.warp_px[k];

@@ -85,9 +85,23 @@ std::vector<std::string> split(const std::string& text) {
   return parts;
 }
 
-/// The camera's matched boards, with their error split pooled into the tally.
+/// A pixel of the camera mapped to the distortion-free pinhole image of the same K,
+/// where a board's corners lie exactly on a homography of the board; and back.
+cv::Point2d toPinhole(const core::CameraModel& camera, const cv::Point2d& p) {
+  Eigen::Vector2d xy;
+  camera.undistortNormalized({(p.x - camera.cx) / camera.fx, (p.y - camera.cy) / camera.fy}, &xy);
+  return {camera.fx * xy.x() + camera.cx, camera.fy * xy.y() + camera.cy};
+}
+cv::Point2d fromPinhole(const core::CameraModel& camera, const cv::Point2d& p) {
+  const Eigen::Vector2d xy = camera.distortNormalized({(p.x - camera.cx) / camera.fx, (p.y - camera.cy) / camera.fy});
+  return {camera.fx * xy.x() + camera.cx, camera.fy * xy.y() + camera.cy};
+}
+
+/// The camera's matched boards, with their error split pooled into the tally. The
+/// split is made in the camera's pinhole image (true distortion removed), where the
+/// calibration's board model is a homography.
 std::vector<MatchedBoard> matchBoards(const tools::SyntheticFrame& frame, const std::vector<core::Board>& detected,
-                                      Tally* tally) {
+                                      const core::CameraModel& camera, Tally* tally) {
   const core::DetectionEvaluation evaluation = core::evaluateDetections(frame.truth, detected);
   std::vector<MatchedBoard> boards;
   for (const core::BoardMatch& match : evaluation.matches) {
@@ -109,8 +123,15 @@ std::vector<MatchedBoard> matchBoards(const tools::SyntheticFrame& frame, const 
     }
     const std::uint64_t seed = core::DeterministicRng::deriveSeed(
         frame.seed, 1000 * static_cast<std::uint64_t>(frame.camera) + static_cast<std::uint64_t>(match.truth_index));
-    core::BoardErrorSplit s = core::splitBoardError(b.truth.corners_px, b.detected.corners_px, 20, seed);
-    b.warp_px = s.warp_px;
+    std::vector<cv::Point2d> truth_pinhole, detected_pinhole;
+    for (size_t k = 0; k < b.truth.corners_px.size(); ++k) {
+      truth_pinhole.push_back(toPinhole(camera, b.truth.corners_px[k]));
+      detected_pinhole.push_back(toPinhole(camera, b.detected.corners_px[k]));
+    }
+    core::BoardErrorSplit s = core::splitBoardError(truth_pinhole, detected_pinhole, 20, seed);
+    // The warp part back in the camera's pixels, as an offset from the true corner.
+    for (size_t k = 0; k < s.warp_px.size(); ++k)
+      b.warp_px.push_back(fromPinhole(camera, truth_pinhole[k] + s.warp_px[k]) - b.truth.corners_px[k]);
     // The errors shuffled among the board's corners: their distribution (and mean), no spatial order.
     core::DeterministicRng rng(seed);
     b.shuffled_px.resize(b.truth.corners_px.size());
@@ -211,12 +232,13 @@ int run(const tools::CommandLine& args) {
     if (noise_free) condition.noise_sigma = 0.0;
     for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
       const std::vector<tools::SyntheticFrame> frames = tools::renderStereoFrames(condition, seed);
-      std::vector<MatchedBoard> matched[2];
-      for (int camera = 0; camera < 2; ++camera)
-        matched[camera] = matchBoards(frames[camera], detector.detect(frames[camera].image), &tallies[ci]);
       core::LayoutOptions seeded = layout;
       seeded.seed = static_cast<std::uint64_t>(seed);
       const core::StereoRig rig = core::makeKittiLikeScene(seeded).rig;
+      std::vector<MatchedBoard> matched[2];
+      for (int camera = 0; camera < 2; ++camera)
+        matched[camera] = matchBoards(frames[camera], detector.detect(frames[camera].image),
+                                      camera == 0 ? rig.left : rig.right, &tallies[ci]);
       for (int v = 0; v < kVariants; ++v) {
         const CalibrationErrors e =
             calibrate(matched, static_cast<Variant>(v), frames[0].image.size(), rig, layout.square_m);
@@ -232,16 +254,17 @@ int run(const tools::CommandLine& args) {
   }
   std::printf("### Corner errors: seeds %d to %d, both cameras, %s\n\n", first_seed, first_seed + seeds - 1,
               noise_free ? "noise-free renders" : "with sensor noise");
-  std::printf("Warp part: of each board's errors, the part its least-squares homography (true -> detected) absorbs; "
+  std::printf("Warp part: of each board's errors in the camera's pinhole image (true distortion removed), the part its least-squares homography (true -> detected) absorbs; "
               "white: white noise of the same RMS on the same corners (20 draws). Mahalanobis: mean of "
               "e^T S^-1 e with the detector's covariance S (2 when honest).\n\n");
-  std::printf("| condition | corners | RMS [px] | warp part RMS [px] | rest RMS [px] | white warp RMS [px] | "
-              "warp / white (variance) | mean Mahalanobis^2 | corr(sigma, error) |\n");
-  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| condition | corners | RMS [px] | warp part RMS [px] | of which board shift [px] | rest RMS [px] | "
+              "white warp RMS [px] | warp / white (variance) | mean Mahalanobis^2 | corr(sigma, error) |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (size_t ci = 0; ci < conditions.size(); ++ci) {
     const Tally& t = tallies[ci];
-    std::printf("| %s | %d | %.4f | %.4f | %.4f | %.4f | %.2f | %.1f | %.2f |\n", conditions[ci].name.c_str(),
+    std::printf("| %s | %d | %.4f | %.4f | %.4f | %.4f | %.4f | %.2f | %.1f | %.2f |\n", conditions[ci].name.c_str(),
                 t.split.corners, std::sqrt(t.split.total_ms_px2), std::sqrt(t.split.warp_ms_px2),
+                std::sqrt(t.split.shift_ms_px2),
                 std::sqrt(t.split.rest_ms_px2), std::sqrt(t.split.white_warp_ms_px2), t.split.warpRatio(),
                 t.split.corners > 0 ? t.sum_mahalanobis / t.split.corners : 0.0,
                 correlation(t.predicted_sigma, t.actual_error));

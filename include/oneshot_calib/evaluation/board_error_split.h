@@ -24,6 +24,7 @@ struct BoardErrorSplit {
   int corners = 0;
   double total_ms_px2 = 0.0;        ///< mean |e_k|^2
   double warp_ms_px2 = 0.0;         ///< mean |H(true_k) - true_k|^2
+  double shift_ms_px2 = 0.0;        ///< |mean e_k|^2: the warp's translation alone
   double rest_ms_px2 = 0.0;         ///< mean |detected_k - H(true_k)|^2
   double white_warp_ms_px2 = 0.0;   ///< warp part's mean square of white noise of the same RMS (mean over draws)
   std::vector<cv::Point2d> warp_px; ///< warp part per corner (empty after add())
