@@ -28,6 +28,10 @@ max_gradient_angle_deg: 20.0
 # corner has at least curvature_min_points edge points [-].
 fit_curvature: true
 curvature_min_points: 6
+# Corner covariance model: each edge offset's least-squares variance times
+# edge_noise_correlation [-], plus edge_model_error_px [px] squared.
+edge_noise_correlation: 4.0
+edge_model_error_px: 0.012
 # Replace corners that disagree with their row and column neighbours by the grid's
 # prediction, and fuse imprecise corners with it (grid_consistency.h) [-].
 repair_grid_outliers: true

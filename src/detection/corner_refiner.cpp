@@ -249,7 +249,9 @@ bool CornerRefiner::refitInliers(const Workspace& ws, EdgeFit* fit) const {
   fit->a = result.coeffs(0);
   fit->b = result.coeffs(1);
   fit->c = model.quadratic ? result.coeffs(2) : 0.0;
-  fit->var_a = result.var_a;
+  // The covariance model (DetectorOptions::edge_noise_correlation, edge_model_error_px).
+  fit->var_a = options_.edge_noise_correlation * result.var_a +
+               options_.edge_model_error_px * options_.edge_model_error_px;
   return true;
 }
 

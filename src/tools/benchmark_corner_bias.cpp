@@ -27,6 +27,7 @@
 #include "oneshot_calib/simulation/deterministic_rng.h"
 #include "oneshot_calib/simulation/scene_layout.h"
 #include "support/command_line.h"
+#include "support/opencv_corner_baselines.h"
 #include "support/synthetic_frames.h"
 
 using namespace oneshot_calib;
@@ -41,6 +42,8 @@ tools::ToolUsage usage() {
       .option("first-seed", "N", "seed of the first scene", "11")
       .option("conditions", "LIST", "comma-separated subset of nominal,blurred,overexposed", "all")
       .flag("noise-free", "render without sensor noise (8-bit quantisation stays)")
+      .option("corners-csv", "FILE", "also write every matched corner: condition, seed, camera, mean square [px], "
+              "predicted covariance (sxx, sxy, syy) [px^2], error (du, dv) [px]")
       .flag("per-seed", "also print each seed's calibration errors (fx, cx, cy of the worse camera) per variant")
       .options("detector options", core::DetectorOptions());
   return usage;
@@ -71,6 +74,8 @@ struct CalibrationErrors {
 
 /// What one condition collected over the seeds.
 struct Tally {
+  std::FILE* csv = nullptr;  ///< --corners-csv, or none
+  std::string condition;
   core::BoardErrorSplit split;
   double sum_mahalanobis = 0.0;
   std::vector<double> predicted_sigma, actual_error;
@@ -120,6 +125,10 @@ std::vector<MatchedBoard> matchBoards(const tools::SyntheticFrame& frame, const 
       tally->sum_mahalanobis += (s[2] * e.x * e.x - 2.0 * s[1] * e.x * e.y + s[0] * e.y * e.y) / det;
       tally->predicted_sigma.push_back(std::sqrt(0.5 * (s[0] + s[2])));
       tally->actual_error.push_back(std::hypot(e.x, e.y));
+      if (tally->csv != nullptr)
+        std::fprintf(tally->csv, "%s,%llu,%d,%.3f,%.9g,%.9g,%.9g,%.9g,%.9g\n", tally->condition.c_str(),
+                     static_cast<unsigned long long>(frame.seed), static_cast<int>(frame.camera),
+                     tools::meanCornerSpacingPx(b.truth), s[0], s[1], s[2], e.x, e.y);
     }
     const std::uint64_t seed = core::DeterministicRng::deriveSeed(
         frame.seed, 1000 * static_cast<std::uint64_t>(frame.camera) + static_cast<std::uint64_t>(match.truth_index));
@@ -227,6 +236,16 @@ int run(const tools::CommandLine& args) {
   const core::BoardDetector detector(detector_options);
   const core::LayoutOptions layout;
   std::vector<Tally> tallies(conditions.size());
+  std::FILE* csv = nullptr;
+  if (args.has("corners-csv")) {
+    csv = std::fopen(args.value("corners-csv").c_str(), "w");
+    if (csv == nullptr) throw core::IoError("cannot write " + args.value("corners-csv"));
+    std::fprintf(csv, "condition,seed,camera,square_px,sxx,sxy,syy,du,dv\n");
+  }
+  for (size_t ci = 0; ci < conditions.size(); ++ci) {
+    tallies[ci].csv = csv;
+    tallies[ci].condition = conditions[ci].name;
+  }
   for (size_t ci = 0; ci < conditions.size(); ++ci) {
     tools::ImagingCondition condition = conditions[ci];
     if (noise_free) condition.noise_sigma = 0.0;
@@ -252,6 +271,7 @@ int run(const tools::CommandLine& args) {
       }
     }
   }
+  if (csv != nullptr) std::fclose(csv);
   std::printf("### Corner errors: seeds %d to %d, both cameras, %s\n\n", first_seed, first_seed + seeds - 1,
               noise_free ? "noise-free renders" : "with sensor noise");
   std::printf("Warp part: of each board's errors in the camera's pinhole image (true distortion removed), the part its least-squares homography (true -> detected) absorbs; "

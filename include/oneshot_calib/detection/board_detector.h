@@ -51,6 +51,14 @@ struct DetectorOptions {
   /// the corner has at least curvature_min_points edge points.
   bool fit_curvature = true;
   int curvature_min_points = 6;
+  /// Corner covariance model (corner_refiner.h): each edge offset's variance is its
+  /// least-squares variance from the fit's residuals times edge_noise_correlation
+  /// (neighbouring edge points share their noise through the Gaussian and the Sobel
+  /// filter, the fit counts them as independent), plus edge_model_error_px squared
+  /// (what the edge model leaves: pixel phase, quantisation, the junction) [px].
+  /// Measured against rendered truth, docs/detector.md.
+  double edge_noise_correlation = 4.0;
+  double edge_model_error_px = 0.012;
   /// Replace corners that disagree with their row and column neighbours by the
   /// grid's prediction (grid_consistency.h).
   bool repair_grid_outliers = true;

@@ -66,6 +66,13 @@ IfOptionsOf<Options, DetectorOptions> forEachOption(Options& options, Visitor&& 
         options.fit_curvature);
   visit(OptionSpec{"curvature_min_points", "", "edge points needed on each side for the quadratic fit", 3.0, 10000.0},
         options.curvature_min_points);
+  visit(OptionSpec{"edge_noise_correlation", "",
+                   "corner covariance: an edge offset's least-squares variance times this (correlated edge points)",
+                   1.0, 1000.0},
+        options.edge_noise_correlation);
+  visit(OptionSpec{"edge_model_error_px", "px", "corner covariance: model error added to each edge offset's sigma "
+                   "(in quadrature)", 0.0, 10.0},
+        options.edge_model_error_px);
   visit(OptionSpec{"repair_grid_outliers", "",
                    "replace corners that disagree with their grid neighbours by the grid's prediction; fuse "
                    "imprecise corners with it"},
