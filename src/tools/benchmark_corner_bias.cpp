@@ -42,6 +42,7 @@ tools::ToolUsage usage() {
       .option("first-seed", "N", "seed of the first scene", "11")
       .option("conditions", "LIST", "comma-separated subset of nominal,blurred,overexposed", "all")
       .flag("noise-free", "render without sensor noise (8-bit quantisation stays)")
+      .option("supersampling", "N", "N x N samples per pixel of the renders", "8")
       .option("corners-csv", "FILE", "also write every matched corner: condition, seed, camera, mean square [px], "
               "predicted covariance (sxx, sxy, syy) [px^2], error (du, dv) [px]")
       .flag("per-seed", "also print each seed's calibration errors (fx, cx, cy of the worse camera) per variant")
@@ -249,6 +250,7 @@ int run(const tools::CommandLine& args) {
   for (size_t ci = 0; ci < conditions.size(); ++ci) {
     tools::ImagingCondition condition = conditions[ci];
     if (noise_free) condition.noise_sigma = 0.0;
+    condition.supersampling = args.integer("supersampling", condition.supersampling, 1);
     for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
       const std::vector<tools::SyntheticFrame> frames = tools::renderStereoFrames(condition, seed);
       core::LayoutOptions seeded = layout;

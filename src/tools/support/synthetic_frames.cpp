@@ -14,6 +14,7 @@ std::vector<SyntheticFrame> renderStereoFrames(const ImagingCondition& condition
   render.blur_sigma_px = condition.blur_sigma_px;
   render.noise_sigma = condition.noise_sigma;
   render.gain = condition.gain;
+  render.supersampling = condition.supersampling;
   const core::Scene scene = core::makeKittiLikeScene(layout);
   const core::GroundTruth truth = core::makeGroundTruth(scene, render);
   std::vector<SyntheticFrame> frames;

@@ -19,6 +19,7 @@ struct ImagingCondition {
   double noise_sigma = 1.5;    ///< sensor noise [grey levels]
   double gain = 1.0;           ///< exposure gain, > 1 over-exposes
   double max_roll_deg = 10.0;  ///< |in-plane rotation| of the boards [deg]
+  int supersampling = 8;       ///< N x N samples per pixel (core::RenderOptions)
 };
 
 /// One rendered camera view and the boards it shows.
