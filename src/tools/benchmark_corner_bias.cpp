@@ -195,10 +195,10 @@ CalibrationErrors calibrate(const std::vector<MatchedBoard> matched[2], Variant 
   return e;
 }
 
-double rmsOf(const std::vector<double>& v) {
+double meanOf(const std::vector<double>& v) {
   double s = 0.0;
-  for (double x : v) s += x * x;
-  return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
 }
 
 /// 95th percentile (nearest rank).
@@ -293,8 +293,8 @@ int run(const tools::CommandLine& args) {
   }
   std::printf("\n### One-shot stereo calibration of the matched boards, seeds %d to %d\n\n", first_seed,
               first_seed + seeds - 1);
-  std::printf("Errors of the worse camera of the two; \"in bounds\": |fx| <= 1 px and |cx|, |cy| <= 1.5 px.\n\n");
-  std::printf("| condition | corners | solved | RMS fx [px] | p95 fx | RMS cx | p95 cx | RMS cy | p95 cy | "
+  std::printf("Absolute errors of the worse camera of the two; \"in bounds\": |fx| <= 1 px and |cx|, |cy| <= 1.5 px.\n\n");
+  std::printf("| condition | corners | solved | mean fx [px] | p95 fx | mean cx | p95 cx | mean cy | p95 cy | "
               "max baseline [mm] | in bounds |\n");
   std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (size_t ci = 0; ci < conditions.size(); ++ci) {
@@ -312,7 +312,7 @@ int run(const tools::CommandLine& args) {
       }
       std::printf("| %s | %s | %zu of %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %d of %zu |\n",
                   conditions[ci].name.c_str(), kVariantNames[v], c.size(), c.size() + tallies[ci].failures[v],
-                  rmsOf(fx), p95(fx), rmsOf(cx), p95(cx), rmsOf(cy), p95(cy), max_baseline, in_bounds, c.size());
+                  meanOf(fx), p95(fx), meanOf(cx), p95(cx), meanOf(cy), p95(cy), max_baseline, in_bounds, c.size());
     }
   }
   return tools::kExitSuccess;

@@ -121,13 +121,10 @@ TEST(CornerRefiner, CovariancesGrowWithTheNoise) {
   EXPECT_LT(rms_high, sigma_high * 4.0);
 }
 
-// DISABLED: fails (reported to the lead). The predicted sigma grows about 3x slower
-// than the error: noise 8 gives a per-axis rms error of 0.043 px but a median sigma
-// of 0.018 px (ratio 2.4; noise 0.5: ratio 0.9). The fits treat neighbouring edge
-// points as independent, but the 5x5 Gaussian and the Sobel filter correlate their
-// noise over several pixels, so the residual-based variance of each line offset is
-// too small by roughly the correlation length.
-TEST(CornerRefiner, DISABLED_CovariancesMatchTheErrorAtHighNoise) {
+// The fits count neighbouring edge points as independent, but the 5x5 Gaussian and the
+// Sobel filter correlate their noise over several pixels: without the covariance model's
+// edge_noise_correlation the predicted sigma was 2.4x too small at noise 8 (issue 8).
+TEST(CornerRefiner, CovariancesMatchTheErrorAtHighNoise) {
   for (const double noise : {4.0, 8.0}) {
     const auto [sigma, axis_rms] = sigmaAndAxisRms(noise);
     EXPECT_GT(axis_rms, sigma / 1.5);
