@@ -37,6 +37,18 @@ std::vector<cv::Point2d> warpPart(const std::vector<cv::Point2d>& truth, const s
   return predicted;
 }
 
+/// A pixel of the camera in its pinhole image of the same K, and back.
+cv::Point2d toPinhole(const CameraModel& camera, const cv::Point2d& p) {
+  Eigen::Vector2d xy;
+  if (!camera.undistortNormalized({(p.x - camera.cx) / camera.fx, (p.y - camera.cy) / camera.fy}, &xy))
+    throw InvalidInputError("splitBoardErrorInPinhole: a corner cannot be undistorted");
+  return {camera.fx * xy.x() + camera.cx, camera.fy * xy.y() + camera.cy};
+}
+cv::Point2d fromPinhole(const CameraModel& camera, const cv::Point2d& p) {
+  const Eigen::Vector2d xy = camera.distortNormalized({(p.x - camera.cx) / camera.fx, (p.y - camera.cy) / camera.fy});
+  return {camera.fx * xy.x() + camera.cx, camera.fy * xy.y() + camera.cy};
+}
+
 }  // namespace
 
 void BoardErrorSplit::add(const BoardErrorSplit& other) {
@@ -81,6 +93,21 @@ BoardErrorSplit splitBoardError(const std::vector<cv::Point2d>& truth, const std
     sum += meanSquare(warpPart(truth, white));
   }
   split.white_warp_ms_px2 = sum / draws;
+  return split;
+}
+
+BoardErrorSplit splitBoardErrorInPinhole(const CameraModel& camera, const std::vector<cv::Point2d>& truth,
+                                         const std::vector<cv::Point2d>& detected, int draws, std::uint64_t seed) {
+  if (truth.size() != detected.size())
+    return splitBoardError(truth, detected, draws, seed);  // throws, naming the sizes
+  std::vector<cv::Point2d> truth_pinhole, detected_pinhole;
+  for (size_t k = 0; k < truth.size(); ++k) {
+    truth_pinhole.push_back(toPinhole(camera, truth[k]));
+    detected_pinhole.push_back(toPinhole(camera, detected[k]));
+  }
+  BoardErrorSplit split = splitBoardError(truth_pinhole, detected_pinhole, draws, seed);
+  for (size_t k = 0; k < truth.size(); ++k)
+    split.warp_px[k] = fromPinhole(camera, truth_pinhole[k] + split.warp_px[k]) - truth[k];
   return split;
 }
 

@@ -91,18 +91,6 @@ std::vector<std::string> split(const std::string& text) {
   return parts;
 }
 
-/// A pixel of the camera mapped to the distortion-free pinhole image of the same K,
-/// where a board's corners lie exactly on a homography of the board; and back.
-cv::Point2d toPinhole(const core::CameraModel& camera, const cv::Point2d& p) {
-  Eigen::Vector2d xy;
-  camera.undistortNormalized({(p.x - camera.cx) / camera.fx, (p.y - camera.cy) / camera.fy}, &xy);
-  return {camera.fx * xy.x() + camera.cx, camera.fy * xy.y() + camera.cy};
-}
-cv::Point2d fromPinhole(const core::CameraModel& camera, const cv::Point2d& p) {
-  const Eigen::Vector2d xy = camera.distortNormalized({(p.x - camera.cx) / camera.fx, (p.y - camera.cy) / camera.fy});
-  return {camera.fx * xy.x() + camera.cx, camera.fy * xy.y() + camera.cy};
-}
-
 /// The camera's matched boards, with their error split pooled into the tally. The
 /// split is made in the camera's pinhole image (true distortion removed), where the
 /// calibration's board model is a homography.
@@ -133,15 +121,9 @@ std::vector<MatchedBoard> matchBoards(const tools::SyntheticFrame& frame, const 
     }
     const std::uint64_t seed = core::DeterministicRng::deriveSeed(
         frame.seed, 1000 * static_cast<std::uint64_t>(frame.camera) + static_cast<std::uint64_t>(match.truth_index));
-    std::vector<cv::Point2d> truth_pinhole, detected_pinhole;
-    for (size_t k = 0; k < b.truth.corners_px.size(); ++k) {
-      truth_pinhole.push_back(toPinhole(camera, b.truth.corners_px[k]));
-      detected_pinhole.push_back(toPinhole(camera, b.detected.corners_px[k]));
-    }
-    core::BoardErrorSplit s = core::splitBoardError(truth_pinhole, detected_pinhole, 20, seed);
-    // The warp part back in the camera's pixels, as an offset from the true corner.
-    for (size_t k = 0; k < s.warp_px.size(); ++k)
-      b.warp_px.push_back(fromPinhole(camera, truth_pinhole[k] + s.warp_px[k]) - b.truth.corners_px[k]);
+    core::BoardErrorSplit s =
+        core::splitBoardErrorInPinhole(camera, b.truth.corners_px, b.detected.corners_px, 20, seed);
+    b.warp_px = s.warp_px;
     // The errors shuffled among the board's corners: their distribution (and mean), no spatial order.
     core::DeterministicRng rng(seed);
     b.shuffled_px.resize(b.truth.corners_px.size());

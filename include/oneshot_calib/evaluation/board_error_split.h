@@ -17,6 +17,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "oneshot_calib/geometry/camera_model.h"
+
 namespace oneshot_calib::core {
 
 /// Mean squares [px^2] over one board's corners (or, summed with add(), many boards').
@@ -41,5 +43,13 @@ struct BoardErrorSplit {
 /// InvalidInputError on sizes that differ or fewer than 5 corners.
 BoardErrorSplit splitBoardError(const std::vector<cv::Point2d>& truth, const std::vector<cv::Point2d>& detected,
                                 int draws = 20, std::uint64_t seed = 1);
+
+/// The same split made in the camera's pinhole image (its distortion removed, same K),
+/// where a board's corners lie exactly on a homography of the board: the calibration's
+/// model. Mean squares are in pinhole pixels; warp_px is given back in the camera's
+/// pixels, as the offset from each true corner. Throws as splitBoardError.
+BoardErrorSplit splitBoardErrorInPinhole(const CameraModel& camera, const std::vector<cv::Point2d>& truth,
+                                         const std::vector<cv::Point2d>& detected, int draws = 20,
+                                         std::uint64_t seed = 1);
 
 }  // namespace oneshot_calib::core
