@@ -261,13 +261,15 @@ int run(const tools::CommandLine& args) {
   std::printf("Warp part: of each board's errors in the camera's pinhole image (true distortion removed), the part its least-squares homography (true -> detected) absorbs; "
               "white: white noise of the same RMS on the same corners (20 draws). Mahalanobis: mean of "
               "e^T S^-1 e with the detector's covariance S (2 when honest).\n\n");
-  std::printf("| condition | corners | RMS [px] | warp part RMS [px] | of which board shift [px] | rest RMS [px] | "
+  std::printf("| condition | corners | RMS, image [px] | RMS, pinhole [px] | warp part RMS [px] | of which board shift [px] | rest RMS [px] | "
               "white warp RMS [px] | warp / white (variance) | mean Mahalanobis^2 | corr(sigma, error) |\n");
-  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (size_t ci = 0; ci < conditions.size(); ++ci) {
     const Tally& t = tallies[ci];
-    std::printf("| %s | %d | %.4f | %.4f | %.4f | %.4f | %.4f | %.2f | %.1f | %.2f |\n", conditions[ci].name.c_str(),
-                t.split.corners, std::sqrt(t.split.total_ms_px2), std::sqrt(t.split.warp_ms_px2),
+    double image_ms = 0.0;
+    for (double e : t.actual_error) image_ms += e * e / static_cast<double>(std::max<size_t>(1, t.actual_error.size()));
+    std::printf("| %s | %d | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.2f | %.1f | %.2f |\n",
+                conditions[ci].name.c_str(), t.split.corners, std::sqrt(image_ms), std::sqrt(t.split.total_ms_px2), std::sqrt(t.split.warp_ms_px2),
                 std::sqrt(t.split.shift_ms_px2),
                 std::sqrt(t.split.rest_ms_px2), std::sqrt(t.split.white_warp_ms_px2), t.split.warpRatio(),
                 t.split.corners > 0 ? t.sum_mahalanobis / t.split.corners : 0.0,
