@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,7 +39,7 @@ tools::ToolUsage usage() {
                          "errors, corner covariance honesty, calibration from detected against exact corners.");
   usage.option("seeds", "N", "number of scenes", "20")
       .option("first-seed", "N", "seed of the first scene", "11")
-      .option("conditions", "LIST", "comma-separated subset of nominal,blurred,overexposed", "all")
+      .option("conditions", "LIST", "comma-separated standard conditions (support/synthetic_frames.h)", "nominal,blurred,overexposed")
       .flag("noise-free", "render without sensor noise (8-bit quantisation stays)")
       .option("supersampling", "N", "N x N samples per pixel of the renders", "8")
       .option("corners-csv", "FILE", "also write every matched corner: condition, seed, camera, mean square [px], "
@@ -48,12 +47,6 @@ tools::ToolUsage usage() {
       .flag("per-seed", "also print each seed's calibration errors (fx, cx, cy of the worse camera) per variant")
       .options("detector options", core::DetectorOptions());
   return usage;
-}
-
-const std::vector<tools::ImagingCondition>& allConditions() {
-  static const std::vector<tools::ImagingCondition> conditions = {
-      {"nominal", 0.7, 1.5, 1.0, 10.0}, {"blurred", 1.3, 3.0, 1.0, 10.0}, {"overexposed", 0.7, 1.5, 1.6, 10.0}};
-  return conditions;
 }
 
 /// The ways the same boards are calibrated.
@@ -83,13 +76,6 @@ struct Tally {
   std::vector<CalibrationErrors> calibrations[kVariants];
   int failures[kVariants] = {};
 };
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  for (std::string part; std::getline(in, part, ',');) parts.push_back(part);
-  return parts;
-}
 
 /// The camera's matched boards, with their error split pooled into the tally. The
 /// split is made in the camera's pinhole image (true distortion removed), where the
@@ -208,16 +194,12 @@ int run(const tools::CommandLine& args) {
   const int first_seed = args.integer("first-seed", 11, 0);
   const bool noise_free = args.has("noise-free");
   const bool per_seed = args.has("per-seed");
-  std::vector<tools::ImagingCondition> conditions;
-  const std::string wanted = args.valueOr("conditions", "all");
-  const std::vector<std::string> names = split(wanted);
-  for (const tools::ImagingCondition& c : allConditions())
-    if (wanted == "all" || std::find(names.begin(), names.end(), c.name) != names.end()) conditions.push_back(c);
-  if (conditions.empty()) throw tools::UsageError("--conditions names none of nominal, blurred, overexposed");
+  const std::vector<tools::ImagingCondition> conditions =
+      tools::imagingConditions(args.valueOr("conditions", "nominal,blurred,overexposed"));
   core::DetectorOptions detector_options;
   args.apply(&detector_options);
   const core::BoardDetector detector(detector_options);
-  const core::LayoutOptions layout;
+  const double square_m = core::LayoutOptions().square_m;
   std::vector<Tally> tallies(conditions.size());
   std::FILE* csv = nullptr;
   if (args.has("corners-csv")) {
@@ -235,16 +217,14 @@ int run(const tools::CommandLine& args) {
     condition.supersampling = args.integer("supersampling", condition.supersampling, 1);
     for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
       const std::vector<tools::SyntheticFrame> frames = tools::renderStereoFrames(condition, seed);
-      core::LayoutOptions seeded = layout;
-      seeded.seed = static_cast<std::uint64_t>(seed);
-      const core::StereoRig rig = core::makeKittiLikeScene(seeded).rig;
+      const core::StereoRig& rig = frames[0].rig;
       std::vector<MatchedBoard> matched[2];
       for (int camera = 0; camera < 2; ++camera)
         matched[camera] = matchBoards(frames[camera], detector.detect(frames[camera].image),
                                       camera == 0 ? rig.left : rig.right, &tallies[ci]);
       for (int v = 0; v < kVariants; ++v) {
         const CalibrationErrors e =
-            calibrate(matched, static_cast<Variant>(v), frames[0].image.size(), rig, layout.square_m);
+            calibrate(matched, static_cast<Variant>(v), frames[0].image.size(), rig, square_m);
         if (e.ok)
           tallies[ci].calibrations[v].push_back(e);
         else
