@@ -21,6 +21,7 @@ struct ImagingCondition {
   double noise_sigma = 1.5;    ///< sensor noise [grey levels]
   double gain = 1.0;           ///< exposure gain, > 1 over-exposes
   double max_roll_deg = 10.0;  ///< |in-plane rotation| of the boards [deg]
+  int supersampling = 8;       ///< N x N samples per pixel (core::RenderOptions)
 };
 
 /// The benchmarks' conditions: nominal (blur 0.7 px, noise 1.5), blurred (blur 1.3 px,
