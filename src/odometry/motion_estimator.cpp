@@ -44,9 +44,9 @@ std::vector<int> MotionEstimator::inliersOf(const Eigen::Isometry3d& T_next_prev
     if (!(X.z() > 0.0)) continue;
     double u_left, u_right, v;
     camera_.project(X.data(), &u_left, &u_right, &v);
-    const double dv_left = v - next[i].v_left_px, dv_right = v - next[i].v_right_px;
+    const double dv = v - observedRow(next[i]);
     const double du_left = u_left - next[i].u_left_px, du_right = u_right - next[i].u_right_px;
-    if (du_left * du_left + dv_left * dv_left < threshold2 && du_right * du_right + dv_right * dv_right < threshold2) {
+    if (du_left * du_left + dv * dv < threshold2 && du_right * du_right + dv * dv < threshold2) {
       inliers.push_back(static_cast<int>(i));
     }
   }
@@ -98,7 +98,7 @@ MotionEstimate MotionEstimator::estimate(const std::vector<Eigen::Vector3d>& X_p
       } while (std::find(sample, sample + j, sample[j]) != sample + j);
       const Eigen::Vector3d& X = X_prev_m[sample[j]];
       object[j] = cv::Point3d(X.x(), X.y(), X.z());
-      image[j] = cv::Point2d(next[sample[j]].u_left_px, next[sample[j]].v_left_px);
+      image[j] = cv::Point2d(next[sample[j]].u_left_px, observedRow(next[sample[j]]));
     }
     if (cv::solveP3P(object, image, K, cv::noArray(), rvecs, tvecs, cv::SOLVEPNP_P3P) == 0) continue;
     for (size_t s = 0; s < rvecs.size(); ++s) {

@@ -1,5 +1,7 @@
 #include "oneshot_calib/odometry/odometry_front_end.h"
 
+#include <algorithm>
+
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/odometry/feature_detector.h"
 #include "oneshot_calib/odometry/odometry_options_schema.h"
@@ -34,23 +36,44 @@ TrackedFrame OdometryFrontEnd::process(const cv::Mat& left_rect, const cv::Mat& 
     tracker.track(previous_pyramid_, pyramid, previous, &positions, &found);
     std::vector<Track> kept;
     for (size_t i = 0; i < tracks_.size(); ++i) {
-      if (found[i]) kept.push_back({tracks_[i].id, positions[i]});
+      if (found[i]) kept.push_back({tracks_[i].id, positions[i], tracks_[i].row_offset_px});
     }
     tracks_ = std::move(kept);
   }
   positions.clear();
   for (const Track& track : tracks_) positions.push_back(track.left_px);
   for (const cv::Point2f& corner : FeatureDetector(options_).detect(left_rect, positions)) {
-    tracks_.push_back({next_id_++, corner});
+    tracks_.push_back({next_id_++, corner, std::nullopt});
   }
   const StereoMatcher matcher(options_);
+  // Where new features' rows are searched from: the tracks' median row offset; when no
+  // track has one (the first frame), the median of every feature's match over all
+  // offsets (a search that wide finds more false matches than a local one: it only
+  // places the local searches).
+  std::vector<float> offsets;
+  for (const Track& track : tracks_) {
+    if (track.row_offset_px) offsets.push_back(*track.row_offset_px);
+  }
+  if (offsets.empty()) {
+    for (const Track& track : tracks_) {
+      const std::optional<StereoMatch> match = matcher.match(left_rect, right_rect, track.left_px, std::nullopt);
+      if (match) offsets.push_back(match->v_right_px - track.left_px.y);
+    }
+  }
+  std::optional<float> median_offset;
+  if (!offsets.empty()) {
+    std::nth_element(offsets.begin(), offsets.begin() + offsets.size() / 2, offsets.end());
+    median_offset = offsets[offsets.size() / 2];
+  }
   TrackedFrame frame;
   std::vector<Track> matched;
-  for (const Track& track : tracks_) {
-    const std::optional<float> u_right = matcher.match(left_rect, right_rect, track.left_px);
-    if (!u_right) continue;
+  for (Track& track : tracks_) {
+    const std::optional<StereoMatch> match =
+        matcher.match(left_rect, right_rect, track.left_px, track.row_offset_px ? track.row_offset_px : median_offset);
+    if (!match) continue;
+    track.row_offset_px = match->v_right_px - track.left_px.y;
     matched.push_back(track);
-    frame.push_back({track.id, track.left_px.x, track.left_px.y, *u_right, track.left_px.y});
+    frame.push_back({track.id, track.left_px.x, track.left_px.y, match->u_right_px, match->v_right_px});
   }
   tracks_ = std::move(matched);
   previous_pyramid_ = std::move(pyramid);

@@ -29,7 +29,7 @@ bool RectifiedStereoCamera::triangulate(const StereoObservation& observation, do
   const double disparity_px = static_cast<double>(observation.u_left_px) - observation.u_right_px;
   if (!(disparity_px >= min_disparity_px)) return false;
   const double Z = fx_px * baseline_m / disparity_px;
-  const double v_px = 0.5 * (static_cast<double>(observation.v_left_px) + observation.v_right_px);
+  const double v_px = observedRow(observation);
   *X_m = Eigen::Vector3d((observation.u_left_px - cx_px) * Z / fx_px, (v_px - cy_px) * Z / fy_px, Z);
   return true;
 }

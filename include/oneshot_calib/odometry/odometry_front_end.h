@@ -3,9 +3,11 @@
 /// stereo pairs in, every frame's stereo features (track_file.h) out. Per frame:
 /// the tracks of the previous left image followed into this one (temporal_tracker.h),
 /// new corners where the bucketing grid has room (feature_detector.h), each left
-/// feature matched along its row in the right image (stereo_matcher.h); tracks that
-/// find no stereo match end.
+/// feature matched in the right image (stereo_matcher.h) from its track's row offset at
+/// the previous frame (new features: from the median offset of the tracks; on the
+/// first frame every offset is searched); tracks that find no stereo match end.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -22,6 +24,7 @@ struct OdometryFrontEndOptions {
   double min_distance_px = 10.0;           ///< new corners at least this far from tracked features [px]
   int patch_size_px = 9;                   ///< side of the stereo matching patch (odd) [px]
   int max_disparity_px = 160;              ///< largest disparity searched [px]
+  int max_vertical_offset_px = 12;         ///< rows searched above and below a feature's in the right image [px]
   double min_match_score = 0.9;            ///< least zero-mean normalised cross-correlation of a stereo match
   double max_left_right_px = 1.0;          ///< most disagreement of the match back, right to left [px]
   int klt_window_px = 21;                  ///< side of the KLT window [px]
@@ -42,6 +45,7 @@ class OdometryFrontEnd {
   struct Track {
     std::uint32_t id;
     cv::Point2f left_px;
+    std::optional<float> row_offset_px;  ///< v_right - v_left at the last stereo match
   };
 
   OdometryFrontEndOptions options_;

@@ -34,6 +34,9 @@ IfOptionsOf<Options, OdometryFrontEndOptions> forEachOption(Options& options, Vi
         options.min_distance_px);
   visit(OptionSpec{"patch_size_px", "px", "side of the stereo matching patch (odd)", 3.0, 51.0}, options.patch_size_px);
   visit(OptionSpec{"max_disparity_px", "px", "largest disparity searched", 2.0, 2000.0}, options.max_disparity_px);
+  visit(OptionSpec{"max_vertical_offset_px", "px", "rows searched above and below a feature's in the right image",
+                   1.0, 100.0},
+        options.max_vertical_offset_px);
   visit(OptionSpec{"min_match_score", "", "least zero-mean normalised cross-correlation of a stereo match", -1.0, 1.0},
         options.min_match_score);
   visit(OptionSpec{"max_left_right_px", "px", "most disagreement of the stereo match back, right to left", 0.0, 100.0},

@@ -9,6 +9,15 @@
 
 namespace oneshot_calib::core {
 
+/// The row of a stereo observation: the mean of both images' v [px]. Under the
+/// calibration the images were rectified with the two agree; under another one they
+/// keep a vertical disparity that no motion explains (both images of a point share one
+/// projected row), so triangulation, the inlier test and the refinement compare rows
+/// with this mean and a mis-set calibration shifts the points instead of discarding them.
+inline double observedRow(const StereoObservation& observation) {
+  return 0.5 * (static_cast<double>(observation.v_left_px) + observation.v_right_px);
+}
+
 struct RectifiedStereoCamera {
   double fx_px = 0.0, fy_px = 0.0;  ///< focal lengths [px]
   double cx_px = 0.0, cy_px = 0.0;  ///< principal point [px]

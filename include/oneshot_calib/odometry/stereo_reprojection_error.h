@@ -2,7 +2,8 @@
 /// Ceres residual of the motion refinement: a point of frame t (rectified left frame
 /// [m]) moved by the motion block (angle-axis, translation [m]) into frame t+1 and
 /// projected into both rectified images, minus its observation there: 4 residuals
-/// (u, v left; u, v right) [px].
+/// (u, v left; u, v right) [px], the rows against the observation's mean row
+/// (observedRow: the vertical disparity is no motion's error).
 #include <ceres/autodiff_cost_function.h>
 #include <ceres/rotation.h>
 
@@ -16,7 +17,7 @@ class StereoReprojectionError {
  public:
   StereoReprojectionError(const RectifiedStereoCamera& camera, const Eigen::Vector3d& X_prev_m,
                           const StereoObservation& observed)
-      : camera_(camera), X_prev_m_(X_prev_m), observed_(observed) {}
+      : camera_(camera), X_prev_m_(X_prev_m), observed_(observed), row_px_(observedRow(observed)) {}
 
   template <typename T>
   bool operator()(const T* motion, T* residuals) const {
@@ -28,9 +29,9 @@ class StereoReprojectionError {
     T u_left, u_right, v;
     camera_.project(X_next, &u_left, &u_right, &v);
     residuals[0] = u_left - T(observed_.u_left_px);
-    residuals[1] = v - T(observed_.v_left_px);
+    residuals[1] = v - T(row_px_);
     residuals[2] = u_right - T(observed_.u_right_px);
-    residuals[3] = v - T(observed_.v_right_px);
+    residuals[3] = v - T(row_px_);
     return true;
   }
 
@@ -44,6 +45,7 @@ class StereoReprojectionError {
   RectifiedStereoCamera camera_;
   Eigen::Vector3d X_prev_m_;
   StereoObservation observed_;
+  double row_px_;
 };
 
 }  // namespace oneshot_calib::core
