@@ -56,16 +56,21 @@ std::vector<int> MotionEstimator::inliersOf(const Eigen::Isometry3d& T_next_prev
 Eigen::Isometry3d MotionEstimator::refine(const Eigen::Isometry3d& initial,
                                           const std::vector<Eigen::Vector3d>& X_prev_m,
                                           const std::vector<StereoObservation>& next,
-                                          const std::vector<int>& inliers) const {
+                                          const std::vector<int>& points) const {
   double motion[6];
   const Eigen::Matrix3d R = initial.linear();
   ceres::RotationMatrixToAngleAxis(ceres::ColumnMajorAdapter3x3(R.data()), motion);
   for (int i = 0; i < 3; ++i) motion[3 + i] = initial.translation()[i];
-  ceres::HuberLoss loss(options_.huber_px);
+  // Huber within, then Tukey's biweight over the Huber cost, saturating where the
+  // reprojection error reaches outlier_px: every point's weight falls smoothly to 0 there.
+  const double huber_px = options_.huber_px, outlier_px = std::max(options_.outlier_px, options_.huber_px);
+  ceres::HuberLoss huber(huber_px);
+  ceres::TukeyLoss tukey(std::sqrt(2.0 * huber_px * outlier_px - huber_px * huber_px));
+  ceres::ComposedLoss loss(&tukey, ceres::DO_NOT_TAKE_OWNERSHIP, &huber, ceres::DO_NOT_TAKE_OWNERSHIP);
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
-  for (const int i : inliers) {
+  for (const int i : points) {
     problem.AddResidualBlock(StereoReprojectionError::Create(camera_, X_prev_m[i], next[i]), &loss, motion);
   }
   ceres::Solver::Options solver;
@@ -114,11 +119,15 @@ MotionEstimate MotionEstimator::estimate(const std::vector<Eigen::Vector3d>& X_p
     }
   }
   if (static_cast<int>(best_inliers.size()) < std::max(3, options_.min_inliers)) return best;
-  best.T_next_prev = refine(best.T_next_prev, X_prev_m, next, best_inliers);
-  best_inliers = inliersOf(best.T_next_prev, X_prev_m, next);
-  if (static_cast<int>(best_inliers.size()) >= options_.min_inliers) {
-    best.T_next_prev = refine(best.T_next_prev, X_prev_m, next, best_inliers);
+  // Refined on every point in front of the camera, outliers weighted out smoothly: a
+  // small change of the input (another calibration's rounding) moves the motion a
+  // little instead of moving a point across the inlier threshold.
+  std::vector<int> in_front;
+  for (size_t i = 0; i < X_prev_m.size(); ++i) {
+    if ((best.T_next_prev * X_prev_m[i]).z() > 0.0) in_front.push_back(static_cast<int>(i));
   }
+  best.T_next_prev = refine(best.T_next_prev, X_prev_m, next, in_front);
+  best_inliers = inliersOf(best.T_next_prev, X_prev_m, next);
   best.inliers = static_cast<int>(best_inliers.size());
   best.valid = best.inliers >= options_.min_inliers;
   return best;

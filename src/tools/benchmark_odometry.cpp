@@ -63,6 +63,12 @@ std::vector<Candidate> candidates(const core::StereoCalibration& truth, bool rep
   add("left cx -6 px", [](core::StereoRig& rig) { rig.left.cx -= 6.0; });
   add("left cy +4 px", [](core::StereoRig& rig) { rig.left.cy += 4.0; });
   add("baseline +3 mm", [](core::StereoRig& rig) { rig.t_right_left_m.x() -= 0.003; });
+  add("all four together", [](core::StereoRig& rig) {
+    rig.left.fx += 8.0;
+    rig.left.cx -= 6.0;
+    rig.left.cy += 4.0;
+    rig.t_right_left_m.x() -= 0.003;
+  });
   if (reproduction) {
     add("left fx -10 px", [](core::StereoRig& rig) { rig.left.fx -= 10.0; });
     add("left cx +10 px", [](core::StereoRig& rig) { rig.left.cx += 10.0; });

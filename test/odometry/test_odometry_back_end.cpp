@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/odometry/odometry_metric.h"
 #include "oneshot_calib/odometry/track_converter.h"
@@ -47,6 +49,50 @@ TEST(OdometryBackEnd, DegradesUnderAMisSetPrincipalPoint) {
   const MeanError bad = errorOf(drive.truth, OdometryBackEnd().run(wrong));
   EXPECT_GT(bad.t_err_percent(), 3.0 * good.t_err_percent());
   EXPECT_GT(bad.t_err_percent(), 0.5);
+}
+
+TEST(OdometryBackEnd, KeepsItsInliersUnderAMisSetVerticalPrincipalPoint) {
+  // Left cy +4 px leaves the converted rows ~4 px apart: a vertical disparity no motion
+  // explains. The points are kept (rows compared with their mean) and the error grows.
+  const StereoCalibration truth = test::kittiRigCalibration();
+  const SyntheticTracks drive = makeSyntheticTracks(truth);
+  StereoCalibration candidate = truth;
+  candidate.rig.left.cy += 4.0;
+  candidate.rectification = computeRectification(candidate.rig);
+  const TrackSet converted = TrackConverter(truth, candidate).convert(drive.tracks);
+  double vertical_disparity_px = 0.0;
+  for (const StereoObservation& o : converted.frames[0]) vertical_disparity_px += o.v_left_px - o.v_right_px;
+  EXPECT_LT(vertical_disparity_px / converted.frames[0].size(), -3.0);
+  const OdometryResult result = OdometryBackEnd().run(converted);
+  EXPECT_EQ(result.failed_frames, 0);
+  for (const int inliers : result.inliers) EXPECT_GT(inliers, 100);
+  const MeanError good = errorOf(drive.truth, OdometryBackEnd().run(drive.tracks));
+  const MeanError bad = errorOf(drive.truth, result);
+  EXPECT_GT(bad.t_err_percent(), 3.0 * good.t_err_percent());
+  EXPECT_GT(bad.r_err_deg_per_100m(), 3.0 * good.r_err_deg_per_100m());
+}
+
+TEST(OdometryBackEnd, MovesLittleUnderATinyChangeOfItsInput) {
+  // Every coordinate moved by up to 2e-3 px (a conversion's rounding): the errors stay
+  // within 2 % of the unchanged run's (a refinement on a thresholded inlier set moved
+  // r_err by ~20 % on a rendered drive).
+  const StereoCalibration truth = test::kittiRigCalibration();
+  const SyntheticTracks drive = makeSyntheticTracks(truth);
+  TrackSet nudged = drive.tracks;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> nudge(-2e-3f, 2e-3f);
+  for (TrackedFrame& frame : nudged.frames) {
+    for (StereoObservation& o : frame) {
+      o.u_left_px += nudge(rng);
+      o.v_left_px += nudge(rng);
+      o.u_right_px += nudge(rng);
+      o.v_right_px += nudge(rng);
+    }
+  }
+  const MeanError before = errorOf(drive.truth, OdometryBackEnd().run(drive.tracks));
+  const MeanError after = errorOf(drive.truth, OdometryBackEnd().run(nudged));
+  EXPECT_NEAR(after.t_err_percent(), before.t_err_percent(), 0.02 * before.t_err_percent());
+  EXPECT_NEAR(after.r_err_deg_per_100m(), before.r_err_deg_per_100m(), 0.02 * before.r_err_deg_per_100m());
 }
 
 TEST(OdometryBackEnd, ConversionToTheReferenceItselfChangesNothing) {

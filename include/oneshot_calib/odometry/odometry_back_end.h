@@ -19,6 +19,7 @@ struct OdometryBackEndOptions {
   double ransac_confidence = 0.999;  ///< stop sampling once a better sample is this unlikely
   int min_inliers = 12;              ///< fewer: the frame keeps the previous motion
   double huber_px = 1.0;             ///< Huber loss scale of the refinement [px]
+  double outlier_px = 4.5;           ///< the refinement's weight of a point falls smoothly to 0 at this error [px]
   int refinement_iterations = 10;    ///< Ceres iterations of the refinement
   int seed = 1;                      ///< RANSAC's random seed (runs are repeatable)
 };

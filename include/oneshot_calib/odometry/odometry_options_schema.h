@@ -20,6 +20,9 @@ IfOptionsOf<Options, OdometryBackEndOptions> forEachOption(Options& options, Vis
   visit(OptionSpec{"min_inliers", "", "fewer inliers: the frame keeps the previous motion", 3.0, 100000.0},
         options.min_inliers);
   visit(OptionSpec{"huber_px", "px", "Huber loss scale of the motion refinement", 0.01, 100.0}, options.huber_px);
+  visit(OptionSpec{"outlier_px", "px", "the motion refinement's weight of a point falls smoothly to 0 at this error",
+                   0.01, 1000.0},
+        options.outlier_px);
   visit(OptionSpec{"refinement_iterations", "", "Ceres iterations of the motion refinement", 0.0, 1000.0},
         options.refinement_iterations);
   visit(OptionSpec{"seed", "", "RANSAC's random seed (runs are repeatable)", 0.0, 2147483647.0}, options.seed);
