@@ -44,9 +44,9 @@ std::vector<int> MotionEstimator::inliersOf(const Eigen::Isometry3d& T_next_prev
     if (!(X.z() > 0.0)) continue;
     double u_left, u_right, v;
     camera_.project(X.data(), &u_left, &u_right, &v);
-    const double dv_left = v - next[i].v_left_px, dv_right = v - next[i].v_right_px;
+    const double dv = v - observedRow(next[i]);
     const double du_left = u_left - next[i].u_left_px, du_right = u_right - next[i].u_right_px;
-    if (du_left * du_left + dv_left * dv_left < threshold2 && du_right * du_right + dv_right * dv_right < threshold2) {
+    if (du_left * du_left + dv * dv < threshold2 && du_right * du_right + dv * dv < threshold2) {
       inliers.push_back(static_cast<int>(i));
     }
   }
@@ -56,16 +56,21 @@ std::vector<int> MotionEstimator::inliersOf(const Eigen::Isometry3d& T_next_prev
 Eigen::Isometry3d MotionEstimator::refine(const Eigen::Isometry3d& initial,
                                           const std::vector<Eigen::Vector3d>& X_prev_m,
                                           const std::vector<StereoObservation>& next,
-                                          const std::vector<int>& inliers) const {
+                                          const std::vector<int>& points) const {
   double motion[6];
   const Eigen::Matrix3d R = initial.linear();
   ceres::RotationMatrixToAngleAxis(ceres::ColumnMajorAdapter3x3(R.data()), motion);
   for (int i = 0; i < 3; ++i) motion[3 + i] = initial.translation()[i];
-  ceres::HuberLoss loss(options_.huber_px);
+  // Huber within, then Tukey's biweight over the Huber cost, saturating where the
+  // reprojection error reaches outlier_px: every point's weight falls smoothly to 0 there.
+  const double huber_px = options_.huber_px, outlier_px = std::max(options_.outlier_px, options_.huber_px);
+  ceres::HuberLoss huber(huber_px);
+  ceres::TukeyLoss tukey(std::sqrt(2.0 * huber_px * outlier_px - huber_px * huber_px));
+  ceres::ComposedLoss loss(&tukey, ceres::DO_NOT_TAKE_OWNERSHIP, &huber, ceres::DO_NOT_TAKE_OWNERSHIP);
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
-  for (const int i : inliers) {
+  for (const int i : points) {
     problem.AddResidualBlock(StereoReprojectionError::Create(camera_, X_prev_m[i], next[i]), &loss, motion);
   }
   ceres::Solver::Options solver;
@@ -98,7 +103,7 @@ MotionEstimate MotionEstimator::estimate(const std::vector<Eigen::Vector3d>& X_p
       } while (std::find(sample, sample + j, sample[j]) != sample + j);
       const Eigen::Vector3d& X = X_prev_m[sample[j]];
       object[j] = cv::Point3d(X.x(), X.y(), X.z());
-      image[j] = cv::Point2d(next[sample[j]].u_left_px, next[sample[j]].v_left_px);
+      image[j] = cv::Point2d(next[sample[j]].u_left_px, observedRow(next[sample[j]]));
     }
     if (cv::solveP3P(object, image, K, cv::noArray(), rvecs, tvecs, cv::SOLVEPNP_P3P) == 0) continue;
     for (size_t s = 0; s < rvecs.size(); ++s) {
@@ -114,11 +119,15 @@ MotionEstimate MotionEstimator::estimate(const std::vector<Eigen::Vector3d>& X_p
     }
   }
   if (static_cast<int>(best_inliers.size()) < std::max(3, options_.min_inliers)) return best;
-  best.T_next_prev = refine(best.T_next_prev, X_prev_m, next, best_inliers);
-  best_inliers = inliersOf(best.T_next_prev, X_prev_m, next);
-  if (static_cast<int>(best_inliers.size()) >= options_.min_inliers) {
-    best.T_next_prev = refine(best.T_next_prev, X_prev_m, next, best_inliers);
+  // Refined on every point in front of the camera, outliers weighted out smoothly: a
+  // small change of the input (another calibration's rounding) moves the motion a
+  // little instead of moving a point across the inlier threshold.
+  std::vector<int> in_front;
+  for (size_t i = 0; i < X_prev_m.size(); ++i) {
+    if ((best.T_next_prev * X_prev_m[i]).z() > 0.0) in_front.push_back(static_cast<int>(i));
   }
+  best.T_next_prev = refine(best.T_next_prev, X_prev_m, next, in_front);
+  best_inliers = inliersOf(best.T_next_prev, X_prev_m, next);
   best.inliers = static_cast<int>(best_inliers.size());
   best.valid = best.inliers >= options_.min_inliers;
   return best;
