@@ -9,9 +9,7 @@
 #include "oneshot_calib/calibration/reprojection_error.h"
 
 namespace oneshot_calib::core {
-namespace {
-
-ceres::LossFunction* makeLoss(const CalibrationOptions& options) {
+ceres::LossFunction* makeRobustLoss(const CalibrationOptions& options) {
   switch (options.robust_loss) {
     case RobustLoss::huber:
       return new ceres::HuberLoss(options.robust_loss_scale);
@@ -23,11 +21,87 @@ ceres::LossFunction* makeLoss(const CalibrationOptions& options) {
   return nullptr;
 }
 
-Eigen::Matrix2d cornerWhitening(const Board& board, size_t k, bool weighted) {
-  return weighted ? whiteningMatrix(board.covariances_px2[k]) : Eigen::Matrix2d::Identity();
+void holdFixedIntrinsics(ceres::Problem* problem, double* block, const CameraFixes& fixes) {
+  if (!problem->HasParameterBlock(block)) return;
+  std::vector<int> fixed;
+  for (int i = 0; i < kNumIntrinsics; ++i)
+    if (fixes.values[i]) fixed.push_back(i);
+  if (static_cast<int>(fixed.size()) == kNumIntrinsics)
+    problem->SetParameterBlockConstant(block);
+  else if (!fixed.empty())
+    problem->SetManifold(block, new ceres::SubsetManifold(kNumIntrinsics, fixed));
 }
 
-}  // namespace
+CalibrationSolveSummary solveCalibrationProblem(ceres::Problem* problem, const std::vector<double*>& board_blocks,
+                                                const CalibrationOptions& calibration_options) {
+  ceres::Solver::Options options;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = board_blocks.size() <= 200 ? ceres::DENSE_SCHUR : ceres::SPARSE_SCHUR;
+  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+  std::vector<double*> blocks;
+  problem->GetParameterBlocks(&blocks);
+  for (double* block : blocks) ordering->AddElementToGroup(block, 1);
+  for (double* pose : board_blocks) ordering->AddElementToGroup(pose, 0);
+  options.linear_solver_ordering = ordering;
+  options.max_num_iterations = calibration_options.max_iterations;
+  options.function_tolerance = 1e-10;
+  options.gradient_tolerance = 1e-12;
+  options.parameter_tolerance = 1e-10;
+  options.num_threads = calibration_options.num_threads;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, problem, &summary);
+  if (!summary.IsSolutionUsable() || !std::isfinite(summary.final_cost))
+    throw CalibrationError("the solver failed: " + summary.message);
+  return {summary.num_successful_steps + summary.num_unsuccessful_steps, summary.termination_type == ceres::CONVERGENCE};
+}
+
+Eigen::MatrixXd covarianceOfBlocks(ceres::Problem* problem, const std::vector<const double*>& blocks,
+                                   int num_threads) {
+  int size = 0;
+  for (const double* block : blocks) {
+    if (!problem->HasParameterBlock(block))
+      throw CalibrationError("a camera has no observations left: its parameters are not observable");
+    size += problem->ParameterBlockSize(block);
+  }
+  // Sparse QR of the Jacobian: five times faster than a dense SVD on a one-shot
+  // scene, and it detects a rank-deficient Jacobian.
+  ceres::Covariance::Options options;
+  options.algorithm_type = ceres::SPARSE_QR;
+  options.num_threads = num_threads;
+  ceres::Covariance covariance(options);
+  std::vector<std::pair<const double*, const double*>> pairs;
+  for (size_t i = 0; i < blocks.size(); ++i)
+    for (size_t j = i; j < blocks.size(); ++j) pairs.emplace_back(blocks[i], blocks[j]);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> matrix(size, size);
+  if (!covariance.Compute(pairs, problem) || !covariance.GetCovarianceMatrix(blocks, matrix.data()))
+    throw CalibrationError(
+        "the covariance cannot be computed: the Jacobian is rank-deficient, some parameters are not observable "
+        "from these boards (fix them, or add boards at other distances and tilts)");
+  return matrix;
+}
+
+double sumSquaredResiduals(ceres::Problem* problem) {
+  double cost = 0.0;
+  problem->Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
+  return 2.0 * cost;
+}
+
+int numFreeParameters(ceres::Problem* problem) {
+  std::vector<double*> blocks;
+  problem->GetParameterBlocks(&blocks);
+  int count = 0;
+  for (double* block : blocks)
+    if (!problem->IsParameterBlockConstant(block)) count += problem->ParameterBlockTangentSize(block);
+  return count;
+}
+
+double residualVariance(double sum_squared_residuals, int num_residuals, int num_free_parameters) {
+  if (num_residuals <= num_free_parameters)
+    throw CalibrationError("fewer residuals (" + std::to_string(num_residuals) + ") than free parameters (" +
+                           std::to_string(num_free_parameters) + ")");
+  return sum_squared_residuals / (num_residuals - num_free_parameters);
+}
 
 Eigen::Matrix2d whiteningMatrix(const cv::Vec3d& covariance_px2) {
   Eigen::Matrix2d S;
@@ -40,12 +114,16 @@ Eigen::Matrix2d whiteningMatrix(const cv::Vec3d& covariance_px2) {
   return Eigen::Matrix2d(llt.matrixL()).inverse();
 }
 
+Eigen::Matrix2d cornerWhitening(const Board& board, size_t k, bool weighted) {
+  return weighted ? whiteningMatrix(board.covariances_px2[k]) : Eigen::Matrix2d::Identity();
+}
+
 BundleAdjustment::BundleAdjustment(const std::vector<CalibrationTarget>& targets, const CalibrationOptions& options,
                                    bool stereo, bool weight_by_covariances, CalibrationParameters* parameters,
                                    int excluded_target)
     : options_(options), stereo_(stereo), parameters_(parameters), problem_(std::make_unique<ceres::Problem>()) {
   // Owned here until the problem takes it with the first residual.
-  std::unique_ptr<ceres::LossFunction> loss_owner(makeLoss(options));
+  std::unique_ptr<ceres::LossFunction> loss_owner(makeRobustLoss(options));
   ceres::LossFunction* loss = loss_owner.get();
   for (size_t i = 0; i < targets.size(); ++i) {
     if (static_cast<int>(i) == excluded_target) continue;
@@ -82,19 +160,9 @@ BundleAdjustment::BundleAdjustment(const std::vector<CalibrationTarget>& targets
 BundleAdjustment::~BundleAdjustment() = default;
 
 void BundleAdjustment::configureParameterBlocks() {
-  const auto configure_intrinsics = [&](double* block, const CameraFixes& fixes) {
-    if (!problem_->HasParameterBlock(block)) return;
-    std::vector<int> fixed;
-    for (int i = 0; i < kNumIntrinsics; ++i)
-      if (fixes.values[i]) fixed.push_back(i);
-    if (static_cast<int>(fixed.size()) == kNumIntrinsics)
-      problem_->SetParameterBlockConstant(block);
-    else if (!fixed.empty())
-      problem_->SetManifold(block, new ceres::SubsetManifold(kNumIntrinsics, fixed));
-  };
-  configure_intrinsics(parameters_->left.data(), options_.fixed.left);
+  holdFixedIntrinsics(problem_.get(), parameters_->left.data(), options_.fixed.left);
   if (!stereo_) return;
-  configure_intrinsics(parameters_->right.data(), options_.fixed.right);
+  holdFixedIntrinsics(problem_.get(), parameters_->right.data(), options_.fixed.right);
   double* rotation = parameters_->rotation_right_left.data();
   double* direction = parameters_->direction_right_left.data();
   double* baseline = parameters_->baseline_m.data();
@@ -108,26 +176,7 @@ void BundleAdjustment::configureParameterBlocks() {
 }
 
 BundleAdjustment::SolveSummary BundleAdjustment::solve() {
-  ceres::Solver::Options options;
-  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  options.linear_solver_type = board_blocks_.size() <= 200 ? ceres::DENSE_SCHUR : ceres::SPARSE_SCHUR;
-  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
-  std::vector<double*> blocks;
-  problem_->GetParameterBlocks(&blocks);
-  for (double* block : blocks) ordering->AddElementToGroup(block, 1);
-  for (double* pose : board_blocks_) ordering->AddElementToGroup(pose, 0);
-  options.linear_solver_ordering = ordering;
-  options.max_num_iterations = options_.max_iterations;
-  options.function_tolerance = 1e-10;
-  options.gradient_tolerance = 1e-12;
-  options.parameter_tolerance = 1e-10;
-  options.num_threads = options_.num_threads;
-  options.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, problem_.get(), &summary);
-  if (!summary.IsSolutionUsable() || !std::isfinite(summary.final_cost))
-    throw CalibrationError("the solver failed: " + summary.message);
-  return {summary.num_successful_steps + summary.num_unsuccessful_steps, summary.termination_type == ceres::CONVERGENCE};
+  return solveCalibrationProblem(problem_.get(), board_blocks_, options_);
 }
 
 Eigen::MatrixXd BundleAdjustment::blockCovariance() const {
@@ -135,44 +184,13 @@ Eigen::MatrixXd BundleAdjustment::blockCovariance() const {
   if (stereo_)
     blocks.insert(blocks.end(), {parameters_->right.data(), parameters_->rotation_right_left.data(),
                                  parameters_->direction_right_left.data(), parameters_->baseline_m.data()});
-  int size = 0;
-  for (const double* block : blocks) {
-    if (!problem_->HasParameterBlock(block))
-      throw CalibrationError("a camera has no observations left: its parameters are not observable");
-    size += problem_->ParameterBlockSize(block);
-  }
-  // Sparse QR of the Jacobian: five times faster than a dense SVD on a one-shot
-  // scene, and it detects a rank-deficient Jacobian.
-  ceres::Covariance::Options options;
-  options.algorithm_type = ceres::SPARSE_QR;
-  options.num_threads = options_.num_threads;
-  ceres::Covariance covariance(options);
-  std::vector<std::pair<const double*, const double*>> pairs;
-  for (size_t i = 0; i < blocks.size(); ++i)
-    for (size_t j = i; j < blocks.size(); ++j) pairs.emplace_back(blocks[i], blocks[j]);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> matrix(size, size);
-  if (!covariance.Compute(pairs, problem_.get()) || !covariance.GetCovarianceMatrix(blocks, matrix.data()))
-    throw CalibrationError(
-        "the covariance cannot be computed: the Jacobian is rank-deficient, some parameters are not observable "
-        "from these boards (fix them, or add boards at other distances and tilts)");
-  return matrix;
+  return covarianceOfBlocks(problem_.get(), blocks, options_.num_threads);
 }
 
 int BundleAdjustment::numResiduals() const { return problem_->NumResiduals(); }
 
-int BundleAdjustment::numFreeParameters() const {
-  std::vector<double*> blocks;
-  problem_->GetParameterBlocks(&blocks);
-  int count = 0;
-  for (double* block : blocks)
-    if (!problem_->IsParameterBlockConstant(block)) count += problem_->ParameterBlockTangentSize(block);
-  return count;
-}
+int BundleAdjustment::numFreeParameters() const { return core::numFreeParameters(problem_.get()); }
 
-double BundleAdjustment::sumSquaredResiduals() const {
-  double cost = 0.0;
-  problem_->Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
-  return 2.0 * cost;
-}
+double BundleAdjustment::sumSquaredResiduals() const { return core::sumSquaredResiduals(problem_.get()); }
 
 }  // namespace oneshot_calib::core

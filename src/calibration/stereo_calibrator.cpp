@@ -150,11 +150,8 @@ CalibrationResult solveFrom(const std::vector<CalibrationTarget>& targets, const
 
   result.num_residuals = adjustment.numResiduals();
   result.num_free_parameters = adjustment.numFreeParameters();
-  if (result.num_residuals <= result.num_free_parameters)
-    throw CalibrationError("fewer residuals (" + std::to_string(result.num_residuals) + ") than free parameters (" +
-                           std::to_string(result.num_free_parameters) + ")");
   result.residual_variance =
-      adjustment.sumSquaredResiduals() / (result.num_residuals - result.num_free_parameters);
+      residualVariance(adjustment.sumSquaredResiduals(), result.num_residuals, result.num_free_parameters);
   fillParameterUncertainty(parameters, adjustment.blockCovariance(), result.residual_variance, problem, &result);
   fillResidualDiagnostics(targets, parameters, problem, &result);
   if (options.leave_one_board_out) result.leave_one_out = leaveOneBoardOut(targets, parameters, problem, weighted);
@@ -173,13 +170,19 @@ CalibrationResult solveFrom(const std::vector<CalibrationTarget>& targets, const
 
 }  // namespace
 
+CalibrationStart startCalibration(const CalibrationProblem& problem) {
+  validateCalibrationProblem(problem);
+  CalibrationStart start;
+  start.targets = checkedTargets(problem, &start.left_out);
+  start.parameters = initialSolution(&start.targets, problem);
+  start.weighted = isWeighted(start.targets, problem);
+  return start;
+}
+
 CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem) const {
   const auto start = std::chrono::steady_clock::now();
-  validateCalibrationProblem(problem);
-  std::vector<LeftOutBoard> left_out;
-  std::vector<CalibrationTarget> targets = checkedTargets(problem, &left_out);
-  const CalibrationParameters parameters = initialSolution(&targets, problem);
-  return solveFrom(targets, problem, parameters, left_out, start);
+  const CalibrationStart one_shot = startCalibration(problem);
+  return solveFrom(one_shot.targets, problem, one_shot.parameters, one_shot.left_out, start);
 }
 
 CalibrationResult StereoCalibrator::calibrateFrom(const CalibrationProblem& problem,

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <opencv2/core/eigen.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -34,6 +35,8 @@ class KeyValueFile {
       values_[line.substr(0, colon)] = first == std::string::npos ? "" : value.substr(first);
     }
   }
+
+  bool has(const std::string& key) const { return values_.count(key) > 0; }
 
   const std::string& text(const std::string& key) const {
     const auto it = values_.find(key);
@@ -154,48 +157,72 @@ void writeCamera(std::FILE* out, const std::string& id, const CameraModel& camer
   writeMatrix(out, "P_rect_" + id, P_rect);
 }
 
-}  // namespace
-
-KittiCalibration readKittiCalibration(const std::string& path) {
+/// The first `count` cameras of the file (every camera whose S_xx is present when
+/// count is 0, at least two).
+KittiCameras readCameras(const std::string& path, int count) {
   const KeyValueFile file(path);
-  KittiCalibration calibration;
+  KittiCameras calibration;
   calibration.calib_time = file.text("calib_time");
   calibration.corner_dist_m = file.numbers("corner_dist", 1)[0];
-  StereoRig& rig = calibration.stereo.rig;
-  rig.left = readCamera(file, "00");
-  rig.right = readCamera(file, "01");
+  if (count == 0)
+    while (file.has("S_" + kittiCameraNumber(count))) ++count;
+  count = std::max(count, 2);
+  MultiCameraRig& rig = calibration.cameras.rig;
+  MultiCameraRectification& rect = calibration.cameras.rectification;
   // R_xx, T_xx map camera 00 to camera xx (R_01, T_01 are our R_right_left,
   // t_right_left_m); KITTI's R_00, T_00 are the identity up to rounding, composing
   // keeps a file with another reference frame consistent.
   const Eigen::Matrix3d R_00 = file.rotation("R_00");
   const Eigen::Vector3d T_00 = file.matrix<3, 1>("T_00");
-  const Eigen::Matrix3d R_01 = file.rotation("R_01");
-  const Eigen::Vector3d T_01 = file.matrix<3, 1>("T_01");
-  rig.R_right_left = nearestRotation(R_01 * R_00.transpose());
-  rig.t_right_left_m = T_01 - rig.R_right_left * T_00;
-
-  StereoRectification& rect = calibration.stereo.rectification;
   rect.size_rect_px = file.size("S_rect_00");
-  if (file.size("S_rect_01") != rect.size_rect_px) {
-    throw IoError(path + ": S_rect_00 and S_rect_01 differ");
+  for (int k = 0; k < count; ++k) {
+    const std::string id = kittiCameraNumber(k);
+    const Eigen::Matrix3d R_0k = file.rotation("R_" + id);
+    const Eigen::Vector3d T_0k = file.matrix<3, 1>("T_" + id);
+    const Eigen::Matrix3d R = k == 0 ? Eigen::Matrix3d::Identity() : nearestRotation(R_0k * R_00.transpose());
+    rig.addCamera(readCamera(file, id), R, k == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(T_0k - R * T_00));
+    if (file.size("S_rect_" + id) != rect.size_rect_px) throw IoError(path + ": S_rect_00 and S_rect_" + id + " differ");
+    rect.R_rect.push_back(file.rotation("R_rect_" + id));
+    rect.P_rect.push_back(file.projection("P_rect_" + id));
   }
-  rect.R_rect_00 = file.rotation("R_rect_00");
-  rect.R_rect_01 = file.rotation("R_rect_01");
-  rect.P_rect_00 = file.projection("P_rect_00");
-  rect.P_rect_01 = file.projection("P_rect_01");
   return calibration;
 }
 
+}  // namespace
+
+KittiCalibration readKittiCalibration(const std::string& path) {
+  const KittiCameras cameras = readCameras(path, 2);
+  KittiCalibration calibration;
+  calibration.calib_time = cameras.calib_time;
+  calibration.corner_dist_m = cameras.corner_dist_m;
+  calibration.stereo = cameras.cameras.pair(1);
+  return calibration;
+}
+
+KittiCameras readKittiCameras(const std::string& path) { return readCameras(path, 0); }
+
 void writeKittiCalibration(const std::string& path, const KittiCalibration& calibration) {
+  KittiCameras cameras;
+  cameras.calib_time = calibration.calib_time;
+  cameras.corner_dist_m = calibration.corner_dist_m;
+  const StereoRectification& rect = calibration.stereo.rectification;
+  cameras.cameras.rig = MultiCameraRig::fromStereo(calibration.stereo.rig);
+  cameras.cameras.rectification = {rect.size_rect_px, {rect.R_rect_00, rect.R_rect_01}, {rect.P_rect_00, rect.P_rect_01}};
+  writeKittiCameras(path, cameras);
+}
+
+void writeKittiCameras(const std::string& path, const KittiCameras& calibration) {
+  const MultiCameraRig& rig = calibration.cameras.rig;
+  const MultiCameraRectification& rect = calibration.cameras.rectification;
+  if (rect.R_rect.size() != rig.cameras.size() || rect.P_rect.size() != rig.cameras.size())
+    throw InvalidInputError("KITTI calibration: " + std::to_string(rig.cameras.size()) + " cameras but " +
+                            std::to_string(rect.R_rect.size()) + " rectifications");
   writeTextFile(path, [&](std::FILE* out) {
-    const StereoRig& rig = calibration.stereo.rig;
-    const StereoRectification& rect = calibration.stereo.rectification;
     std::fprintf(out, "calib_time: %s\n", calibration.calib_time.c_str());
     writeNumbers(out, "corner_dist", &calibration.corner_dist_m, 1);
-    writeCamera(out, "00", rig.left, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), rect.size_rect_px,
-                rect.R_rect_00, rect.P_rect_00);
-    writeCamera(out, "01", rig.right, rig.R_right_left, rig.t_right_left_m, rect.size_rect_px, rect.R_rect_01,
-                rect.P_rect_01);
+    for (int k = 0; k < rig.size(); ++k)
+      writeCamera(out, kittiCameraNumber(k), rig.cameras[k], rig.R_cam_cam0[k], rig.t_cam_cam0_m[k], rect.size_rect_px,
+                  rect.R_rect[k], rect.P_rect[k]);
   });
 }
 

@@ -14,6 +14,7 @@
 #include "oneshot_calib/calibration/calibration_target.h"
 
 namespace ceres {
+class LossFunction;
 class Problem;
 }
 
@@ -22,6 +23,38 @@ namespace oneshot_calib::core {
 /// Whitening matrix W of a corner covariance (sxx, sxy, syy) [px^2]: W^T W = inverse
 /// covariance. Throws InvalidInputError if the covariance is not positive definite.
 Eigen::Matrix2d whiteningMatrix(const cv::Vec3d& covariance_px2);
+/// The whitening of corner k of a board: whiteningMatrix of its covariance when
+/// weighted, else the identity (1 px^2).
+Eigen::Matrix2d cornerWhitening(const Board& board, size_t k, bool weighted);
+
+struct CalibrationSolveSummary {
+  int iterations = 0;
+  bool converged = false;  ///< false when stopped by the iteration limit
+};
+
+// The pieces of a calibration's Ceres problem, shared by BundleAdjustment (two cameras)
+// and MultiCameraAdjustment (N cameras).
+
+/// The robust loss of options.robust_loss (nullptr for none); the caller owns it.
+ceres::LossFunction* makeRobustLoss(const CalibrationOptions& options);
+/// Holds an intrinsic block's fixed entries (a SubsetManifold; constant when all are
+/// fixed); nothing when the block is not in the problem.
+void holdFixedIntrinsics(ceres::Problem* problem, double* block, const CameraFixes& fixes);
+/// Levenberg-Marquardt, the board pose blocks eliminated first (Schur). Throws
+/// CalibrationError when the solver fails or ends in an unusable state.
+CalibrationSolveSummary solveCalibrationProblem(ceres::Problem* problem, const std::vector<double*>& board_blocks,
+                                                const CalibrationOptions& options);
+/// Covariance (unscaled, ambient coordinates) of the blocks, in their order. Throws
+/// CalibrationError when a block has no observation or the Jacobian is rank-deficient.
+Eigen::MatrixXd covarianceOfBlocks(ceres::Problem* problem, const std::vector<const double*>& blocks,
+                                   int num_threads);
+/// Sum of the squared whitened residuals of the problem (robustified when a loss is set).
+double sumSquaredResiduals(ceres::Problem* problem);
+/// Dimension of the tangent space of the problem's non-constant parameter blocks.
+int numFreeParameters(ceres::Problem* problem);
+/// Sum of squared whitened residuals / (residuals - free parameters); throws
+/// CalibrationError when there are no more residuals than free parameters.
+double residualVariance(double sum_squared_residuals, int num_residuals, int num_free_parameters);
 
 class BundleAdjustment {
  public:
@@ -34,10 +67,7 @@ class BundleAdjustment {
   BundleAdjustment(const BundleAdjustment&) = delete;
   BundleAdjustment& operator=(const BundleAdjustment&) = delete;
 
-  struct SolveSummary {
-    int iterations = 0;
-    bool converged = false;  ///< false when stopped by the iteration limit
-  };
+  using SolveSummary = CalibrationSolveSummary;
   /// Levenberg-Marquardt. Throws CalibrationError when the solver fails or ends in
   /// an unusable state.
   SolveSummary solve();

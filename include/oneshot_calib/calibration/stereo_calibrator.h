@@ -3,10 +3,29 @@
 /// initialisation, Levenberg-Marquardt on the reprojection error (Ceres), the
 /// covariance of the estimate and diagnostics. docs/calibration.md describes the
 /// model and the solver.
+#include <vector>
+
+#include "oneshot_calib/calibration/calibration_parameters.h"
 #include "oneshot_calib/calibration/calibration_problem.h"
 #include "oneshot_calib/calibration/calibration_result.h"
+#include "oneshot_calib/calibration/calibration_target.h"
 
 namespace oneshot_calib::core {
+
+/// The one-shot start of a problem, what StereoCalibrator::calibrate solves from: the
+/// targets (sub-grids paired with fuller views), the parameters after the homography
+/// initialisation, the radial-first solve and the reseeding of the board poses, and
+/// the boards the catalogue left out. MultiCameraCalibrator starts each camera pair
+/// from it.
+struct CalibrationStart {
+  std::vector<CalibrationTarget> targets;
+  CalibrationParameters parameters;  ///< one board pose per target
+  std::vector<LeftOutBoard> left_out;
+  bool weighted = false;  ///< corners weighted by their covariances (option on, every board has them)
+};
+
+/// Validates the problem and computes its start; throws as StereoCalibrator::calibrate.
+CalibrationStart startCalibration(const CalibrationProblem& problem);
 
 class StereoCalibrator {
  public:

@@ -1,0 +1,61 @@
+#include "oneshot_calib/calibration/multi_camera_adjustment.h"
+
+#include <ceres/ceres.h>
+
+#include "oneshot_calib/calibration/reprojection_error.h"
+
+namespace oneshot_calib::core {
+
+MultiCameraAdjustment::MultiCameraAdjustment(const std::vector<MultiCameraTarget>& targets,
+                                             const CalibrationOptions& options, bool weight_by_covariances,
+                                             MultiCameraParameters* parameters)
+    : options_(options), parameters_(parameters), problem_(std::make_unique<ceres::Problem>()) {
+  // Owned here until the problem takes it with the first residual.
+  std::unique_ptr<ceres::LossFunction> loss_owner(makeRobustLoss(options));
+  ceres::LossFunction* loss = loss_owner.get();
+  for (size_t i = 0; i < targets.size(); ++i) {
+    double* pose = parameters->board_poses[i].data();
+    for (const MultiCameraObservation& view : targets[i].observations) {
+      const int k = view.camera;
+      for (size_t c = 0; c < view.points_m.size(); ++c) {
+        const Eigen::Vector2d observed(view.board.corners_px[c].x, view.board.corners_px[c].y);
+        const Eigen::Matrix2d whitening = cornerWhitening(view.board, c, weight_by_covariances);
+        const Eigen::Vector3d X_board_m(view.points_m[c].x, view.points_m[c].y, view.points_m[c].z);
+        if (k == 0)
+          problem_->AddResidualBlock(LeftReprojectionError::Create(observed, whitening, X_board_m), loss,
+                                     parameters->intrinsics[0].data(), pose);
+        else
+          problem_->AddResidualBlock(RightReprojectionError::Create(observed, whitening, X_board_m), loss,
+                                     parameters->intrinsics[k].data(), pose, parameters->rotation[k].data(),
+                                     parameters->direction[k].data(), parameters->baseline_m[k].data());
+        loss_owner.release();
+      }
+    }
+    if (problem_->HasParameterBlock(pose)) board_blocks_.push_back(pose);
+  }
+  for (int k = 1; k < parameters->cameras(); ++k)
+    if (problem_->HasParameterBlock(parameters->direction[k].data()))
+      problem_->SetManifold(parameters->direction[k].data(), new ceres::SphereManifold<3>());
+}
+
+MultiCameraAdjustment::~MultiCameraAdjustment() = default;
+
+CalibrationSolveSummary MultiCameraAdjustment::solve() {
+  return solveCalibrationProblem(problem_.get(), board_blocks_, options_);
+}
+
+Eigen::MatrixXd MultiCameraAdjustment::pairCovariance(int k) const {
+  return covarianceOfBlocks(problem_.get(),
+                            {parameters_->intrinsics[0].data(), parameters_->intrinsics[k].data(),
+                             parameters_->rotation[k].data(), parameters_->direction[k].data(),
+                             parameters_->baseline_m[k].data()},
+                            options_.num_threads);
+}
+
+int MultiCameraAdjustment::numResiduals() const { return problem_->NumResiduals(); }
+
+int MultiCameraAdjustment::numFreeParameters() const { return core::numFreeParameters(problem_.get()); }
+
+double MultiCameraAdjustment::sumSquaredResiduals() const { return core::sumSquaredResiduals(problem_.get()); }
+
+}  // namespace oneshot_calib::core

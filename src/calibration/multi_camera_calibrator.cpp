@@ -1,0 +1,127 @@
+#include "oneshot_calib/calibration/multi_camera_calibrator.h"
+
+#include <chrono>
+#include <string>
+
+#include "oneshot_calib/calibration/bundle_adjustment.h"
+#include "oneshot_calib/calibration/calibration_diagnostics.h"
+#include "oneshot_calib/calibration/multi_camera_adjustment.h"
+#include "oneshot_calib/calibration/parameter_uncertainty.h"
+#include "oneshot_calib/calibration/stereo_calibrator.h"
+#include "oneshot_calib/errors.h"
+
+namespace oneshot_calib::core {
+namespace {
+
+std::string pairName(int k) { return "cameras 00 and " + kittiCameraNumber(k); }
+
+/// The number of cameras; throws for input the N-camera calibration does not take.
+int validateMultiCameraProblem(const MultiCameraProblem& problem) {
+  if (problem.frames.empty()) throw CalibrationError("no frames to calibrate from");
+  const size_t cameras = problem.frames.front().sizes_px.size();
+  if (cameras < 2) throw InvalidInputError("a multi-camera calibration needs at least two cameras");
+  for (size_t f = 0; f < problem.frames.size(); ++f) {
+    const MultiCameraFrame& frame = problem.frames[f];
+    if (frame.sizes_px.size() != cameras || frame.boards.size() != cameras)
+      throw InvalidInputError("frame " + std::to_string(f) + " has " + std::to_string(frame.sizes_px.size()) +
+                              " image sizes and " + std::to_string(frame.boards.size()) + " board lists, frame 0 " +
+                              std::to_string(cameras) + " cameras");
+  }
+  const FixedParameters& fixed = problem.options.fixed;
+  if (fixed.left.count() > 0 || fixed.right.count() > 0 || fixed.baseline_m || fixed.right_pose)
+    throw InvalidInputError("fixed parameters are not supported by the multi-camera calibration");
+  if (problem.options.leave_one_board_out)
+    throw InvalidInputError("leave_one_board_out is not supported by the multi-camera calibration");
+  return static_cast<int>(cameras);
+}
+
+/// Pair (0, k)'s start, solved as a stereo problem.
+CalibrationStart solvedPair(const CalibrationProblem& problem, int k) {
+  try {
+    CalibrationStart start = startCalibration(problem);
+    BundleAdjustment(start.targets, problem.options, true, start.weighted, &start.parameters).solve();
+    return start;
+  } catch (const CalibrationError& e) {
+    throw CalibrationError(pairName(k) + ": " + e.what());
+  }
+}
+
+/// Pair (0, k)'s stereo result from the joint solution.
+CalibrationResult pairResult(const CalibrationProblem& problem, const CalibrationStart& start,
+                             const CalibrationParameters& parameters, const Eigen::MatrixXd& covariance,
+                             const MultiCameraResult& joint) {
+  CalibrationResult result;
+  result.stereo = true;
+  std::vector<double> squares_m;
+  for (const CalibrationTarget& t : start.targets) squares_m.push_back(t.square_m);
+  result.square_m = mostCommonSquare(squares_m);
+  result.left_out_boards = start.left_out;
+  result.residual_variance = joint.residual_variance;
+  result.num_residuals = joint.num_residuals;
+  result.num_free_parameters = joint.num_free_parameters;
+  result.iterations = joint.iterations;
+  result.warnings = joint.warnings;
+  fillParameterUncertainty(parameters, covariance, joint.residual_variance, problem, &result);
+  fillResidualDiagnostics(start.targets, parameters, problem, &result);
+  const CalibrationFrame& frame = problem.frames.front();
+  result.rig = parameters.rig(frame.left_size_px, frame.right_size_px);
+  return result;
+}
+
+}  // namespace
+
+CalibrationProblem pairProblem(const MultiCameraProblem& problem, int k) {
+  CalibrationProblem pair;
+  pair.stereo = true;
+  pair.options = problem.options;
+  pair.boards = problem.boards;
+  for (const MultiCameraFrame& frame : problem.frames)
+    pair.frames.push_back({frame.sizes_px[0], frame.sizes_px[k], frame.boards[0], frame.boards[k], std::nullopt});
+  return pair;
+}
+
+MultiCameraResult MultiCameraCalibrator::calibrate(const MultiCameraProblem& problem) const {
+  const auto start_time = std::chrono::steady_clock::now();
+  const int cameras = validateMultiCameraProblem(problem);
+  std::vector<CalibrationProblem> pair_problems;
+  std::vector<CalibrationStart> starts;
+  std::vector<std::vector<CalibrationTarget>> pair_targets;
+  std::vector<CalibrationParameters> pair_parameters;
+  bool weighted = true;
+  for (int k = 1; k < cameras; ++k) {
+    pair_problems.push_back(pairProblem(problem, k));
+    starts.push_back(solvedPair(pair_problems.back(), k));
+    pair_targets.push_back(starts.back().targets);
+    pair_parameters.push_back(starts.back().parameters);
+    weighted = weighted && starts.back().weighted;
+  }
+  const MultiCameraTargets merged = mergePairTargets(pair_targets, pair_parameters);
+  MultiCameraParameters parameters = mergePairParameters(pair_parameters, merged);
+
+  MultiCameraResult result;
+  if (problem.options.use_corner_covariances && !weighted)
+    result.warnings.push_back("some boards carry no corner covariances: every corner is weighted alike");
+  MultiCameraAdjustment adjustment(merged.targets, problem.options, weighted, &parameters);
+  const CalibrationSolveSummary summary = adjustment.solve();
+  if (!summary.converged) result.warnings.push_back("the solver stopped at the iteration limit before converging");
+  result.iterations = summary.iterations;
+  result.num_targets = static_cast<int>(merged.targets.size());
+  result.num_residuals = adjustment.numResiduals();
+  result.num_free_parameters = adjustment.numFreeParameters();
+  result.residual_variance =
+      residualVariance(adjustment.sumSquaredResiduals(), result.num_residuals, result.num_free_parameters);
+
+  for (int k = 1; k < cameras; ++k) {
+    const CalibrationParameters pair = parameters.pair(k, merged.links[k - 1]);
+    result.pairs.push_back(
+        pairResult(pair_problems[k - 1], starts[k - 1], pair, adjustment.pairCovariance(k), result));
+    if (k == 1) result.rms_px.push_back(result.pairs.back().rms_left_px);
+    result.rms_px.push_back(result.pairs.back().rms_right_px);
+  }
+  result.square_m = result.pairs.front().square_m;
+  result.rig = parameters.rig(problem.frames.front().sizes_px);
+  result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  return result;
+}
+
+}  // namespace oneshot_calib::core
