@@ -198,5 +198,64 @@ TEST(KittiOdometryCalibration, WritesP0AndP1As12Numbers) {
   std::remove(path.c_str());
 }
 
+
+TEST(KittiCameras, FourCamerasWriteThenReadGivesTheWrittenNumbers) {
+  KittiCameras original;
+  original.calib_time = "15-Dec-2026 12:00:00";
+  original.cameras.rig = MultiCameraRig::kitti_2011_09_26();
+  original.cameras.rectification = computeMultiCameraRectification(original.cameras.rig);
+  const std::string path = test::temporaryPath("calib_cam_to_cam_four.txt");
+  writeKittiCameras(path, original);
+  const KittiCameras read = readKittiCameras(path);
+  ASSERT_EQ(read.cameras.rig.size(), 4);
+  EXPECT_EQ(read.calib_time, original.calib_time);
+  for (int k = 0; k < 4; ++k) {
+    SCOPED_TRACE("camera " + kittiCameraNumber(k));
+    expectSameCamera(read.cameras.rig.cameras[k], original.cameras.rig.cameras[k], 1e-6);
+    EXPECT_LT((read.cameras.rig.R_cam_cam0[k] - original.cameras.rig.R_cam_cam0[k]).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LT((read.cameras.rig.t_cam_cam0_m[k] - original.cameras.rig.t_cam_cam0_m[k]).cwiseAbs().maxCoeff(), 1e-6);
+    const MultiCameraRectification& a = read.cameras.rectification;
+    const MultiCameraRectification& b = original.cameras.rectification;
+    EXPECT_LT((a.R_rect[k] - b.R_rect[k]).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LT((a.P_rect[k] - b.P_rect[k]).cwiseAbs().maxCoeff(), 1e-6 * b.P_rect[k].cwiseAbs().maxCoeff());
+  }
+  // Numbers read back are written back identically; the stereo reader takes 00 and 01.
+  const std::string again = test::temporaryPath("calib_cam_to_cam_four_again.txt");
+  writeKittiCameras(again, read);
+  EXPECT_EQ(lines(again), lines(path));
+  EXPECT_EQ(lines(path).size(), 2u + 4u * 8u);
+  expectSameCamera(readKittiCalibration(path).stereo.rig.right, original.cameras.rig.cameras[1], 1e-6);
+  std::remove(path.c_str());
+  std::remove(again.c_str());
+}
+
+TEST(KittiCameras, ReadsKittisOwnFileAsFourCameras) {
+  const std::string kitti_path = test::sharedKittiCalibrationPath();
+  if (!std::ifstream(kitti_path)) GTEST_SKIP() << "shared data absent: " << kitti_path;
+  const KittiCameras calibration = readKittiCameras(kitti_path);
+  const MultiCameraRig built_in = MultiCameraRig::kitti_2011_09_26();
+  ASSERT_EQ(calibration.cameras.rig.size(), 4);
+  for (int k = 0; k < 4; ++k) {
+    SCOPED_TRACE("camera " + kittiCameraNumber(k));
+    expectSameCamera(calibration.cameras.rig.cameras[k], built_in.cameras[k], 1e-12);
+    EXPECT_LT((calibration.cameras.rig.t_cam_cam0_m[k] - built_in.t_cam_cam0_m[k]).cwiseAbs().maxCoeff(), 1e-9);
+  }
+  // Camera 02 about 0.06 m left of 00, 03 about 0.47 m right of 00 (0.53 m right of 02).
+  const Eigen::Vector3d centre_2 = -built_in.R_cam_cam0[2].transpose() * built_in.t_cam_cam0_m[2];
+  const Eigen::Vector3d centre_3 = -built_in.R_cam_cam0[3].transpose() * built_in.t_cam_cam0_m[3];
+  EXPECT_NEAR(centre_2.x(), -0.06, 0.005);
+  EXPECT_NEAR(centre_3.x(), 0.47, 0.01);
+  // KITTI's colour cameras on the common rectified plane: our rectification of KITTI's
+  // rig (its K_rect is cv::stereoRectify's, 3.7 px from KITTI's) puts every camera at
+  // KITTI's rectified offset P_rect_0k[0][3] / fx_rect to 0.5 mm (0.3 mm measured: KITTI's
+  // R_rect_00 is not cv::stereoRectify's either).
+  const MultiCameraRectification ours = computeMultiCameraRectification(built_in);
+  const MultiCameraRectification& kitti = calibration.cameras.rectification;
+  for (int k = 0; k < 4; ++k) {
+    SCOPED_TRACE("camera " + kittiCameraNumber(k));
+    EXPECT_NEAR(ours.P_rect[k](0, 3) / ours.P_rect[k](0, 0), kitti.P_rect[k](0, 3) / kitti.P_rect[k](0, 0), 5e-4);
+  }
+}
+
 }  // namespace
 }  // namespace oneshot_calib::core
