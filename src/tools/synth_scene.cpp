@@ -2,11 +2,12 @@
 //
 //   rosrun oneshot_calib synth_scene --out DIR [--seed N] [--blur S] [--noise S]
 //       [--gain G] [--boards N] [--catalogue FILE.yaml] [--no-margin] [--no-clutter] [--roll-max-deg D]
-//       [--supersampling N] [--bag] [--bag-frames N]
+//       [--supersampling N] [--bag] [--bag-frames N] [--cameras N]
 //
 // Writes DIR/left.png, DIR/right.png, DIR/ground_truth.yaml, the true rig as
 // DIR/true_calib_cam_to_cam.txt and, with --bag, DIR/scene.bag: the pair as a static
-// sequence of --bag-frames frames at 10 Hz (docs/synthetic_scenes.md).
+// sequence of --bag-frames frames at 10 Hz (docs/synthetic_scenes.md). --cameras 3 or 4:
+// KITTI's colour cameras too, DIR/camera_02.png (BGR), DIR/ground_truth_02.yaml, ...
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -25,6 +26,8 @@ namespace {
 
 /// Time between the bag's frames [s] (KITTI's 10 Hz).
 constexpr double kBagPeriodS = 0.1;
+/// Cameras of KITTI's rig.
+constexpr int kKittiCameras = 4;
 
 struct Arguments {
   std::string out_dir;
@@ -34,6 +37,8 @@ struct Arguments {
   /// Frames in the bag: a one-frame bag played with rosbag play --loop would be
   /// replayed as fast as it can be sent.
   int bag_frames = 10;
+  /// Cameras of KITTI's rig rendered: 2 the grey pair, 3 or 4 the colour cameras too.
+  int cameras = 2;
 };
 
 tools::ToolUsage usage() {
@@ -43,7 +48,7 @@ tools::ToolUsage usage() {
   tools::ToolUsage usage(
       "synth_scene --out DIR [--seed N] [--blur S] [--noise S] [--gain G] [--boards N] [--catalogue FILE.yaml] "
       "[--no-margin] [--no-clutter] "
-      "[--roll-max-deg D] [--supersampling N] [--bag] [--bag-frames N]",
+      "[--roll-max-deg D] [--supersampling N] [--bag] [--bag-frames N] [--cameras N]",
       "Renders a synthetic KITTI-like stereo pair with exact ground truth: DIR/left.png, DIR/right.png,\n"
       "DIR/ground_truth.yaml, DIR/true_calib_cam_to_cam.txt and with --bag DIR/scene.bag.");
   usage.option("out", "DIR", "output folder, created if missing (required)")
@@ -59,7 +64,11 @@ tools::ToolUsage usage() {
       .option("roll-max-deg", "D", "largest in-plane rotation of a board [deg]", core::optionText(layout.max_roll_deg))
       .option("supersampling", "N", "N x N samples per pixel", std::to_string(render.supersampling))
       .flag("bag", "also write the rosbag")
-      .option("bag-frames", "N", "frames in the bag, 0.1 s apart", std::to_string(defaults.bag_frames));
+      .option("bag-frames", "N", "frames in the bag, 0.1 s apart", std::to_string(defaults.bag_frames))
+      .option("cameras", "N",
+              "cameras of KITTI's rig (2-4): 3 and 4 add the colour cameras 02, 03 (DIR/camera_02.png, "
+              "DIR/ground_truth_02.yaml, ...; the bag holds 00 and 01)",
+              std::to_string(defaults.cameras));
   return usage;
 }
 
@@ -78,6 +87,8 @@ Arguments parseArguments(const tools::CommandLine& args) {
   a.render.supersampling = args.integer("supersampling", a.render.supersampling, 1);
   a.bag = args.has("bag");
   a.bag_frames = args.integer("bag-frames", a.bag_frames, 1);
+  a.cameras = args.integer("cameras", a.cameras, 2);
+  if (a.cameras > kKittiCameras) throw tools::UsageError("--cameras: KITTI's rig has " + std::to_string(kKittiCameras));
   return a;
 }
 
@@ -88,10 +99,17 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 int run(const tools::CommandLine& command_line) {
   const Arguments args = parseArguments(command_line);
   const auto start = std::chrono::steady_clock::now();
-  const core::Scene scene = core::makeKittiLikeScene(args.layout);
+  // The boards are placed for the grey pair (makeKittiLikeScene on cameras 00, 01).
+  core::MultiCameraRig rig = core::MultiCameraRig::kitti_2011_09_26();
+  rig.cameras.resize(args.cameras);
+  rig.R_cam_cam0.resize(args.cameras);
+  rig.t_cam_cam0_m.resize(args.cameras);
+  const core::MultiCameraScene multi = core::makeKittiLikeMultiCameraScene(rig, args.layout);
+  const core::Scene scene = multi.pairScene(1);
   const double layout_s = secondsSince(start);
   const std::filesystem::path dir(args.out_dir);
-  const tools::SceneFiles files = tools::writeSceneFiles(dir.string(), scene, args.render);
+  const tools::SceneFiles files = args.cameras > 2 ? tools::writeMultiCameraSceneFiles(dir.string(), multi, args.render)
+                                                   : tools::writeSceneFiles(dir.string(), scene, args.render);
   const core::GroundTruth& truth = files.truth;
   if (args.bag) {
     tools::writeStereoBag((dir / "scene.bag").string(), files.left, files.right, ros::Time(tools::kSyntheticFirstStampSec, 0),
@@ -101,10 +119,10 @@ int run(const tools::CommandLine& command_line) {
   int corners = 0;
   for (const core::BoardTarget& b : scene.boards) corners += b.cornerCount();
   std::printf("synth_scene: seed %llu, %zu boards, %d corners, %d in left / %d in right image, "
-              "layout %.2f s, render %.2f s (2 views, %dx%d samples), wrote %s\n",
+              "layout %.2f s, render %.2f s (%d views, %dx%d samples), wrote %s\n",
               static_cast<unsigned long long>(args.render.seed), scene.boards.size(), corners,
               truth.cornersInImage(core::CameraId::kLeft), truth.cornersInImage(core::CameraId::kRight),
-              layout_s, files.render_s, args.render.supersampling, args.render.supersampling,
+              layout_s, files.render_s, args.cameras, args.render.supersampling, args.render.supersampling,
               dir.string().c_str());
   return tools::kExitSuccess;
 }

@@ -1,8 +1,10 @@
 #include "calibration_input.h"
 
 #include <cstdio>
+#include <map>
 
 #include "oneshot_calib/detection/detector_options_schema.h"
+#include "oneshot_calib/geometry/multi_camera_calibration.h"
 #include "oneshot_calib/io/board_catalogue_yaml.h"
 #include "oneshot_calib/io/detection_json.h"
 #include "oneshot_calib/io/encoded_image.h"
@@ -41,12 +43,53 @@ core::CalibrationFrame detectionsFrame(const std::string& list, bool* stereo) {
   return frame;
 }
 
+/// The images of --camera NN=IMAGE by camera number: 00, 01, ... without gaps.
+std::vector<std::string> cameraImages(const CommandLine& args) {
+  std::map<int, std::string> images;
+  for (const std::string& text : args.values("camera")) {
+    const size_t equals = text.find('=');
+    const std::string number = text.substr(0, equals);
+    if (equals == std::string::npos || equals + 1 == text.size() || number.empty() || number.size() > 2 ||
+        number.find_first_not_of("0123456789") != std::string::npos)
+      throw UsageError("--camera " + text + ": give NN=IMAGE, NN the KITTI camera number (00, 01, 02, 03)");
+    if (!images.emplace(std::stoi(number), text.substr(equals + 1)).second)
+      throw UsageError("--camera " + number + " given twice");
+  }
+  std::vector<std::string> ordered;
+  for (const auto& [camera, path] : images) {
+    if (camera != static_cast<int>(ordered.size()))
+      throw UsageError("--camera " + core::kittiCameraNumber(static_cast<int>(ordered.size())) +
+                       " is missing: give cameras 00, 01, ... without gaps (00 the reference)");
+    ordered.push_back(path);
+  }
+  return ordered;
+}
+
+/// The boards of one image per camera.
+core::MultiCameraFrame detectCameras(const core::BoardDetector& detector, const std::vector<std::string>& paths) {
+  core::MultiCameraFrame frame;
+  for (const std::string& path : paths) {
+    const cv::Mat grey = core::toGrey(core::readImageFile(path));
+    frame.sizes_px.push_back(grey.size());
+    frame.boards.push_back(detector.detect(grey));
+  }
+  return frame;
+}
+
+/// Cameras of a KITTI raw drive (at most KITTI's four).
+constexpr int kKittiCameras = 4;
+
 }  // namespace
 
 ToolUsage& addCalibrationInputOptions(ToolUsage& usage) {
   return usage.option("left", "L.png", "left image (alone: the left camera only)")
       .option("right", "R.png", "right image of the pair")
-      .option("kitti-raw", "DRIVE_DIR", "image_00/data/*.png with image_01/data/*.png, paired by index")
+      .repeatable("camera", "NN=IMAGE",
+                  "image of KITTI camera NN, 00 the reference, 00, 01, ... without gaps; more than two: one "
+                  "N-camera solve (00 and 01 alone: --left, --right)")
+      .option("kitti-raw", "DRIVE_DIR",
+              "image_00/data/*.png with image_01/data/*.png (and image_02, image_03 when present: four cameras), "
+              "paired by index")
       .option("bag", "FILE", "sensor_msgs/Image pairs of the same header stamp, read with the rosbag API")
       .option("left-topic", "T", "left image topic of --bag")
       .option("right-topic", "T", "right image topic of --bag (without it: the left camera only)")
@@ -64,8 +107,9 @@ core::BoardCatalogue readBoardCatalogueOption(const CommandLine& args) {
 }
 
 std::vector<core::CalibrationFrame> readCalibrationFrames(const CommandLine& args, bool* stereo) {
-  const int sources = args.has("left") + args.has("kitti-raw") + args.has("bag") + args.has("detections");
-  if (sources != 1) throw UsageError("give exactly one of --left, --kitti-raw, --bag and --detections");
+  const int sources =
+      args.has("left") + args.has("camera") + args.has("kitti-raw") + args.has("bag") + args.has("detections");
+  if (sources != 1) throw UsageError("give exactly one of --left, --camera, --kitti-raw, --bag and --detections");
   if (args.has("right") && !args.has("left")) throw UsageError("--right needs --left");
   if ((args.has("left-topic") || args.has("right-topic")) && !args.has("bag")) {
     throw UsageError("--left-topic and --right-topic need --bag");
@@ -75,10 +119,14 @@ std::vector<core::CalibrationFrame> readCalibrationFrames(const CommandLine& arg
   args.apply(&detector_options);
   const core::BoardDetector detector(detector_options);
   std::vector<core::CalibrationFrame> frames;
-  if (args.has("left")) {
-    *stereo = args.has("right");
-    const cv::Mat left = core::toGrey(core::readImageFile(args.value("left")));
-    const cv::Mat right = *stereo ? core::toGrey(core::readImageFile(args.value("right"))) : cv::Mat();
+  if (args.has("left") || args.has("camera")) {
+    const std::vector<std::string> paths =
+        args.has("camera") ? cameraImages(args)
+                           : std::vector<std::string>{args.value("left"), args.valueOr("right", "")};
+    if (paths.size() > 2) throw UsageError("more than two --camera: the N-camera calibration reads them");
+    *stereo = paths.size() == 2 && !paths[1].empty();
+    const cv::Mat left = core::toGrey(core::readImageFile(paths[0]));
+    const cv::Mat right = *stereo ? core::toGrey(core::readImageFile(paths[1])) : cv::Mat();
     frames.push_back(detectFrame(detector, left, right));
   } else if (args.has("kitti-raw")) {
     *stereo = true;
@@ -98,6 +146,33 @@ std::vector<core::CalibrationFrame> readCalibrationFrames(const CommandLine& arg
     }
   }
   return frames;
+}
+
+std::optional<std::vector<core::MultiCameraFrame>> readMultiCameraFrames(const CommandLine& args) {
+  std::vector<std::vector<std::string>> paths;
+  if (args.has("camera") && args.values("camera").size() > 2)
+    paths.push_back(cameraImages(args));
+  else if (args.has("kitti-raw") && !args.has("left") && !args.has("camera"))
+    paths = kittiRawFrames(args.value("kitti-raw"), kKittiCameras);
+  if (paths.empty() || paths.front().size() <= 2) return std::nullopt;
+  if (args.has("left") || args.has("bag") || args.has("detections") || (args.has("camera") && args.has("kitti-raw")))
+    throw UsageError("give exactly one of --left, --camera, --kitti-raw, --bag and --detections");
+  core::DetectorOptions detector_options;
+  args.apply(&detector_options);
+  const core::BoardDetector detector(detector_options);
+  std::vector<core::MultiCameraFrame> frames;
+  for (const std::vector<std::string>& frame : paths) frames.push_back(detectCameras(detector, frame));
+  return frames;
+}
+
+std::string multiCameraBoardCountLine(const std::vector<core::MultiCameraFrame>& frames) {
+  std::vector<size_t> counts(frames.front().boards.size(), 0);
+  for (const core::MultiCameraFrame& frame : frames)
+    for (size_t k = 0; k < counts.size(); ++k) counts[k] += frame.boards[k].size();
+  std::string line = std::to_string(frames.size()) + " frame(s): boards of camera";
+  for (size_t k = 0; k < counts.size(); ++k)
+    line += (k == 0 ? " " : ", ") + core::kittiCameraNumber(static_cast<int>(k)) + ": " + std::to_string(counts[k]);
+  return line + "\n";
 }
 
 std::string boardCountLine(const std::vector<core::CalibrationFrame>& frames, bool stereo) {

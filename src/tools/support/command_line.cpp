@@ -33,6 +33,11 @@ ToolUsage& ToolUsage::option(const std::string& name, const std::string& value_n
   return *this;
 }
 
+ToolUsage& ToolUsage::repeatable(const std::string& name, const std::string& value_name, const std::string& help) {
+  repeatable_.insert(name);
+  return option(name, value_name, help + " (repeatable)");
+}
+
 ToolUsage& ToolUsage::flag(const std::string& name, const std::string& help) {
   entries_.push_back({name, "", help, ""});
   return *this;
@@ -119,12 +124,14 @@ CommandLine::CommandLine(int argc, char** argv, const ToolUsage& usage) {
                             [&](const ToolUsage::Entry& e) { return e.name == name; })) {
       throw UsageError("unknown option " + argument);
     }
-    if (values_.count(name) > 0) throw UsageError("option " + argument + " given twice");
+    if (values_.count(name) > 0 && usage.repeatable_.count(name) == 0)
+      throw UsageError("option " + argument + " given twice");
     if (usage.takesValue(name)) {
       if (i + 1 >= argc) throw UsageError("option " + argument + " needs a value");
       value = argv[++i];
     }
     values_[name] = value;
+    if (usage.repeatable_.count(name) > 0) repeated_[name].push_back(value);
   }
   const int positionals = static_cast<int>(positionals_.size());
   if (positionals < usage.min_positionals_ || positionals > usage.max_positionals_) {
@@ -149,6 +156,11 @@ const std::string& CommandLine::value(const std::string& name) const {
   const auto it = values_.find(name);
   if (it == values_.end()) throw UsageError("option --" + name + " is required");
   return it->second;
+}
+
+std::vector<std::string> CommandLine::values(const std::string& name) const {
+  const auto it = repeated_.find(name);
+  return it == repeated_.end() ? std::vector<std::string>() : it->second;
 }
 
 std::string CommandLine::valueOr(const std::string& name, const std::string& fallback) const {

@@ -44,6 +44,8 @@ class ToolUsage {
   /// "--name VALUE"; default_text shown in the help ("" for none).
   ToolUsage& option(const std::string& name, const std::string& value_name, const std::string& help,
                     const std::string& default_text = "");
+  /// "--name VALUE" that may be given several times (CommandLine::values).
+  ToolUsage& repeatable(const std::string& name, const std::string& value_name, const std::string& help);
   /// "--name" without a value.
   ToolUsage& flag(const std::string& name, const std::string& help);
   /// Between min_count and max_count positional arguments (default none).
@@ -87,6 +89,7 @@ class ToolUsage {
   std::vector<Entry> entries_;
   std::vector<std::pair<std::string, std::vector<core::OptionDoc>>> groups_;
   std::set<std::string> schema_names_;
+  std::set<std::string> repeatable_;
   std::map<std::string, Alias> aliases_;
   int min_positionals_ = 0;
   int max_positionals_ = 0;
@@ -104,8 +107,10 @@ class CommandLine {
   bool has(const std::string& name) const { return values_.count(name) > 0; }
   /// Whether the option was given on the command line or in --config.
   bool gives(const std::string& name) const { return has(name) || config_.count(name) > 0; }
-  /// The option's value; throws UsageError if it was not given.
+  /// The option's value (a repeatable option's last); throws UsageError if it was not given.
   const std::string& value(const std::string& name) const;
+  /// Every value of a repeatable option in command-line order; empty if not given.
+  std::vector<std::string> values(const std::string& name) const;
   std::string valueOr(const std::string& name, const std::string& fallback) const;
   /// The option's value as a number; throws UsageError if it is not one.
   double number(const std::string& name, double fallback) const;
@@ -135,6 +140,7 @@ class CommandLine {
   std::map<std::string, std::string> schemaValues() const;
 
   std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string>> repeated_;
   std::map<std::string, std::string> config_;
   std::vector<std::string> positionals_;
 };

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "oneshot_calib/errors.h"
+#include "oneshot_calib/geometry/multi_camera_calibration.h"
 
 namespace fs = std::filesystem;
 
@@ -49,16 +50,27 @@ std::vector<ImagePairPaths> pairByIndex(const fs::path& left_dir, const std::vec
 
 }  // namespace
 
-std::vector<ImagePairPaths> kittiRawPairs(const std::string& drive_dir) {
-  const fs::path left_dir = fs::path(drive_dir) / "image_00" / "data";
-  const fs::path right_dir = fs::path(drive_dir) / "image_01" / "data";
-  const std::vector<std::string> left = pngNames(left_dir.string());
-  const std::vector<std::string> right = pngNames(right_dir.string());
-  if (left.size() != right.size()) {
-    throw core::IoError(drive_dir + ": image_00/data holds " + std::to_string(left.size()) + " images, image_01/data " +
-                        std::to_string(right.size()));
+std::vector<std::vector<std::string>> kittiRawFrames(const std::string& drive_dir, int max_cameras) {
+  std::vector<std::vector<std::string>> frames;
+  for (int k = 0; k < max_cameras; ++k) {
+    const std::string folder = "image_" + core::kittiCameraNumber(k);
+    const fs::path dir = fs::path(drive_dir) / folder / "data";
+    if (k >= 2 && !fs::is_directory(dir)) break;
+    const std::vector<std::string> names = pngNames(dir.string());
+    if (k > 0 && names.size() != frames.size()) {
+      throw core::IoError(drive_dir + ": image_00/data holds " + std::to_string(frames.size()) + " images, " + folder +
+                          "/data " + std::to_string(names.size()));
+    }
+    frames.resize(names.size());
+    for (size_t i = 0; i < names.size(); ++i) frames[i].push_back((dir / names[i]).string());
   }
-  return pairByIndex(left_dir, left, right_dir, right);
+  return frames;
+}
+
+std::vector<ImagePairPaths> kittiRawPairs(const std::string& drive_dir) {
+  std::vector<ImagePairPaths> pairs;
+  for (const std::vector<std::string>& frame : kittiRawFrames(drive_dir, 2)) pairs.push_back({frame[0], frame[1]});
+  return pairs;
 }
 
 std::vector<ImagePairPaths> numberedFramePairs(const std::string& left_dir, const std::string& right_dir) {

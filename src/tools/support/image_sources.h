@@ -30,6 +30,12 @@ struct ImagePairPaths {
 };
 std::vector<ImagePairPaths> kittiRawPairs(const std::string& drive_dir);
 
+/// Paths of each frame's images of a KITTI raw drive, frames[i][k] camera k's:
+/// image_00/data, image_01/data and, up to max_cameras, every further image_0k/data
+/// present in order (KITTI's colour image_02, image_03), paired by index of the sorted
+/// names. Throws core::IoError as kittiRawPairs.
+std::vector<std::vector<std::string>> kittiRawFrames(const std::string& drive_dir, int max_cameras);
+
 /// Paths of the frames of a sequence, left and right folder: the same *.png names in
 /// both, numbered consecutively (KITTI's 0000000000.png or 000000.png). Throws
 /// core::IoError naming the folder and the problem: missing or empty, different counts

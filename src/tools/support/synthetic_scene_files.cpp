@@ -9,11 +9,15 @@
 namespace oneshot_calib::tools {
 
 void writeTrueCalibration(const std::string& path, const core::StereoRig& rig) {
-  core::KittiCalibration calibration;
+  writeTrueCalibration(path, core::MultiCameraRig::fromStereo(rig));
+}
+
+void writeTrueCalibration(const std::string& path, const core::MultiCameraRig& rig) {
+  core::KittiCameras calibration;
   calibration.calib_time = "synthetic scene (true rig)";
-  calibration.stereo.rig = rig;
-  calibration.stereo.rectification = core::computeRectification(rig);
-  core::writeKittiCalibration(path, calibration);
+  calibration.cameras.rig = rig;
+  calibration.cameras.rectification = core::computeMultiCameraRectification(rig);
+  core::writeKittiCameras(path, calibration);
 }
 
 SceneFiles writeSceneFiles(const std::string& dir, const core::Scene& scene, const core::RenderOptions& render) {
@@ -28,6 +32,23 @@ SceneFiles writeSceneFiles(const std::string& dir, const core::Scene& scene, con
   writeImageFile((folder / "left.png").string(), files.left);
   writeImageFile((folder / "right.png").string(), files.right);
   core::writeGroundTruth((folder / "ground_truth.yaml").string(), files.truth);
+  writeTrueCalibration((folder / "true_calib_cam_to_cam.txt").string(), scene.rig);
+  return files;
+}
+
+SceneFiles writeMultiCameraSceneFiles(const std::string& dir, const core::MultiCameraScene& scene,
+                                      const core::RenderOptions& render) {
+  SceneFiles files = writeSceneFiles(dir, scene.pairScene(1), render);
+  const std::filesystem::path folder(dir);
+  for (int k = 2; k < scene.rig.size(); ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    const cv::Mat image = core::renderCamera(scene, k, render);
+    files.render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string number = core::kittiCameraNumber(k);
+    writeImageFile((folder / ("camera_" + number + ".png")).string(), image);
+    core::writeGroundTruth((folder / ("ground_truth_" + number + ".yaml")).string(),
+                           core::makeGroundTruth(scene.pairScene(k), render));
+  }
   writeTrueCalibration((folder / "true_calib_cam_to_cam.txt").string(), scene.rig);
   return files;
 }
