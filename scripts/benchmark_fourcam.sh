@@ -30,7 +30,7 @@ for seed in $SEEDS; do
         $1 == side ".fx" { fx = $5 } $1 == side ".fy" { fy = $5 } $1 == side ".cx" { cx = $5 } $1 == side ".cy" { cy = $5 }
         $1 ~ "^" side "\\." || (side == "right" && $1 ~ /^extrinsics\./) { r = ($6 < 0 ? -$6 : $6); if (r > maxr) maxr = r }
         $1 ~ /^extrinsics\.r/ { rot += $5 * $5 }
-        $1 == "baseline_m" { b = $4 * 1000 } $1 == "rms_px:" { rms = (side == "left" ? $3 : $5) }
+        $1 == "baseline_m" { b = $4 * 1000 } $1 == "rms_px:" { rms = (side == "left" ? $3 : $5); sub(",", "", rms) }
         END {
           if (side == "left") printf "| %s | %s | %s | %.2f | %.2f | %.2f | %.2f | | | %.2f |\n", seed, camera, rms, fx, fy, cx, cy, maxr
           else printf "| %s | %s | %s | %.2f | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f |\n", seed, camera, rms, fx, fy, cx, cy, b, 1000 * sqrt(rot), maxr }

@@ -5,6 +5,7 @@
 
 #include "oneshot_calib/calibration/bundle_adjustment.h"
 #include "oneshot_calib/calibration/calibration_diagnostics.h"
+#include "oneshot_calib/calibration/focal_scaled_matching.h"
 #include "oneshot_calib/calibration/multi_camera_adjustment.h"
 #include "oneshot_calib/calibration/parameter_uncertainty.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
@@ -75,8 +76,12 @@ CalibrationProblem pairProblem(const MultiCameraProblem& problem, int k) {
   pair.stereo = true;
   pair.options = problem.options;
   pair.boards = problem.boards;
-  for (const MultiCameraFrame& frame : problem.frames)
+  for (const MultiCameraFrame& frame : problem.frames) {
     pair.frames.push_back({frame.sizes_px[0], frame.sizes_px[k], frame.boards[0], frame.boards[k], std::nullopt});
+    if (k >= 2)
+      pair.frames.back().matching =
+          matchAcrossFocalLengths(frame.boards[0], frame.sizes_px[0], frame.boards[k], frame.sizes_px[k], pair);
+  }
   return pair;
 }
 

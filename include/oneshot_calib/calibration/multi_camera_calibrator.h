@@ -20,7 +20,10 @@ class MultiCameraCalibrator {
   MultiCameraResult calibrate(const MultiCameraProblem& problem) const;
 };
 
-/// Cameras 0 and k of the problem as a stereo problem (camera k the right camera).
+/// Cameras 0 and k of the problem as a stereo problem (camera k the right camera); for
+/// k >= 2 (KITTI's colour cameras, of other focal lengths) each frame carries the
+/// matching of matchAcrossFocalLengths (focal_scaled_matching.h), pair (0, 1) is
+/// matched as a stereo pair.
 CalibrationProblem pairProblem(const MultiCameraProblem& problem, int k);
 
 }  // namespace oneshot_calib::core

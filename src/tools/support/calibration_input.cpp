@@ -123,7 +123,7 @@ std::vector<core::CalibrationFrame> readCalibrationFrames(const CommandLine& arg
     const std::vector<std::string> paths =
         args.has("camera") ? cameraImages(args)
                            : std::vector<std::string>{args.value("left"), args.valueOr("right", "")};
-    if (paths.size() > 2) throw UsageError("more than two --camera: the N-camera calibration reads them");
+    if (paths.size() > 2) throw UsageError("more than two --camera: this input takes cameras 00 and 01 only");
     *stereo = paths.size() == 2 && !paths[1].empty();
     const cv::Mat left = core::toGrey(core::readImageFile(paths[0]));
     const cv::Mat right = *stereo ? core::toGrey(core::readImageFile(paths[1])) : cv::Mat();
