@@ -1,6 +1,7 @@
 #include "oneshot_calib/calibration/multi_camera_calibrator.h"
 
 #include <chrono>
+#include <optional>
 #include <string>
 
 #include "oneshot_calib/calibration/bundle_adjustment.h"
@@ -36,15 +37,58 @@ int validateMultiCameraProblem(const MultiCameraProblem& problem) {
   return static_cast<int>(cameras);
 }
 
-/// Pair (0, k)'s start, solved as a stereo problem.
-CalibrationStart solvedPair(const CalibrationProblem& problem, int k) {
+/// Pair (0, k)'s start, solved as a stereo problem, and its mean squared residual.
+struct SolvedPair {
+  CalibrationStart start;
+  double mean_squared_residual = 0.0;
+  int paired = 0;  ///< targets both cameras see
+};
+
+SolvedPair solvedPair(const CalibrationProblem& problem, int k) {
   try {
-    CalibrationStart start = startCalibration(problem);
-    BundleAdjustment(start.targets, problem.options, true, start.weighted, &start.parameters).solve();
-    return start;
+    SolvedPair solved{startCalibration(problem)};
+    BundleAdjustment adjustment(solved.start.targets, problem.options, true, solved.start.weighted,
+                                &solved.start.parameters);
+    adjustment.solve();
+    solved.mean_squared_residual = adjustment.sumSquaredResiduals() / adjustment.numResiduals();
+    for (const CalibrationTarget& t : solved.start.targets) solved.paired += t.seenLeft() && t.seenRight();
+    return solved;
   } catch (const CalibrationError& e) {
     throw CalibrationError(pairName(k) + ": " + e.what());
   }
+}
+
+/// A wrong pair of boards (two boards taken for one) raises a pair's residuals many
+/// times (0.02 px RMS to 0.5 px and more); a correct matching with a board more or
+/// less changes them little.
+constexpr double kWrongPairResidualRatio = 2.0;
+
+/// Pair (0, k) solved with the focal-scaled matching (pairProblem) and, for a colour
+/// camera, with the stereo matcher's own too: the scaled matching pairs more boards of
+/// cameras of other focal lengths, but its focal ratio comes from one-shot homographies
+/// and can mislead it; the one with more pairs is kept unless its residuals show a
+/// wrong pair (kWrongPairResidualRatio times the other's).
+SolvedPair bestSolvedPair(const CalibrationProblem& problem, int k) {
+  if (k < 2) return solvedPair(problem, k);
+  CalibrationProblem plain = problem;
+  for (CalibrationFrame& frame : plain.frames) frame.matching.reset();
+  std::optional<SolvedPair> scaled, unscaled;
+  try {
+    scaled = solvedPair(problem, k);
+  } catch (const CalibrationError&) {
+    return solvedPair(plain, k);
+  }
+  try {
+    unscaled = solvedPair(plain, k);
+  } catch (const CalibrationError&) {
+    return *scaled;
+  }
+  const bool scaled_first = scaled->paired >= unscaled->paired;
+  SolvedPair& more = scaled_first ? *scaled : *unscaled;
+  SolvedPair& fewer = scaled_first ? *unscaled : *scaled;
+  return more.mean_squared_residual <= kWrongPairResidualRatio * kWrongPairResidualRatio * fewer.mean_squared_residual
+             ? more
+             : fewer;
 }
 
 /// Pair (0, k)'s stereo result from the joint solution.
@@ -95,7 +139,7 @@ MultiCameraResult MultiCameraCalibrator::calibrate(const MultiCameraProblem& pro
   bool weighted = true;
   for (int k = 1; k < cameras; ++k) {
     pair_problems.push_back(pairProblem(problem, k));
-    starts.push_back(solvedPair(pair_problems.back(), k));
+    starts.push_back(bestSolvedPair(pair_problems.back(), k).start);
     pair_targets.push_back(starts.back().targets);
     pair_parameters.push_back(starts.back().parameters);
     weighted = weighted && starts.back().weighted;
