@@ -150,6 +150,8 @@ MultiCameraResult MultiCameraCalibrator::calibrate(const MultiCameraProblem& pro
   MultiCameraResult result;
   if (problem.options.use_corner_covariances && !weighted)
     result.warnings.push_back("some boards carry no corner covariances: every corner is weighted alike");
+  if (problem.options.board_sigmas)
+    result.warnings.push_back("no board-level sigmas: the multi-camera calibration reports the formal sigmas only");
   MultiCameraAdjustment adjustment(merged.targets, problem.options, weighted, &parameters);
   const CalibrationSolveSummary summary = adjustment.solve();
   if (!summary.converged) result.warnings.push_back("the solver stopped at the iteration limit before converging");
