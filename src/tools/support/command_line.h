@@ -107,11 +107,11 @@ class CommandLine {
   bool has(const std::string& name) const { return values_.count(name) > 0; }
   /// Whether the option was given on the command line or in --config.
   bool gives(const std::string& name) const { return has(name) || config_.count(name) > 0; }
-  /// The option's value; throws UsageError if it was not given.
+  /// The option's value (a repeatable option's last); throws UsageError if it was not given.
   const std::string& value(const std::string& name) const;
-  std::string valueOr(const std::string& name, const std::string& fallback) const;
-  /// Every value of a repeatable option, in order (empty if not given).
+  /// Every value of a repeatable option in command-line order; empty if not given.
   std::vector<std::string> values(const std::string& name) const;
+  std::string valueOr(const std::string& name, const std::string& fallback) const;
   /// The option's value as a number; throws UsageError if it is not one.
   double number(const std::string& name, double fallback) const;
   /// The option's value as an integer of at least min_value; throws UsageError otherwise.
