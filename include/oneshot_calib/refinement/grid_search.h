@@ -43,7 +43,7 @@ struct GridSearchOptions {
   /// Passes over both stages: after the first, each pass searches +-1 step around the
   /// best in each stage (the other stage's values held at their new best), until a
   /// pass changes nothing or this many passes ran; 1: the paper's single pass.
-  int stage_passes = 3;
+  int stage_passes = 20;
 };
 
 /// The names of a grid candidate's values, in order (FixedParameters' text).

@@ -30,7 +30,7 @@ IfOptionsOf<Options, GridSearchOptions> forEachOption(Options& options, Visitor&
   visit(OptionSpec{"baseline_first", "", "search the baseline before fx, cx, cy"}, options.baseline_first);
   visit(OptionSpec{"max_coordinate_rounds", "", "most rounds of the coordinate search", 1.0, 1000.0},
         options.max_coordinate_rounds);
-  visit(OptionSpec{"stage_passes", "", "passes over both stages; after the first, +-1 step around the best", 1.0,
+  visit(OptionSpec{"stage_passes", "", "passes over both stages at most; after the first, +-1 step around the best until a pass changes nothing", 1.0,
                    100.0},
         options.stage_passes);
 }
