@@ -34,6 +34,31 @@ struct ModelFit {
 using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
 using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>;
 
+/// Whether ldlt (of the symmetric k x k matrix A) has rcond() < min_rcond, without
+/// Eigen's estimator where a bound settles it. The estimate of ||A^-1||_1 is a norm
+/// ||A^-1 x||_1 / ||x||_1, so at most ||A^-1||_1 <= ||L^-T||_1 ||D^-1||_1 ||L^-1||_1 <=
+/// (1 + max |L_ij|)^(2(k - 1)) / min |D_i| (L unit lower triangular): a bound on
+/// ||A||_1 ||A^-1||_1 a hundred times below 1 / min_rcond means rcond() >= min_rcond.
+/// Only the rest (about none in practice) runs the estimator: the same answer, cheaper.
+bool illConditioned(const Eigen::LDLT<SmallMatrix>& ldlt, const SmallMatrix& A, double min_rcond) {
+  const int k = static_cast<int>(A.rows());
+  const SmallMatrix& ld = ldlt.matrixLDLT();
+  double l_max = 0.0, d_min = std::fabs(ld(0, 0)), a_norm = 0.0;
+  for (int j = 0; j < k; ++j) {
+    d_min = std::min(d_min, std::fabs(ld(j, j)));
+    double column = 0.0;
+    for (int i = 0; i < k; ++i) {
+      column += std::fabs(A(i, j));
+      if (i > j) l_max = std::max(l_max, std::fabs(ld(i, j)));
+    }
+    a_norm = std::max(a_norm, column);
+  }
+  const double l_inverse_norm = std::pow(1.0 + l_max, k - 1);
+  const double condition_bound = a_norm * l_inverse_norm * l_inverse_norm / d_min;
+  if (condition_bound < 0.01 / min_rcond) return false;  // a NaN or infinite bound goes on to the estimate
+  return ldlt.rcond() < min_rcond;
+}
+
 /// Least squares of the model through the points that points(visit) passes to
 /// visit(s, d), by its normal equations; the offset's variance only if with_variance.
 template <typename Points>
@@ -53,7 +78,7 @@ bool leastSquares(const Points& points, const EdgeModel& model, bool with_varian
   });
   if (n < k) return false;
   const Eigen::LDLT<SmallMatrix> ldlt(AtA);
-  if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) return false;
+  if (ldlt.info() != Eigen::Success || illConditioned(ldlt, AtA, 1e-12)) return false;
   const SmallVector x = ldlt.solve(Aty);
   fit->coeffs.setZero();
   fit->coeffs.head(k) = x;
