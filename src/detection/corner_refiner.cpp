@@ -59,23 +59,42 @@ bool illConditioned(const Eigen::LDLT<SmallMatrix>& ldlt, const SmallMatrix& A, 
   return ldlt.rcond() < min_rcond;
 }
 
+/// The normal equations of a model of K terms through the points: AtA (symmetric,
+/// one sum per element of the lower triangle, mirrored) and Aty; returns the number of
+/// points. Sums in plain arrays of the compile-time size, in the order of the points.
+template <int K, typename Points>
+int normalEquations(const Points& points, const EdgeModel& model, SmallMatrix* AtA, SmallVector* Aty) {
+  double ata[K][K] = {}, aty[K] = {};
+  int n = 0;
+  double row[4];
+  points([&](double s, double d) {
+    model.basis(s, row);
+    for (int i = 0; i < K; ++i) {
+      aty[i] += row[i] * d;
+      for (int j = 0; j <= i; ++j) ata[i][j] += row[i] * row[j];
+    }
+    ++n;
+  });
+  AtA->resize(K, K);
+  Aty->resize(K);
+  for (int i = 0; i < K; ++i) {
+    (*Aty)(i) = aty[i];
+    for (int j = 0; j <= i; ++j) (*AtA)(i, j) = (*AtA)(j, i) = ata[i][j];
+  }
+  return n;
+}
+
 /// Least squares of the model through the points that points(visit) passes to
 /// visit(s, d), by its normal equations; the offset's variance only if with_variance.
 template <typename Points>
 bool leastSquares(const Points& points, const EdgeModel& model, bool with_variance, ModelFit* fit) {
   const int k = model.terms();
-  SmallMatrix AtA = SmallMatrix::Zero(k, k);
-  SmallVector Aty = SmallVector::Zero(k);
-  int n = 0;
+  SmallMatrix AtA;
+  SmallVector Aty;
+  const int n = k == 2   ? normalEquations<2>(points, model, &AtA, &Aty)
+                : k == 3 ? normalEquations<3>(points, model, &AtA, &Aty)
+                         : normalEquations<4>(points, model, &AtA, &Aty);
   double row[4];
-  points([&](double s, double d) {
-    model.basis(s, row);
-    for (int i = 0; i < k; ++i) {
-      Aty(i) += row[i] * d;
-      for (int j = 0; j < k; ++j) AtA(i, j) += row[i] * row[j];
-    }
-    ++n;
-  });
   if (n < k) return false;
   const Eigen::LDLT<SmallMatrix> ldlt(AtA);
   if (ldlt.info() != Eigen::Success || illConditioned(ldlt, AtA, 1e-12)) return false;
