@@ -127,6 +127,22 @@ double evaluate(const ModelFit& fit, const EdgeModel& model, double s) {
   return v;
 }
 
+/// The float image's value at q, bilinear: what cv::getRectSubPix gives for a 1x1 patch,
+/// the same arithmetic in the same order where the four pixels lie inside the image
+/// (its own test), OpenCV's border handling elsewhere (in *patch).
+float sampleBilinear(const cv::Mat& image, const cv::Point2f& q, cv::Mat* patch) {
+  const int x = cvFloor(q.x), y = cvFloor(q.y);
+  if (x < 0 || x >= image.cols - 1 || y < 0 || y >= image.rows - 1) {
+    cv::getRectSubPix(image, cv::Size(1, 1), q, *patch);
+    return patch->at<float>(0, 0);
+  }
+  const float a = q.x - x, b = q.y - y;
+  const float a11 = (1.f - a) * (1.f - b), a12 = a * (1.f - b), a21 = (1.f - a) * b, a22 = a * b;
+  const float* top = image.ptr<float>(y) + x;
+  const float* bottom = image.ptr<float>(y + 1) + x;
+  return top[0] * a11 + top[1] * a12 + bottom[0] * a21 + bottom[1] * a22;
+}
+
 /// The (s, d) points of one RANSAC trial.
 struct Trial {
   double s[3], d[3];
@@ -373,10 +389,7 @@ bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point
     return 0.5 * sum / n;
   };
   const cv::Point2d dh = reach(c.left, c.right) * t_h, dv = reach(c.up, c.down) * t_v;
-  const auto at = [&](const cv::Point2d& q) {
-    cv::getRectSubPix(gradients_.smoothed, cv::Size(1, 1), cv::Point2f(q), *patch);
-    return static_cast<double>(patch->at<float>(0, 0));
-  };
+  const auto at = [&](const cv::Point2d& q) { return static_cast<double>(sampleBilinear(gradients_.smoothed, cv::Point2f(q), patch)); };
   const double tl = at(p - dh - dv), tr = at(p + dh - dv), bl = at(p - dh + dv), br = at(p + dh + dv);
   // positive: the top-left quadrant is dark, so TL and BR are dark, TR and BL bright.
   const double dark = c.positive ? std::max(tl, br) : std::max(tr, bl);
