@@ -7,12 +7,21 @@
 namespace oneshot_calib::core {
 namespace {
 
+/// Root of i's tree (path halving). Every parent has a smaller index than its child.
 int findRoot(std::vector<int>& parent, int i) {
   while (parent[i] != i) {
     parent[i] = parent[parent[i]];
     i = parent[i];
   }
   return i;
+}
+
+/// Joins the trees of i and j under the smaller of their roots, so that a root is the
+/// first pixel of its component.
+void unite(std::vector<int>& parent, int i, int j) {
+  const int ri = findRoot(parent, i), rj = findRoot(parent, j);
+  if (ri < rj) parent[rj] = ri;
+  else if (rj < ri) parent[ri] = rj;
 }
 
 /// Principal axis of the given points: centroid and unit direction.
@@ -83,31 +92,37 @@ void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmen
   parent.resize(static_cast<size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
   const cv::Mat& index = edges.index;
+  // The four neighbours that come earlier in row order: left, and the three above.
   for (int i = 0; i < n; ++i) {
     const EdgePixel& p = edges.pixels[i];
-    static const int kNeighbours[4][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}};
-    for (const auto& d : kNeighbours) {
-      const int x = p.x + d[0], y = p.y + d[1];
-      if (x < 0 || y < 0 || x >= index.cols) continue;
-      const int j = index.at<int>(y, x);
-      if (j < 0 || edges.pixels[j].edge_class != p.edge_class) continue;
-      const int ri = findRoot(parent, i), rj = findRoot(parent, j);
-      if (ri != rj) parent[ri] = rj;
+    const auto join = [&](int j) {
+      if (j >= 0 && edges.pixels[j].edge_class == p.edge_class) unite(parent, i, j);
+    };
+    const int* row = index.ptr<int>(p.y);
+    if (p.x > 0) join(row[p.x - 1]);
+    if (p.y > 0) {
+      const int* above = index.ptr<int>(p.y - 1);
+      for (int x = std::max(p.x - 1, 0); x <= std::min(p.x + 1, index.cols - 1); ++x) join(above[x]);
     }
+  }
+  // Every parent precedes its child, so one pass in order leaves each pixel pointing at
+  // its root, the component's first pixel.
+  std::vector<int>& size_of_root = b->size_of_root;
+  size_of_root.assign(static_cast<size_t>(n), 0);
+  for (int i = 0; i < n; ++i) {
+    parent[i] = parent[parent[i]];
+    ++size_of_root[parent[i]];
   }
   // Groups of two pixels or more, in the order of their first pixel, each sized once.
   // Group g is always buffers->groups[g] and output segment k always (*segments)[k] or,
   // beyond the output's size, the spares in order: on similar images each pixel list
   // gets a list of about its own size back and keeps its memory.
-  std::vector<int>& size_of_root = b->size_of_root;
-  size_of_root.assign(static_cast<size_t>(n), 0);
-  for (int i = 0; i < n; ++i) ++size_of_root[findRoot(parent, i)];
   std::vector<int>& segment_of_root = b->segment_of_root;
   segment_of_root.assign(static_cast<size_t>(n), -1);
   std::vector<EdgeSegment>& groups = b->groups;
   size_t group_count = 0;
   for (int i = 0; i < n; ++i) {
-    const int r = findRoot(parent, i);
+    const int r = parent[i];
     if (size_of_root[r] < 2) continue;
     if (segment_of_root[r] < 0) {
       segment_of_root[r] = static_cast<int>(group_count);
