@@ -41,6 +41,17 @@ void principalAxis(const EdgePixels& edges, const std::vector<int>& pixels, cv::
   *dir = {std::cos(angle), std::sin(angle)};
 }
 
+/// Whether c / std::hypot(g.x, g.y) >= bound (c >= 0), decided as that quotient
+/// decides it but without the hypot where the squares settle it: c^2 against bound^2
+/// |g|^2, each within a few rounding errors (1e-15) of its exact value, decides
+/// whenever they differ by more than 1e-9 relative; only the rest is computed exactly.
+bool ratioToNormAtLeast(double c, const cv::Point2d& g, double bound) {
+  const double c2 = c * c, limit2 = bound * bound * (g.x * g.x + g.y * g.y);
+  if (c2 > limit2 * (1.0 + 1e-9)) return true;
+  if (c2 < limit2 * (1.0 - 1e-9)) return false;
+  return c / std::hypot(g.x, g.y) >= bound;  // also a zero gradient: 0 / 0 is not >= bound
+}
+
 /// Fits the segment's line. Pixels near a corner, where the perpendicular edge bends
 /// the gradient, would tilt the axis: a second fit leaves out the pixels whose
 /// gradient is not perpendicular to the first axis or which lie off it.
@@ -57,8 +68,10 @@ void fitSegment(const EdgePixels& edges, EdgeSegment* s, std::vector<int>* core_
       const EdgePixel& p = edges.pixels[i];
       const cv::Point2d g(p.gradient);
       const cv::Point2d d = cv::Point2d(p.point_px) - mean;
-      const double along_normal = std::fabs(g.x * -dir.y + g.y * dir.x) / std::hypot(g.x, g.y);
-      if (along_normal >= cos_max && std::fabs(d.x * -dir.y + d.y * dir.x) <= kMaxOffAxisPx) core.push_back(i);
+      // |g . normal| / |g| >= cos_max: the gradient within kMaxGradientTiltDeg of the normal.
+      if (ratioToNormAtLeast(std::fabs(g.x * -dir.y + g.y * dir.x), g, cos_max) &&
+          std::fabs(d.x * -dir.y + d.y * dir.x) <= kMaxOffAxisPx)
+        core.push_back(i);
     }
     if (core.size() >= 2 && core.size() < s->pixels.size()) principalAxis(edges, core, &mean, &dir);
   }
