@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/core/hal/intrin.hpp>
+
 namespace oneshot_calib::core {
 namespace {
 
@@ -37,6 +39,7 @@ void extractEdgePixelRows(const ImageGradients& gradients, double min_gradient, 
   out.clear();
   index_image->rowRange(rows).setTo(cv::Scalar(-1));
   const float threshold = static_cast<float>(min_gradient);
+  const cv::v_float32x4 threshold4 = cv::v_setall_f32(threshold);
   for (int y = std::max(rows.start, 1); y < std::min(rows.end, mag.rows - 1); ++y) {
     const float* m_prev = mag.ptr<float>(y - 1);
     const float* m = mag.ptr<float>(y);
@@ -44,25 +47,39 @@ void extractEdgePixelRows(const ImageGradients& gradients, double min_gradient, 
     const float* gx = gradients.gx.ptr<float>(y);
     const float* gy = gradients.gy.ptr<float>(y);
     int* index = index_image->ptr<int>(y);
-    for (int x = 1; x < mag.cols - 1; ++x) {
+    const auto consider = [&](int x) {
       const float m0 = m[x];
-      if (m0 < threshold) continue;
+      if (m0 < threshold) return;
       EdgePixel p;
       p.x = x;
       p.y = y;
       p.gradient = {gx[x], gy[x]};
       if (std::fabs(gy[x]) >= std::fabs(gx[x])) {
-        if (!(m0 >= m_prev[x] && m0 > m_next[x])) continue;
+        if (!(m0 >= m_prev[x] && m0 > m_next[x])) return;
         p.point_px = {static_cast<float>(x), y + logParabolaPeak(m_prev[x], m0, m_next[x])};
         p.edge_class = gy[x] > 0.0f ? EdgeClass::HPos : EdgeClass::HNeg;
       } else {
-        if (!(m0 >= m[x - 1] && m0 > m[x + 1])) continue;
+        if (!(m0 >= m[x - 1] && m0 > m[x + 1])) return;
         p.point_px = {x + logParabolaPeak(m[x - 1], m0, m[x + 1]), static_cast<float>(y)};
         p.edge_class = gx[x] > 0.0f ? EdgeClass::VPos : EdgeClass::VNeg;
       }
       index[x] = static_cast<int>(out.size());
       out.push_back(p);
+    };
+    // Four pixels at a time, the same comparisons as consider() in vectors: only the
+    // pixels that pass the threshold and their maximum test go through consider().
+    int x = 1;
+    for (; x + 4 <= mag.cols - 1; x += 4) {
+      const cv::v_float32x4 m0 = cv::v_load(m + x);
+      const cv::v_float32x4 along_v = cv::v_abs(cv::v_load(gy + x)) >= cv::v_abs(cv::v_load(gx + x));
+      const cv::v_float32x4 max_v = (m0 >= cv::v_load(m_prev + x)) & (m0 > cv::v_load(m_next + x));
+      const cv::v_float32x4 max_u = (m0 >= cv::v_load(m + x - 1)) & (m0 > cv::v_load(m + x + 1));
+      const int passing = cv::v_signmask((m0 >= threshold4) & cv::v_select(along_v, max_v, max_u));
+      if (passing == 0) continue;
+      for (int k = 0; k < 4; ++k)
+        if ((passing >> k) & 1) consider(x + k);
     }
+    for (; x < mag.cols - 1; ++x) consider(x);
   }
 }
 
