@@ -53,7 +53,8 @@ bool illConditioned(const Eigen::LDLT<SmallMatrix>& ldlt, const SmallMatrix& A, 
     }
     a_norm = std::max(a_norm, column);
   }
-  const double l_inverse_norm = std::pow(1.0 + l_max, k - 1);
+  double l_inverse_norm = 1.0;  // (1 + l_max)^(k - 1)
+  for (int i = 1; i < k; ++i) l_inverse_norm *= 1.0 + l_max;
   const double condition_bound = a_norm * l_inverse_norm * l_inverse_norm / d_min;
   if (condition_bound < 0.01 / min_rcond) return false;  // a NaN or infinite bound goes on to the estimate
   return ldlt.rcond() < min_rcond;

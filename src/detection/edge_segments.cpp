@@ -111,11 +111,13 @@ void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmen
     const auto join = [&](int j) {
       if (j >= 0 && edges.pixels[j].edge_class == p.edge_class) unite(parent, i, j);
     };
-    const int* row = index.ptr<int>(p.y);
-    if (p.x > 0) join(row[p.x - 1]);
+    const bool left = p.x > 0, right = p.x + 1 < index.cols;
+    if (left) join(index.ptr<int>(p.y)[p.x - 1]);
     if (p.y > 0) {
-      const int* above = index.ptr<int>(p.y - 1);
-      for (int x = std::max(p.x - 1, 0); x <= std::min(p.x + 1, index.cols - 1); ++x) join(above[x]);
+      const int* above = index.ptr<int>(p.y - 1) + p.x;
+      if (left) join(above[-1]);
+      join(above[0]);
+      if (right) join(above[1]);
     }
   }
   // Every parent precedes its child, so one pass in order leaves each pixel pointing at
