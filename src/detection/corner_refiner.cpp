@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace oneshot_calib::core {
 namespace {
@@ -60,6 +61,81 @@ bool illConditioned(const Eigen::LDLT<SmallMatrix>& ldlt, const SmallMatrix& A, 
   return ldlt.rcond() < min_rcond;
 }
 
+/// Eigen::LDLT's factorisation and solve of the symmetric K x K system A x = b (K = 2 or
+/// 3), the same operations in the same order (pivot on the first largest |diagonal|, the
+/// row swaps, L's column by division, the substitutions skipping zero entries), without
+/// its dynamic-size overhead. Only for the clean case: false, with x untouched, where a
+/// pivot is not positive and finite or the condition bound of illConditioned does not
+/// settle the rcond test; the caller then takes Eigen's own path.
+template <int K>
+bool solveSmallLdlt(const SmallMatrix& A, const SmallVector& b, double min_rcond, double* x) {
+  static_assert(K == 2 || K == 3, "the dot products below have at most two terms only for K <= 3");
+  double m[K][K];  // lower triangle used: L below the diagonal, D on it
+  double a_norm = 0.0;
+  for (int j = 0; j < K; ++j) {
+    double column = 0.0;
+    for (int i = 0; i < K; ++i) {
+      m[i][j] = A(i, j);
+      column += std::fabs(A(i, j));
+    }
+    a_norm = std::max(a_norm, column);
+  }
+  int swaps[K];
+  for (int k = 0; k < K; ++k) {
+    int biggest = k;
+    for (int i = k + 1; i < K; ++i)
+      if (std::fabs(m[i][i]) > std::fabs(m[biggest][biggest])) biggest = i;
+    swaps[k] = biggest;
+    if (biggest != k) {
+      for (int j = 0; j < k; ++j) std::swap(m[k][j], m[biggest][j]);
+      for (int i = biggest + 1; i < K; ++i) std::swap(m[i][k], m[i][biggest]);
+      std::swap(m[k][k], m[biggest][biggest]);
+      for (int i = k + 1; i < biggest; ++i) std::swap(m[i][k], m[biggest][i]);
+    }
+    if (k > 0) {
+      double temp[K];
+      for (int j = 0; j < k; ++j) temp[j] = m[j][j] * m[k][j];
+      double dot = m[k][0] * temp[0];
+      for (int j = 1; j < k; ++j) dot += m[k][j] * temp[j];
+      m[k][k] -= dot;
+      for (int i = k + 1; i < K; ++i) {  // one row at most for K <= 3: Eigen's dot-product path
+        double row_dot = m[i][0] * temp[0];
+        for (int j = 1; j < k; ++j) row_dot += m[i][j] * temp[j];
+        m[i][k] += -1.0 * row_dot;
+      }
+    }
+    const double pivot = m[k][k];
+    if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
+    for (int i = k + 1; i < K; ++i) m[i][k] /= pivot;
+  }
+  double l_max = 0.0, d_min = m[0][0];
+  for (int j = 0; j < K; ++j) {
+    d_min = std::min(d_min, m[j][j]);
+    for (int i = j + 1; i < K; ++i) l_max = std::max(l_max, std::fabs(m[i][j]));
+  }
+  double l_inverse_norm = 1.0;
+  for (int i = 1; i < K; ++i) l_inverse_norm *= 1.0 + l_max;
+  if (!(a_norm * l_inverse_norm * l_inverse_norm / d_min < 0.01 / min_rcond)) return false;
+  double y[K];
+  for (int i = 0; i < K; ++i) y[i] = b(i);
+  for (int k = 0; k < K; ++k) std::swap(y[k], y[swaps[k]]);
+  for (int i = 0; i < K; ++i)
+    if (y[i] != 0.0)
+      for (int j = i + 1; j < K; ++j) y[j] -= y[i] * m[j][i];
+  for (int i = 0; i < K; ++i) {
+    if (std::fabs(m[i][i]) > std::numeric_limits<double>::min()) y[i] /= m[i][i];
+    else y[i] = 0.0;
+  }
+  for (int i = K - 2; i >= 0; --i) {
+    double dot = m[i + 1][i] * y[i + 1];
+    for (int j = i + 2; j < K; ++j) dot += m[j][i] * y[j];
+    y[i] -= dot;
+  }
+  for (int k = K - 1; k >= 0; --k) std::swap(y[k], y[swaps[k]]);
+  for (int i = 0; i < K; ++i) x[i] = y[i];
+  return true;
+}
+
 /// The normal equations of a model of K terms through the points: AtA (symmetric,
 /// one sum per element of the lower triangle, mirrored) and Aty; returns the number of
 /// points. Sums in plain arrays of the compile-time size, in the order of the points.
@@ -97,6 +173,14 @@ bool leastSquares(const Points& points, const EdgeModel& model, bool with_varian
                          : normalEquations<4>(points, model, &AtA, &Aty);
   double row[4];
   if (n < k) return false;
+  if (!with_variance && k <= 3) {
+    double x[3];
+    if (k == 2 ? solveSmallLdlt<2>(AtA, Aty, 1e-12, x) : solveSmallLdlt<3>(AtA, Aty, 1e-12, x)) {
+      fit->coeffs.setZero();
+      for (int i = 0; i < k; ++i) fit->coeffs(i) = x[i];
+      return true;
+    }
+  }
   const Eigen::LDLT<SmallMatrix> ldlt(AtA);
   if (ldlt.info() != Eigen::Success || illConditioned(ldlt, AtA, 1e-12)) return false;
   const SmallVector x = ldlt.solve(Aty);
