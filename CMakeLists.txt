@@ -152,6 +152,13 @@ if(CATKIN_ENABLE_TESTING)
         ONESHOT_SHARED_DATA_DIR="${REAL_SOURCE_DIR}/../shared/data")
     endforeach()
   endforeach()
+  # fake_odometry: the external odometry program of the --odometry-command tests (writes
+  # drifted ground truth from the candidate's calib.txt), built for tests only.
+  add_executable(fake_odometry test/refinement/fake_odometry.cpp)
+  target_link_libraries(fake_odometry oneshot_calib_core)
+  add_dependencies(refinement_test_command_odometry fake_odometry)
+  target_compile_definitions(refinement_test_command_odometry PRIVATE
+    ONESHOT_FAKE_ODOMETRY="$<TARGET_FILE:fake_odometry>")
   # Tool tests: one gtest per test/tools/test_<name>.cpp running the tools' binaries
   # (from the devel space, ONESHOT_TOOL_DIR) without a master, or a script of scripts/
   # (ONESHOT_SOURCE_DIR; test_soak runs scripts/soak.sh, which starts a master and the nodes).
@@ -171,6 +178,8 @@ if(CATKIN_ENABLE_TESTING)
       ONESHOT_DEVEL_DIR="${CATKIN_DEVEL_PREFIX}" ONESHOT_SOURCE_DIR="${REAL_SOURCE_DIR}")
     add_dependencies(tools_${name} ${TOOL_NAMES} ${NODE_NAMES})
   endforeach()
+  add_dependencies(tools_test_refine_kill_cli fake_odometry)
+  target_compile_definitions(tools_test_refine_kill_cli PRIVATE ONESHOT_FAKE_ODOMETRY="$<TARGET_FILE:fake_odometry>")
   # ROS-library tests without a master: one gtest per test/ros_gtest/test_<name>.cpp.
   file(GLOB ROS_GTESTS CONFIGURE_DEPENDS test/ros_gtest/test_*.cpp)
   foreach(src ${ROS_GTESTS})

@@ -3,26 +3,27 @@
 #include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/odometry/odometry_metric.h"
-#include "oneshot_calib/odometry/track_converter.h"
 
 namespace oneshot_calib::core {
 
 OdometryCandidateEvaluator::OdometryCandidateEvaluator(CalibrationProblem problem, StereoCalibration reference,
                                                        std::vector<RefinementDrive> drives,
-                                                       OdometryBackEndOptions back_end)
+                                                       std::shared_ptr<const CandidateOdometry> odometry)
     : problem_(std::move(problem)),
       reference_(std::move(reference)),
       drives_(std::move(drives)),
-      back_end_(back_end) {
+      odometry_(std::move(odometry)) {
   if (!problem_.stereo) throw InvalidInputError("the grid search needs a stereo calibration problem");
   if (drives_.empty()) throw InvalidInputError("the grid search needs at least one drive with ground truth");
-  for (const RefinementDrive& drive : drives_) {
-    if (drive.ground_truth.size() != drive.tracks.frames.size())
+  if (!odometry_ || odometry_->driveCount() != drives_.size())
+    throw InvalidInputError("the grid search's odometry runs on another number of drives than " +
+                            std::to_string(drives_.size()));
+  for (size_t i = 0; i < drives_.size(); ++i) {
+    const RefinementDrive& drive = drives_[i];
+    if (drive.ground_truth.size() != odometry_->frameCount(i))
       throw InvalidInputError("drive " + drive.name + ": its ground truth has " +
                               std::to_string(drive.ground_truth.size()) + " poses for " +
-                              std::to_string(drive.tracks.frames.size()) + " frames");
-    if (!tracksMatchRectification(drive.tracks, reference_.rectification))
-      throw InvalidInputError("drive " + drive.name + ": its tracks were not made under the reference calibration");
+                              std::to_string(odometry_->frameCount(i)) + " frames");
     if (sequenceErrors(drive.ground_truth, drive.ground_truth).empty())
       throw InvalidInputError("drive " + drive.name + ": its ground truth is shorter than the KITTI metric's " +
                               "shortest segment (100 m)");
@@ -46,13 +47,13 @@ StereoCalibration OdometryCandidateEvaluator::rectified(const StereoRig& rig) co
   return calibration;
 }
 
-DriveErrors OdometryCandidateEvaluator::odometryErrors(const StereoRig& rig) const {
-  const TrackConverter converter(reference_, rectified(rig));
+DriveErrors OdometryCandidateEvaluator::odometryErrors(const CalibrationResult& solution) const {
+  const StereoCalibration calibration = rectified(solution.rig);
   DriveErrors errors;
   std::vector<SegmentError> pooled;
-  for (const RefinementDrive& drive : drives_) {
-    const OdometryResult odometry = back_end_.run(converter.convert(drive.tracks));
-    const std::vector<SegmentError> segments = sequenceErrors(drive.ground_truth, odometry.poses);
+  for (size_t i = 0; i < drives_.size(); ++i) {
+    const std::vector<SegmentError> segments =
+        sequenceErrors(drives_[i].ground_truth, odometry_->poses(i, calibration, solution));
     const MeanError mean = meanError(segments);
     errors.t_err_pct.push_back(mean.t_err_percent());
     errors.r_err_deg_per_100m.push_back(mean.r_err_deg_per_100m());
@@ -66,7 +67,7 @@ DriveErrors OdometryCandidateEvaluator::odometryErrors(const StereoRig& rig) con
 
 CandidateResult OdometryCandidateEvaluator::evaluate(const Candidate& candidate) const {
   const CalibrationResult solution = solve(candidate);
-  const DriveErrors errors = odometryErrors(solution.rig);
+  const DriveErrors errors = odometryErrors(solution);
   CandidateResult result;
   result.candidate = candidate;
   result.values = candidate.values;

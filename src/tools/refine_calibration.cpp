@@ -1,8 +1,9 @@
 // refine_calibration: the grid search of the left camera's fx, cx, cy and the baseline
 // against odometry error (issue 11, the paper's refinement): each candidate holds the
 // four at grid values around the one-shot solution (or --start), re-solves the rest of
-// the rig and runs the cached-track odometry on every training drive. Candidates are
-// cached in --cache (resumable), evaluated by threads or a Slurm job array.
+// the rig and runs the odometry on every training drive (the cached-track back end, or
+// --odometry-command: an external program on images rectified with the candidate).
+// Candidates are cached in --cache (resumable), evaluated by threads or a Slurm job array.
 // docs/refinement.md. No ROS master needed.
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,7 @@
 #include "oneshot_calib/io/stereo_calibration_file.h"
 #include "oneshot_calib/io/text_file.h"
 #include "oneshot_calib/odometry/odometry_options_schema.h"
+#include "oneshot_calib/refinement/command_odometry_options_schema.h"
 #include "oneshot_calib/refinement/grid_inputs.h"
 #include "oneshot_calib/refinement/grid_search_options_schema.h"
 #include "oneshot_calib/refinement/grid_search_report.h"
@@ -47,10 +50,11 @@ tools::ToolUsage usage() {
       "--right-topic T | --detections LEFT.json,RIGHT.json) (--square M | --boards FILE.yaml) (--drive DIR [--drive "
       "DIR ...] | --kitti-raw-root DIR --sequences 00,05 --gt-poses DIR) [--start CALIB] [--search "
       "coarse-to-fine|full|coordinate] [--range-px 10] [--step-px 1] [--baseline-range-mm 10] [--baseline-step-mm 1] "
-      "[--executor local|slurm] [--jobs N] [--cache DIR] --out DIR",
+      "[--odometry builtin | --odometry-command 'TEMPLATE'] [--executor local|slurm] [--jobs N] [--cache DIR] --out DIR",
       "Grid search of the left camera's fx, cx, cy and the baseline against the odometry error on training\n"
       "drives with ground truth: each candidate holds the four fixed, re-solves the rest of the rig from the\n"
-      "one-shot input and runs the cached-track stereo odometry. Writes DIR/summary.yaml, DIR/candidates.csv,\n"
+      "one-shot input and runs the cached-track stereo odometry (or --odometry-command). Writes DIR/summary.yaml,\n"
+      "DIR/candidates.csv, "
       "DIR/heatmap_fx_cx.png, DIR/heatmap_cx_cy.png, the refined calibration in DIR/refined/ and\n"
       "DIR/refined_calib.txt (KITTI odometry P0/P1); prints start against refined per drive.");
   tools::addCalibrationInputOptions(usage);
@@ -59,6 +63,9 @@ tools::ToolUsage usage() {
               "centre the grid on this calibration's left fx, cx, cy and baseline (KITTI calib_cam_to_cam.txt or "
               "left.yaml,right.yaml) instead of the one-shot solution's; the tracks are made under the one-shot")
       .option("odometry", "builtin", "the odometry scoring each candidate: the cached-track back end", "builtin")
+      .option("odometry-command", "TEMPLATE",
+              "instead of --odometry builtin: an external odometry program run by /bin/sh per candidate and drive, "
+              "placeholders {calib_txt} {calib_dir} {left_dir} {right_dir} {sequence} {poses_out} (required)")
       .option("out", "DIR", "output folder, created if missing (required)")
       .option("executor", "local|slurm", "threads of this machine, or one Slurm job array per batch", "local")
       .option("jobs", "N", "threads of --executor local", "1")
@@ -73,6 +80,7 @@ tools::ToolUsage usage() {
       .options("output options", core::CalibrationOutputOptions())
       .options("odometry front end options", core::OdometryFrontEndOptions())
       .options("odometry back end options", core::OdometryBackEndOptions())
+      .options("odometry command options (--odometry-command)", core::CommandOdometryOptions())
       .options("Slurm options (--executor slurm)", core::SlurmOptions());
   return usage;
 }
@@ -139,11 +147,23 @@ int run(const tools::CommandLine& args) {
   const std::string executor = args.choice("executor", {"local", "slurm"}, "local");
   args.choice("odometry", {"builtin"}, "builtin");
   const std::string cache_dir = fs::absolute(args.valueOr("cache", (fs::path(out) / "cache").string())).string();
+  core::GridInputs inputs;
+  const bool command = args.has("odometry-command");
+  if (command) {
+    if (args.has("odometry")) throw tools::UsageError("give --odometry builtin or --odometry-command, not both");
+    inputs.odometry_command = args.value("odometry-command");
+    try {
+      core::OdometryCommand{inputs.odometry_command};
+    } catch (const core::InvalidInputError& e) {
+      throw tools::UsageError(std::string("--odometry-command: ") + e.what());
+    }
+    args.apply(&inputs.command_options);
+    inputs.work_dir = (fs::path(cache_dir) / "odometry").string();
+  }
   core::CalibrationProblem problem;
   core::CalibrationOutputOptions output_options;
   core::GridSearchOptions search_options;
   core::OdometryFrontEndOptions front_end;
-  core::GridInputs inputs;
   args.apply(&problem.options);
   args.apply(&output_options);
   args.apply(&search_options);
@@ -175,9 +195,18 @@ int run(const tools::CommandLine& args) {
   const std::string reference_text = core::readTextFile(inputs.reference_path);
   std::vector<std::string> drive_names;
   for (const tools::DriveSource& drive : drives) {
-    inputs.drives.push_back({drive.name, tools::cachedDriveTracks(drive, reference, reference_text, front_end, cache_dir),
-                             drive.ground_truth_path});
-    drive_names.push_back(inputs.drives.back().name);
+    // An odometry command reads the raw images (rectified per candidate): no front end.
+    core::GridDriveFiles files{drive.name, "", drive.ground_truth_path, {}};
+    if (command) {
+      for (const tools::ImagePairPaths& frame : drive.frames) {
+        files.images.left.push_back(fs::absolute(frame.left).string());
+        files.images.right.push_back(fs::absolute(frame.right).string());
+      }
+    } else {
+      files.tracks_path = tools::cachedDriveTracks(drive, reference, reference_text, front_end, cache_dir);
+    }
+    inputs.drives.push_back(files);
+    drive_names.push_back(drive.name);
   }
   inputs.problem = problem;
 
@@ -192,11 +221,16 @@ int run(const tools::CommandLine& args) {
                                         centre_rig.t_right_left_m.norm()};
   std::printf("centre: fx %.4f, cx %.4f, cy %.4f px, baseline %.6f m; inputs %s\n", centre[0], centre[1], centre[2],
               centre[3], stage.inputs_hash.c_str());
+  // Candidates whose result this run found in the cache (e.g. of an interrupted run).
+  std::set<std::string> seen;
+  int from_cache = 0;
   const core::GridSearchOutcome outcome =
       search.run(centre, [&](const std::string& name, const std::vector<core::Candidate>& candidates) {
         core::CandidateStage batch = stage;
         batch.name = "grid_" + name;
         batch.candidates = candidates;
+        for (const core::Candidate& candidate : candidates)
+          if (seen.insert(candidate.text()).second && cache.find(candidate)) ++from_cache;
         std::printf("batch %s: %zu candidates\n", name.c_str(), candidates.size());
         std::fflush(stdout);
         return run_executor->run(batch, cache, tools::printProgress);
@@ -206,7 +240,9 @@ int run(const tools::CommandLine& args) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const int evaluated = static_cast<int>(outcome.evaluated.size());
   core::writeTextFile((fs::path(out) / "summary.yaml").string(),
-                      core::gridSummaryYaml(outcome.start, outcome.best, evaluated, wall_s));
+                      core::gridSummaryYaml(outcome.start, outcome.best, evaluated, wall_s) +
+                          "candidates_from_cache: " + std::to_string(from_cache) +
+                          "\ncandidates_computed: " + std::to_string(evaluated - from_cache) + "\n");
   core::writeTextFile((fs::path(out) / "candidates.csv").string(),
                       core::gridCandidatesCsv(outcome.evaluated, drive_names));
   tools::writeImageFile((fs::path(out) / "heatmap_fx_cx.png").string(),

@@ -17,6 +17,7 @@
 #include "oneshot_calib/detection/detector_options_schema.h"
 #include "oneshot_calib/geometry/rectification_options_schema.h"
 #include "oneshot_calib/io/calibration_output_options_schema.h"
+#include "oneshot_calib/refinement/command_odometry_options_schema.h"
 #include "oneshot_calib/refinement/grid_search_options_schema.h"
 #include "oneshot_calib/refinement/sensitivity_options_schema.h"
 #include "oneshot_calib/refinement/slurm_options_schema.h"
@@ -46,6 +47,8 @@ TEST(OptionSchema, EverySchemaListsItsStructsFieldsInOrder) {
                                                      "SlurmOptions");
   expectSchemaMatchesDeclaration<core::GridSearchOptions>("include/oneshot_calib/refinement/grid_search.h",
                                                           "GridSearchOptions");
+  expectSchemaMatchesDeclaration<core::CommandOdometryOptions>("include/oneshot_calib/refinement/command_odometry.h",
+                                                               "CommandOdometryOptions");
   expectSchemaMatchesDeclaration<core::OdometryBackEndOptions>("include/oneshot_calib/odometry/odometry_back_end.h",
                                                                "OdometryBackEndOptions");
   expectSchemaMatchesDeclaration<core::OdometryFrontEndOptions>(
@@ -62,6 +65,7 @@ TEST(OptionSchema, DocumentationTablesMatchTheSchemas) {
   expectDocumented<core::SensitivityOptions>(docs, "SensitivityOptions");
   expectDocumented<core::SlurmOptions>(docs, "SlurmOptions");
   expectDocumented<core::GridSearchOptions>(docs, "GridSearchOptions");
+  expectDocumented<core::CommandOdometryOptions>(docs, "CommandOdometryOptions");
   expectDocumented<core::OdometryBackEndOptions>(docs, "OdometryBackEndOptions");
   expectDocumented<core::OdometryFrontEndOptions>(docs, "OdometryFrontEndOptions");
 }

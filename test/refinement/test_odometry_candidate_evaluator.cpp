@@ -12,6 +12,7 @@
 #include "oneshot_calib/refinement/grid_inputs.h"
 #include "oneshot_calib/refinement/grid_search.h"
 #include "oneshot_calib/refinement/stage_worker.h"
+#include "oneshot_calib/refinement/track_odometry.h"
 #include "oneshot_calib/simulation/synthetic_stereo_scene.h"
 #include "oneshot_calib/simulation/synthetic_tracks.h"
 #include "support/temp_dir.h"
@@ -29,15 +30,27 @@ StereoCalibration truth() {
 }
 
 /// A 110 m drive under the true calibration: the reference the tracks are in.
-RefinementDrive drive(const std::string& name, std::uint64_t seed) {
+SyntheticTracks drive(std::uint64_t seed) {
   SyntheticTrackOptions options;
   options.frames = 110;
   options.seed = seed;
-  const SyntheticTracks tracks = makeSyntheticTracks(truth(), options);
-  return {name, tracks.tracks, tracks.truth};
+  return makeSyntheticTracks(truth(), options);
 }
 
 CalibrationProblem sceneProblem() { return synthetic::makeProblem(synthetic::makeKittiLikeScene(3, 0.05)); }
+
+/// The builtin odometry (TrackOdometry) on named drives' tracks under `reference`.
+OdometryCandidateEvaluator builtinEvaluator(const StereoCalibration& reference,
+                                            const std::vector<std::pair<std::string, SyntheticTracks>>& drives) {
+  std::vector<RefinementDrive> truths;
+  std::vector<TrackSet> tracks;
+  for (const auto& [name, d] : drives) {
+    truths.push_back({name, d.truth});
+    tracks.push_back(d.tracks);
+  }
+  return OdometryCandidateEvaluator(sceneProblem(), reference, truths,
+                                    std::make_shared<const TrackOdometry>(reference, tracks));
+}
 
 std::array<double, 4> trueValues() {
   const StereoRig rig = truth().rig;
@@ -47,7 +60,7 @@ std::array<double, 4> trueValues() {
 }  // namespace
 
 TEST(OdometryCandidateEvaluator, TheGridSearchRecoversAMisSetRig) {
-  const OdometryCandidateEvaluator evaluator(sceneProblem(), truth(), {drive("a", 4)});
+  const OdometryCandidateEvaluator evaluator = builtinEvaluator(truth(), {{"a", drive(4)}});
   const std::array<double, 4> t = trueValues();
   // Centre: fx +2, cx -2, cy +2 px, baseline +2 mm; a 3x3x3 grid of 2 px, baselines of 2 mm.
   const std::array<double, 4> centre = {t[0] + 2.0, t[1] - 2.0, t[2] + 2.0, t[3] + 0.002};
@@ -72,21 +85,21 @@ TEST(OdometryCandidateEvaluator, TheGridSearchRecoversAMisSetRig) {
 }
 
 TEST(OdometryCandidateEvaluator, BadDrivesAreClearErrors) {
-  RefinementDrive short_truth = drive("short", 1);
-  short_truth.ground_truth.pop_back();
+  SyntheticTracks short_truth = drive(1);
+  short_truth.truth.pop_back();
   try {
-    OdometryCandidateEvaluator(sceneProblem(), truth(), {short_truth});
+    builtinEvaluator(truth(), {{"short", short_truth}});
     FAIL() << "no error";
   } catch (const InvalidInputError& e) {
     EXPECT_NE(std::string(e.what()).find("drive short: its ground truth has 109 poses for 110 frames"),
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(OdometryCandidateEvaluator(sceneProblem(), truth(), {}), InvalidInputError);
+  EXPECT_THROW(builtinEvaluator(truth(), {}), InvalidInputError);
   StereoCalibration other = truth();
   other.rig.left.fx += 5.0;
   other.rectification = computeRectification(other.rig);
-  EXPECT_THROW(OdometryCandidateEvaluator(sceneProblem(), other, {drive("a", 1)}), InvalidInputError);
+  EXPECT_THROW(builtinEvaluator(other, {{"a", drive(1)}}), InvalidInputError);
 }
 
 class GridInputsTest : public test::TempDirTest {};
@@ -108,7 +121,7 @@ TEST_F(GridInputsTest, TheGridWorkerReadsTheInputsBackAndGivesTheSameNumbers) {
   GridInputs inputs;
   inputs.problem = sceneProblem();
   inputs.reference_path = reference_path;
-  inputs.drives = {{"a", (dir_ / "a.tracks").string(), (dir_ / "a_poses.txt").string()}};
+  inputs.drives = {{"a", (dir_ / "a.tracks").string(), (dir_ / "a_poses.txt").string(), {}}};
   CandidateStage stage;
   stage.name = "grid_test";
   stage.worker = kGridWorker;
@@ -120,9 +133,10 @@ TEST_F(GridInputsTest, TheGridWorkerReadsTheInputsBackAndGivesTheSameNumbers) {
   const Candidate candidate = gridCandidate({t[0] + 1.0, t[1], t[2], t[3]});
   const CandidateResult from_files = stageEvaluator(stage)(candidate);
   // The problem as every worker reads it (detections JSON round the numbers).
-  const OdometryCandidateEvaluator direct(readGridInputs(stage.inputs_dir).problem, reference,
-                                          {{"a", readTrackFile((dir_ / "a.tracks").string()),
-                                            readPoseFile((dir_ / "a_poses.txt").string())}});
+  const OdometryCandidateEvaluator direct(
+      readGridInputs(stage.inputs_dir).problem, reference, {{"a", readPoseFile((dir_ / "a_poses.txt").string())}},
+      std::make_shared<const TrackOdometry>(reference,
+                                            std::vector<TrackSet>{readTrackFile((dir_ / "a.tracks").string())}));
   const CandidateResult in_memory = direct.evaluate(candidate);
   ASSERT_EQ(from_files.values.size(), in_memory.values.size());
   for (size_t i = 0; i < in_memory.values.size(); ++i) {

@@ -2,26 +2,26 @@
 /// The grid search's evaluation of a candidate (docs/refinement.md): the candidate's
 /// fx0, cx0, cy0 and baseline_m held fixed (CalibrationOptions::fixed), the rest of the
 /// rig re-solved from the one-shot solution (StereoCalibrator::calibrateFrom), its
-/// rectification computed, and on every training drive the reference calibration's
-/// cached tracks converted into it (TrackConverter) and the odometry back end run;
-/// scored by the KITTI metric against each drive's ground truth, pooled over the
-/// segments of all drives.
+/// rectification computed, and on every training drive the odometry run in it
+/// (candidate_odometry.h: the cached-track back end, or an external command); scored by
+/// the KITTI metric against each drive's ground truth, pooled over the segments of all
+/// drives.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "oneshot_calib/calibration/calibration_problem.h"
 #include "oneshot_calib/calibration/calibration_result.h"
 #include "oneshot_calib/geometry/stereo_calibration.h"
-#include "oneshot_calib/odometry/odometry_back_end.h"
 #include "oneshot_calib/refinement/candidate.h"
+#include "oneshot_calib/refinement/candidate_odometry.h"
 
 namespace oneshot_calib::core {
 
-/// A training drive: its name (e.g. "00" or a folder's name), the front end's tracks
-/// made under the reference calibration and the ground truth, one pose per frame.
+/// A training drive: its name (e.g. "00" or a folder's name) and the ground truth, one
+/// pose per frame.
 struct RefinementDrive {
   std::string name;
-  TrackSet tracks;
   PoseSequence ground_truth;
 };
 
@@ -33,13 +33,14 @@ struct DriveErrors {
 
 class OdometryCandidateEvaluator {
  public:
-  /// Solves the one-shot problem (the warm start of every candidate). Throws
-  /// InvalidInputError for a mono problem, no drive, a drive whose ground truth has
-  /// another number of poses than it has frames, tracks not made under `reference`'s
-  /// rectification, or a drive too short for any KITTI segment; CalibrationError as
-  /// StereoCalibrator::calibrate.
+  /// Solves the one-shot problem (the warm start of every candidate); `odometry` runs on
+  /// the drives in their order, every candidate rectified to `reference`'s rectified
+  /// size. Throws InvalidInputError for a mono problem, no drive, another number of
+  /// drives than the odometry has, a drive whose ground truth has another number of
+  /// poses than it has frames, or a drive too short for any KITTI segment;
+  /// CalibrationError as StereoCalibrator::calibrate.
   OdometryCandidateEvaluator(CalibrationProblem problem, StereoCalibration reference,
-                             std::vector<RefinementDrive> drives, OdometryBackEndOptions back_end = {});
+                             std::vector<RefinementDrive> drives, std::shared_ptr<const CandidateOdometry> odometry);
 
   const CalibrationResult& oneShotSolution() const { return one_shot_; }
   const std::vector<RefinementDrive>& drives() const { return drives_; }
@@ -51,8 +52,9 @@ class OdometryCandidateEvaluator {
   /// A rig with its rectification to the reference's rectified size (what the odometry
   /// of a candidate runs in).
   StereoCalibration rectified(const StereoRig& rig) const;
-  /// The odometry errors of a calibration on the drives.
-  DriveErrors odometryErrors(const StereoRig& rig) const;
+  /// The odometry errors of a candidate's calibration on the drives (throws as
+  /// CandidateOdometry::poses).
+  DriveErrors odometryErrors(const CalibrationResult& solution) const;
   /// The result's values: the candidate's own, "rms_total_px", "t_err_pct",
   /// "r_err_deg_per_100m" (pooled), then "t_err_pct.NAME" and "r_err_deg_per_100m.NAME"
   /// per drive.
@@ -62,7 +64,7 @@ class OdometryCandidateEvaluator {
   CalibrationProblem problem_;
   StereoCalibration reference_;
   std::vector<RefinementDrive> drives_;
-  OdometryBackEnd back_end_;
+  std::shared_ptr<const CandidateOdometry> odometry_;
   CalibrationResult one_shot_;
 };
 
