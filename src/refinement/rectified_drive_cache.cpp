@@ -36,7 +36,8 @@ void appendMatrix(std::string* text, const Matrix& m) {
 void writeImage(const std::string& path, const cv::Mat& image) {
   bool written = false;
   try {
-    written = cv::imwrite(path, image);
+    // Fast PNG compression: the images are written once per candidate and drive.
+    written = cv::imwrite(path, image, {cv::IMWRITE_PNG_COMPRESSION, 1});
   } catch (const cv::Exception&) {
   }
   if (!written) throw IoError(path + ": cannot write image");

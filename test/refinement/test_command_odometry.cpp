@@ -185,13 +185,14 @@ TEST_F(CommandOdometryTest, ACandidatesRectifiedImagesAreMadeOnceAndReused) {
 
 TEST_F(CommandOdometryTest, AHangingCommandIsKilledAtTheTimeoutAndRetriedOnce) {
   CommandOdometryOptions options;
-  options.odometry_timeout_s = 0.5;
-  const OdometryCandidateEvaluator e = evaluator(fakeTemplate(0.0, " --hang-below-fx 1e9"), options);
+  options.odometry_timeout_s = 1.0;
+  const OdometryCandidateEvaluator e =
+      evaluator("echo run >> " + shellQuoted(countPath().string()) + "; sleep 600; echo {poses_out}", options);
   try {
     e.evaluate(candidateAt(e, 0.0));
     FAIL() << "no error";
   } catch (const ExecutionError& error) {
-    EXPECT_NE(std::string(error.what()).find("timed out after 0.5 s"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("timed out after 1 s"), std::string::npos) << error.what();
   }
   EXPECT_EQ(lineCount(countPath()), 2u);
 }

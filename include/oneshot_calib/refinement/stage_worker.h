@@ -6,7 +6,8 @@
 /// Worker kinds: "sensitivity" (inputs: calibration_inputs.h; a candidate is the value
 /// of the probed parameter, evaluated by SensitivityAnalysis from the free solution).
 /// "grid" (inputs: grid_inputs.h; a candidate holds fx0, cx0, cy0 and baseline_m,
-/// evaluated by OdometryCandidateEvaluator: re-solve, rectify, cached-track odometry).
+/// evaluated by OdometryCandidateEvaluator: re-solve, rectify, cached-track odometry or
+/// the inputs' odometry command).
 #include <string>
 
 #include "oneshot_calib/refinement/candidate_executor.h"
