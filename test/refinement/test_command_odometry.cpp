@@ -116,16 +116,19 @@ TEST_F(CommandOdometryTest, TheSearchFindsTheCommandsBestAndRecordsFailedCandida
   // Calibrations to know the target's and the failure's P0 fx.
   const OdometryCandidateEvaluator probe = evaluator(fakeTemplate(0.0));
   const double target_fx = rectifiedFx(probe, 2.0);
-  const double fail_below_fx = rectifiedFx(probe, -1.0);  // the candidates of fx0 = one-shot - 2 fail
+  const double fail_below_fx = rectifiedFx(probe, -1.0);  // the candidate of fx0 = one-shot - 2 fails
   ASSERT_LT(rectifiedFx(probe, -2.0), fail_below_fx);
   ASSERT_GT(rectifiedFx(probe, 0.0), fail_below_fx);
   const OdometryCandidateEvaluator e =
       evaluator(fakeTemplate(target_fx, " --fail-below-fx " + std::to_string(fail_below_fx)));
+  // One round of the coordinate search: the lines of fx, cx, cy (3 values each, the
+  // best carried over: 7 candidates), one baseline.
   GridSearchOptions options;
-  options.search = SearchStrategy::full;
+  options.search = SearchStrategy::coordinate;
   options.range_px = 2.0;
   options.step_px = 2.0;
   options.baseline_range_mm = 0.0;
+  options.max_coordinate_rounds = 1;
   options.stage_passes = 1;
   const CandidateCache cache((dir_ / "cache").string(), "command");
   LocalExecutor executor([&](const Candidate& c) { return e.evaluate(c); }, 2);
@@ -139,7 +142,7 @@ TEST_F(CommandOdometryTest, TheSearchFindsTheCommandsBestAndRecordsFailedCandida
                                 stage.candidates = candidates;
                                 return executor.run(stage, cache, nullptr);
                               });
-  ASSERT_EQ(outcome.evaluated.size(), 27u);
+  ASSERT_EQ(outcome.evaluated.size(), 7u);
   EXPECT_DOUBLE_EQ(outcome.best.value("fx0"), one_shot.left.fx + 2.0);
   EXPECT_LT(outcome.best.value("r_err_deg_per_100m"), 1e-3);
   EXPECT_GT(outcome.start.value("r_err_deg_per_100m"), 0.05);
@@ -156,11 +159,11 @@ TEST_F(CommandOdometryTest, TheSearchFindsTheCommandsBestAndRecordsFailedCandida
     const std::string log_path = r.error.substr(log + 6, r.error.rfind(')') - log - 6);
     EXPECT_NE(test::slurp(log_path).find("fake_odometry: failing at fx"), std::string::npos) << log_path;
   }
-  EXPECT_EQ(failed, 9);
+  EXPECT_EQ(failed, 1);
   // One run per good candidate, two (the retry) per failing one.
-  EXPECT_EQ(lineCount(countPath()), 18u + 2u * 9u);
+  EXPECT_EQ(lineCount(countPath()), 6u + 2u * 1u);
   // Each candidate's images rectified once, into a folder of its own.
-  EXPECT_EQ(completeFolders(workDir() / "rectified"), 27u);
+  EXPECT_EQ(completeFolders(workDir() / "rectified"), 7u);
 }
 
 TEST_F(CommandOdometryTest, ACandidatesRectifiedImagesAreMadeOnceAndReused) {

@@ -25,7 +25,7 @@ using oneshot_calib::testing_support::ToolRun;
 namespace {
 
 constexpr int kFrames = 12;       ///< 10 m apart: one KITTI segment of 100 m
-constexpr int kCandidates = 27;   ///< --search full, 3 x 3 x 3, one baseline
+constexpr int kCandidates = 7;    ///< one coordinate round: fx, cx, cy lines of 3, one baseline
 
 size_t entries(const fs::path& dir, const std::string& extension = "") {
   size_t count = 0;
@@ -101,7 +101,8 @@ class RefineKillCli : public oneshot_calib::testing_support::ToolTest {
   }
   std::string arguments(const std::string& name) const {
     return "--left " + path("scene/left.png") + " --right " + path("scene/right.png") + " --square 0.06 --drive " +
-           path("drive") + " --search full --range-px 2 --step-px 2 --baseline-range-mm 0 --stage_passes 1 --jobs 2 " +
+           path("drive") + " --search coordinate --max_coordinate_rounds 1 --range-px 2 --step-px 2 --baseline-range-mm 0 " +
+           "--stage_passes 1 --jobs 2 " +
            "--odometry-command " + command() + " --cache " + path(name + "_cache") + " --out " + path(name);
   }
   /// The cache's results folder (one inputs hash).
@@ -121,7 +122,7 @@ TEST_F(RefineKillCli, AKilledRunResumesWithTheSameResultAndRecomputesNoCandidate
   EXPECT_EQ(summaryNumber(path("whole/summary.yaml"), "candidates_from_cache"), 0);
   EXPECT_EQ(summaryNumber(path("whole/summary.yaml"), "candidates_computed"), kCandidates);
 
-  // The same run, killed once 4 to 20 candidates are in its cache.
+  // The same run, killed once 2 or more (not all) candidates are in its cache.
   const pid_t child = fork();
   if (child == 0) {
     const std::string line = std::string(ONESHOT_TOOL_DIR) + "/refine_calibration " + arguments("killed") +
@@ -135,7 +136,7 @@ TEST_F(RefineKillCli, AKilledRunResumesWithTheSameResultAndRecomputesNoCandidate
     ASSERT_NE(waitpid(child, &status, WNOHANG), child) << "finished before the kill";
     const fs::path results = fs::exists(path("killed_cache/results")) ? resultsDir("killed") : fs::path();
     at_kill = results.empty() ? 0 : entries(results, ".txt");
-    if (at_kill >= 4) break;
+    if (at_kill >= 2) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   kill(child, SIGKILL);
