@@ -1,11 +1,12 @@
 // benchmark_corner_bias: issue 8's diagnostic of the detector's corner errors on
 // rendered KITTI-like scenes. Per condition: the corner errors split into the part a
 // per-board homography absorbs (a whole-board warp) and the rest, the warp part
-// against shuffled errors of the same boards (white noise of the same RMS); the
-// predicted corner covariances against the errors (mean squared Mahalanobis distance,
-// 2 when honest); and one-shot stereo calibrations of the same boards from the
-// detected corners (weighted and unweighted), the exact corners, the exact corners
-// plus only the warp part, and the exact corners plus the shuffled errors.
+// against shuffled errors of the same boards (white noise of the same RMS), also by the
+// boards' mean square size (< 9, 9-14, >= 14 px); the predicted corner covariances
+// against the errors (mean squared Mahalanobis distance, 2 when honest); and one-shot
+// stereo calibrations of the same boards from the detected corners (weighted and
+// unweighted), the exact corners, the exact corners plus only the warp part, and the
+// exact corners plus the shuffled errors.
 //
 //   benchmark_corner_bias [--seeds N] [--first-seed N] [--conditions a,b,...] [--noise-free]
 //                         [detector options]
@@ -43,7 +44,8 @@ tools::ToolUsage usage() {
       .flag("noise-free", "render without sensor noise (8-bit quantisation stays)")
       .option("supersampling", "N", "N x N samples per pixel of the renders", "8")
       .option("corners-csv", "FILE", "also write every matched corner: condition, seed, camera, mean square [px], "
-              "predicted covariance (sxx, sxy, syy) [px^2], error (du, dv) [px]")
+              "predicted covariance (sxx, sxy, syy) [px^2], error (du, dv) [px], board (truth index), "
+              "row, col, true position (u, v) [px]")
       .flag("per-seed", "also print each seed's calibration errors (fx, cx, cy of the worse camera) per variant")
       .options("detector options", core::DetectorOptions());
   return usage;
@@ -66,11 +68,19 @@ struct CalibrationErrors {
   double fx = 0.0, cx = 0.0, cy = 0.0, baseline_mm = 0.0;
 };
 
+/// Bands of a board's mean square size [px] (the covariance model's tuning bands,
+/// docs/detector.md): below 9, 9 to 14, 14 and above.
+constexpr int kSquareBands = 3;
+const char* const kSquareBandNames[kSquareBands] = {"< 9 px", "9-14 px", ">= 14 px"};
+int squareBand(double square_px) { return square_px < 9.0 ? 0 : square_px < 14.0 ? 1 : 2; }
+
 /// What one condition collected over the seeds.
 struct Tally {
   std::FILE* csv = nullptr;  ///< --corners-csv, or none
   std::string condition;
   core::BoardErrorSplit split;
+  core::BoardErrorSplit band_split[kSquareBands];  ///< the same pooled by the boards' mean square size
+  double band_image_ss_px2[kSquareBands] = {};     ///< sum of squared image-pixel errors per band
   double sum_mahalanobis = 0.0;
   std::vector<double> predicted_sigma, actual_error;
   std::vector<CalibrationErrors> calibrations[kVariants];
@@ -90,6 +100,7 @@ std::vector<MatchedBoard> matchBoards(const tools::SyntheticFrame& frame, const 
     const core::Board& found = detected[static_cast<size_t>(match.detected_index)];
     b.detected = b.truth;
     b.detected.covariances_px2.clear();
+    const int band = squareBand(tools::meanCornerSpacingPx(b.truth));
     for (size_t k = 0; k < b.truth.corners_px.size(); ++k) {
       const size_t d = static_cast<size_t>(match.detected_corners[k]);
       b.detected.corners_px[k] = found.corners_px[d];
@@ -100,10 +111,13 @@ std::vector<MatchedBoard> matchBoards(const tools::SyntheticFrame& frame, const 
       tally->sum_mahalanobis += (s[2] * e.x * e.x - 2.0 * s[1] * e.x * e.y + s[0] * e.y * e.y) / det;
       tally->predicted_sigma.push_back(std::sqrt(0.5 * (s[0] + s[2])));
       tally->actual_error.push_back(std::hypot(e.x, e.y));
+      tally->band_image_ss_px2[band] += e.dot(e);
       if (tally->csv != nullptr)
-        std::fprintf(tally->csv, "%s,%llu,%d,%.3f,%.9g,%.9g,%.9g,%.9g,%.9g\n", tally->condition.c_str(),
-                     static_cast<unsigned long long>(frame.seed), static_cast<int>(frame.camera),
-                     tools::meanCornerSpacingPx(b.truth), s[0], s[1], s[2], e.x, e.y);
+        std::fprintf(tally->csv, "%s,%llu,%d,%.3f,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%d,%.4f,%.4f\n",
+                     tally->condition.c_str(), static_cast<unsigned long long>(frame.seed),
+                     static_cast<int>(frame.camera), tools::meanCornerSpacingPx(b.truth), s[0], s[1], s[2], e.x, e.y,
+                     match.truth_index, static_cast<int>(k) / b.truth.cols, static_cast<int>(k) % b.truth.cols,
+                     b.truth.corners_px[k].x, b.truth.corners_px[k].y);
     }
     const std::uint64_t seed = core::DeterministicRng::deriveSeed(
         frame.seed, 1000 * static_cast<std::uint64_t>(frame.camera) + static_cast<std::uint64_t>(match.truth_index));
@@ -117,6 +131,7 @@ std::vector<MatchedBoard> matchBoards(const tools::SyntheticFrame& frame, const 
     for (size_t k = b.shuffled_px.size() - 1; k > 0; --k)
       std::swap(b.shuffled_px[k], b.shuffled_px[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(k)))]);
     tally->split.add(s);
+    tally->band_split[band].add(s);
     boards.push_back(std::move(b));
   }
   return boards;
@@ -205,7 +220,7 @@ int run(const tools::CommandLine& args) {
   if (args.has("corners-csv")) {
     csv = std::fopen(args.value("corners-csv").c_str(), "w");
     if (csv == nullptr) throw core::IoError("cannot write " + args.value("corners-csv"));
-    std::fprintf(csv, "condition,seed,camera,square_px,sxx,sxy,syy,du,dv\n");
+    std::fprintf(csv, "condition,seed,camera,square_px,sxx,sxy,syy,du,dv,board,row,col,u,v\n");
   }
   for (size_t ci = 0; ci < conditions.size(); ++ci) {
     tallies[ci].csv = csv;
@@ -255,6 +270,18 @@ int run(const tools::CommandLine& args) {
                 t.split.corners > 0 ? t.sum_mahalanobis / t.split.corners : 0.0,
                 correlation(t.predicted_sigma, t.actual_error));
   }
+  std::printf("\n### Corner errors by the boards' mean square size\n\n");
+  std::printf("| condition | mean square | corners | RMS, image [px] | warp part RMS [px] | white warp RMS [px] | "
+              "warp / white (variance) |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- |\n");
+  for (size_t ci = 0; ci < conditions.size(); ++ci)
+    for (int band = 0; band < kSquareBands; ++band) {
+      const core::BoardErrorSplit& b = tallies[ci].band_split[band];
+      const double rms = b.corners > 0 ? std::sqrt(tallies[ci].band_image_ss_px2[band] / b.corners) : 0.0;
+      std::printf("| %s | %s | %d | %.4f | %.4f | %.4f | %.2f |\n", conditions[ci].name.c_str(),
+                  kSquareBandNames[band], b.corners, rms, std::sqrt(b.warp_ms_px2), std::sqrt(b.white_warp_ms_px2),
+                  b.warpRatio());
+    }
   std::printf("\n### One-shot stereo calibration of the matched boards, seeds %d to %d\n\n", first_seed,
               first_seed + seeds - 1);
   std::printf("Absolute errors of the worse camera of the two; \"in bounds\": |fx| <= 1 px and |cx|, |cy| <= 1.5 px.\n\n");
