@@ -156,9 +156,10 @@ if(CATKIN_ENABLE_TESTING)
   # drifted ground truth from the candidate's calib.txt), built for tests only.
   add_executable(fake_odometry test/refinement/fake_odometry.cpp)
   target_link_libraries(fake_odometry oneshot_calib_core)
-  add_dependencies(refinement_test_command_odometry fake_odometry)
-  target_compile_definitions(refinement_test_command_odometry PRIVATE
-    ONESHOT_FAKE_ODOMETRY="$<TARGET_FILE:fake_odometry>")
+  foreach(test_target refinement_test_command_odometry refinement_test_grid_slurm)
+    add_dependencies(${test_target} fake_odometry)
+    target_compile_definitions(${test_target} PRIVATE ONESHOT_FAKE_ODOMETRY="$<TARGET_FILE:fake_odometry>")
+  endforeach()
   # Tool tests: one gtest per test/tools/test_<name>.cpp running the tools' binaries
   # (from the devel space, ONESHOT_TOOL_DIR) without a master, or a script of scripts/
   # (ONESHOT_SOURCE_DIR; test_soak runs scripts/soak.sh, which starts a master and the nodes).
