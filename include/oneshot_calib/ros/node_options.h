@@ -26,6 +26,11 @@ struct CalibratorNodeOptions {
   std::string boards;         ///< board catalogue file (calibrate --boards); excludes ~square_m
   std::string left_frame_id = "camera_gray_left";
   std::string right_frame_id = "camera_gray_right";
+  std::string color_left_frame_id = "camera_color_left";    ///< camera 02's, with num_cameras >= 3
+  std::string color_right_frame_id = "camera_color_right";  ///< camera 03's, with num_cameras 4
+  /// KITTI's cameras 00..num_cameras-1: 2 the stereo pair on left/boards, right/boards;
+  /// 3 or 4 on cam_00/boards, cam_01/boards, ... solved together (MultiCameraCalibrator)
+  int num_cameras = 2;
   bool commit_to_driver = false;  ///< call left/set_camera_info, right/set_camera_info after each solve
   bool mono = false;              ///< the left camera alone, from left/boards
 };

@@ -37,8 +37,18 @@ core::IfOptionsOf<Options, CalibratorNodeOptions> forEachOption(Options& options
   visit(OptionSpec{"boards", "",
                    "board catalogue file (calibrate --boards): each board's square by its grid; excludes ~square_m"},
         options.boards);
-  visit(OptionSpec{"left_frame_id", "", "frame of the left camera"}, options.left_frame_id);
-  visit(OptionSpec{"right_frame_id", "", "frame of the right camera"}, options.right_frame_id);
+  visit(OptionSpec{"left_frame_id", "", "frame of the left camera (camera 00)"}, options.left_frame_id);
+  visit(OptionSpec{"right_frame_id", "", "frame of the right camera (camera 01)"}, options.right_frame_id);
+  visit(OptionSpec{"color_left_frame_id", "", "frame of camera 02 (KITTI's left colour camera), num_cameras >= 3"},
+        options.color_left_frame_id);
+  visit(OptionSpec{"color_right_frame_id", "", "frame of camera 03 (KITTI's right colour camera), num_cameras 4"},
+        options.color_right_frame_id);
+  visit(OptionSpec{"num_cameras", "cameras",
+                   "KITTI's cameras 00..num_cameras-1: 2 the stereo pair (left/boards, right/boards); 3 or 4 on "
+                   "cam_00/boards, cam_01/boards, ... in one solve, camera_info on cam_NN/camera_info, tf from "
+                   "camera 00 to each",
+                   2.0, 4.0},
+        options.num_cameras);
   visit(OptionSpec{"commit_to_driver", "", "call left/set_camera_info and right/set_camera_info after each solve"},
         options.commit_to_driver);
   visit(OptionSpec{"mono", "", "calibrate the left camera alone from left/boards: no right/boards, camera_info or tf"},
