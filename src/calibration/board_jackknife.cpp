@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "oneshot_calib/calibration/parameter_uncertainty.h"
 #include "oneshot_calib/errors.h"
 
 namespace oneshot_calib::core {
@@ -35,6 +36,20 @@ BoardCovariance boardJackknife(const std::vector<BoardInfluence>& influences) {
   }
   result.covariance *= static_cast<double>(result.boards - 1) / result.boards;
   return result;
+}
+
+void addBoardSigmas(const std::vector<BoardInfluence>& influences, const CalibrationProblem& problem,
+                    CalibrationResult* result) {
+  try {
+    const BoardCovariance board = boardJackknife(influences);
+    fillBoardSigmas(board, problem, result);
+    if (board.unsolved > 0)
+      result->warnings.push_back("board-level sigmas from " + std::to_string(board.boards) + " of " +
+                                 std::to_string(influences.size()) + " boards: " + std::to_string(board.unsolved) +
+                                 " cannot be left out without a degenerate problem");
+  } catch (const CalibrationError& e) {
+    result->warnings.push_back(std::string("no board-level sigmas: ") + e.what());
+  }
 }
 
 }  // namespace oneshot_calib::core

@@ -34,6 +34,10 @@ void validateOptions(const CalibrationOptions& options) {
   for (const CameraFixes* fixes : {&options.fixed.left, &options.fixed.right})
     for (const auto& value : fixes->values)
       if (value && !std::isfinite(*value)) throw InvalidInputError("a fixed intrinsic value is not finite");
+  for (const CameraFixes& fixes : options.fixed.colour)
+    if (fixes.count() > 0)
+      throw InvalidInputError("fixed parameters of camera 02 or 03 (e.g. fx2) need the multi-camera calibration "
+                              "(calibrate --camera 02=...)");
   if (options.fixed.baseline_m) requireFinitePositive(*options.fixed.baseline_m, "the fixed baseline");
   if (options.fixed.right_pose) {
     const Eigen::Matrix3d& R = options.fixed.right_pose->R_right_left;

@@ -31,8 +31,9 @@ void checkFixedValue(const std::string& name, double value) {
 
 std::vector<std::string> fixableIntrinsicNames() {
   std::vector<std::string> names;
-  for (const char* camera : {"0", "1"})
-    for (int i = 0; i < kNumIntrinsics; ++i) names.push_back(intrinsicName(static_cast<Intrinsic>(i)) + std::string(camera));
+  for (int camera = 0; camera < kMaxFixedCameras; ++camera)
+    for (int i = 0; i < kNumIntrinsics; ++i)
+      names.push_back(intrinsicName(static_cast<Intrinsic>(i)) + std::to_string(camera));
   return names;
 }
 
@@ -41,13 +42,12 @@ std::string optionText(const FixedParameters& fixed) {
   const auto add = [&text](const std::string& name, double value) {
     text += (text.empty() ? "" : ",") + name + "=" + optionText(value);
   };
-  for (int i = 0; i < kNumIntrinsics; ++i) {
-    const Intrinsic parameter = static_cast<Intrinsic>(i);
-    if (fixed.left.isFixed(parameter)) add(intrinsicName(parameter) + std::string("0"), fixed.left.value(parameter));
-  }
-  for (int i = 0; i < kNumIntrinsics; ++i) {
-    const Intrinsic parameter = static_cast<Intrinsic>(i);
-    if (fixed.right.isFixed(parameter)) add(intrinsicName(parameter) + std::string("1"), fixed.right.value(parameter));
+  for (int camera = 0; camera < kMaxFixedCameras; ++camera) {
+    const CameraFixes& fixes = fixed.camera(camera);
+    for (int i = 0; i < kNumIntrinsics; ++i) {
+      const Intrinsic parameter = static_cast<Intrinsic>(i);
+      if (fixes.isFixed(parameter)) add(intrinsicName(parameter) + std::to_string(camera), fixes.value(parameter));
+    }
   }
   if (fixed.baseline_m) add(kBaselineName, *fixed.baseline_m);
   return text;
@@ -73,7 +73,7 @@ bool parseOptionText(const std::string& text, FixedParameters* fixed) {
     for (const std::string& candidate : intrinsics) known = known || candidate == name;
     if (!known) return false;
     checkFixedValue(name, value);
-    CameraFixes& camera = name.back() == '0' ? parsed.left : parsed.right;
+    CameraFixes& camera = parsed.camera(name.back() - '0');
     camera.fix(intrinsicFromName(name.substr(0, name.size() - 1)), value);
   }
   *fixed = parsed;
@@ -81,7 +81,7 @@ bool parseOptionText(const std::string& text, FixedParameters* fixed) {
 }
 
 std::string optionTextKind(const FixedParameters&) {
-  return "NAME=VALUE,... (NAME: fx0 ... k30, fx1 ... k31, baseline_m)";
+  return "NAME=VALUE,... (NAME: fx0 ... k30, fx1 ... k31, fx2 ... k33 for the colour cameras 02, 03, baseline_m)";
 }
 
 }  // namespace oneshot_calib::core

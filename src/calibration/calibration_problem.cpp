@@ -22,6 +22,22 @@ CameraFixes& CameraFixes::fix(Intrinsic parameter, double value) {
   return *this;
 }
 
+CameraFixes& FixedParameters::camera(int k) {
+  return const_cast<CameraFixes&>(static_cast<const FixedParameters&>(*this).camera(k));
+}
+
+const CameraFixes& FixedParameters::camera(int k) const {
+  switch (k) {
+    case 0: return left;
+    case 1: return right;
+    case 2:
+    case 3: return colour[k - 2];
+    default:
+      throw InvalidInputError("fixed parameters of camera " + std::to_string(k) + ": cameras 0 to " +
+                              std::to_string(kMaxFixedCameras - 1) + " only");
+  }
+}
+
 int CameraFixes::count() const {
   return static_cast<int>(std::count_if(values.begin(), values.end(), [](const auto& v) { return v.has_value(); }));
 }

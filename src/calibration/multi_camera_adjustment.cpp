@@ -8,12 +8,13 @@ namespace oneshot_calib::core {
 
 MultiCameraAdjustment::MultiCameraAdjustment(const std::vector<MultiCameraTarget>& targets,
                                              const CalibrationOptions& options, bool weight_by_covariances,
-                                             MultiCameraParameters* parameters)
+                                             MultiCameraParameters* parameters, int left_out_target)
     : options_(options), parameters_(parameters), problem_(std::make_unique<ceres::Problem>()) {
   // Owned here until the problem takes it with the first residual.
   std::unique_ptr<ceres::LossFunction> loss_owner(makeRobustLoss(options));
   ceres::LossFunction* loss = loss_owner.get();
   for (size_t i = 0; i < targets.size(); ++i) {
+    if (static_cast<int>(i) == left_out_target) continue;
     double* pose = parameters->board_poses[i].data();
     for (const MultiCameraObservation& view : targets[i].observations) {
       const int k = view.camera;
@@ -33,9 +34,19 @@ MultiCameraAdjustment::MultiCameraAdjustment(const std::vector<MultiCameraTarget
     }
     if (problem_->HasParameterBlock(pose)) board_blocks_.push_back(pose);
   }
-  for (int k = 1; k < parameters->cameras(); ++k)
-    if (problem_->HasParameterBlock(parameters->direction[k].data()))
-      problem_->SetManifold(parameters->direction[k].data(), new ceres::SphereManifold<3>());
+  const FixedParameters& fixed = options.fixed;
+  for (int k = 0; k < parameters->cameras(); ++k)
+    holdFixedIntrinsics(problem_.get(), parameters->intrinsics[k].data(), fixed.camera(k));
+  for (int k = 1; k < parameters->cameras(); ++k) {
+    if (!problem_->HasParameterBlock(parameters->direction[k].data())) continue;
+    problem_->SetManifold(parameters->direction[k].data(), new ceres::SphereManifold<3>());
+    if (k != 1) continue;  // the fixed pose and baseline are camera 01's
+    if (fixed.right_pose) {
+      problem_->SetParameterBlockConstant(parameters->rotation[k].data());
+      problem_->SetParameterBlockConstant(parameters->direction[k].data());
+    }
+    if (fixed.right_pose || fixed.baseline_m) problem_->SetParameterBlockConstant(parameters->baseline_m[k].data());
+  }
 }
 
 MultiCameraAdjustment::~MultiCameraAdjustment() = default;

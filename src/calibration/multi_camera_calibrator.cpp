@@ -4,10 +4,12 @@
 #include <optional>
 #include <string>
 
+#include "oneshot_calib/calibration/board_jackknife.h"
 #include "oneshot_calib/calibration/bundle_adjustment.h"
 #include "oneshot_calib/calibration/calibration_diagnostics.h"
 #include "oneshot_calib/calibration/focal_scaled_matching.h"
 #include "oneshot_calib/calibration/multi_camera_adjustment.h"
+#include "oneshot_calib/calibration/multi_camera_board_influence.h"
 #include "oneshot_calib/calibration/parameter_uncertainty.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "oneshot_calib/errors.h"
@@ -29,11 +31,10 @@ int validateMultiCameraProblem(const MultiCameraProblem& problem) {
                               " image sizes and " + std::to_string(frame.boards.size()) + " board lists, frame 0 " +
                               std::to_string(cameras) + " cameras");
   }
-  const FixedParameters& fixed = problem.options.fixed;
-  if (fixed.left.count() > 0 || fixed.right.count() > 0 || fixed.baseline_m || fixed.right_pose)
-    throw InvalidInputError("fixed parameters are not supported by the multi-camera calibration");
-  if (problem.options.leave_one_board_out)
-    throw InvalidInputError("leave_one_board_out is not supported by the multi-camera calibration");
+  for (int k = static_cast<int>(cameras); k < kMaxFixedCameras; ++k)
+    if (problem.options.fixed.camera(k).count() > 0)
+      throw InvalidInputError("fixed parameters of camera " + kittiCameraNumber(k) + ", but " +
+                              std::to_string(cameras) + " cameras");
   return static_cast<int>(cameras);
 }
 
@@ -119,6 +120,14 @@ CalibrationProblem pairProblem(const MultiCameraProblem& problem, int k) {
   CalibrationProblem pair;
   pair.stereo = true;
   pair.options = problem.options;
+  // Camera k is the pair's right camera; the fixed baseline and pose are camera 01's.
+  FixedParameters& fixed = pair.options.fixed;
+  fixed.right = problem.options.fixed.camera(k);
+  fixed.colour = {};
+  if (k != 1) {
+    fixed.baseline_m.reset();
+    fixed.right_pose.reset();
+  }
   pair.boards = problem.boards;
   for (const MultiCameraFrame& frame : problem.frames) {
     pair.frames.push_back({frame.sizes_px[0], frame.sizes_px[k], frame.boards[0], frame.boards[k], std::nullopt});
@@ -150,8 +159,6 @@ MultiCameraResult MultiCameraCalibrator::calibrate(const MultiCameraProblem& pro
   MultiCameraResult result;
   if (problem.options.use_corner_covariances && !weighted)
     result.warnings.push_back("some boards carry no corner covariances: every corner is weighted alike");
-  if (problem.options.board_sigmas)
-    result.warnings.push_back("no board-level sigmas: the multi-camera calibration reports the formal sigmas only");
   MultiCameraAdjustment adjustment(merged.targets, problem.options, weighted, &parameters);
   const CalibrationSolveSummary summary = adjustment.solve();
   if (!summary.converged) result.warnings.push_back("the solver stopped at the iteration limit before converging");
@@ -168,6 +175,15 @@ MultiCameraResult MultiCameraCalibrator::calibrate(const MultiCameraProblem& pro
         pairResult(pair_problems[k - 1], starts[k - 1], pair, adjustment.pairCovariance(k), result));
     if (k == 1) result.rms_px.push_back(result.pairs.back().rms_left_px);
     result.rms_px.push_back(result.pairs.back().rms_right_px);
+  }
+  if (problem.options.board_sigmas || problem.options.leave_one_board_out) {
+    const std::vector<std::vector<BoardInfluence>> influences =
+        multiCameraLeaveOneBoardOut(merged, parameters, problem.options, weighted);
+    for (int k = 1; k < cameras; ++k) {
+      CalibrationResult& pair = result.pairs[k - 1];
+      if (problem.options.board_sigmas) addBoardSigmas(influences[k - 1], pair_problems[k - 1], &pair);
+      if (problem.options.leave_one_board_out) pair.leave_one_out = pairLeaveOneBoardOut(influences[k - 1], merged.links[k - 1]);
+    }
   }
   result.square_m = result.pairs.front().square_m;
   result.rig = parameters.rig(problem.frames.front().sizes_px);

@@ -53,22 +53,6 @@ std::vector<BoardInfluence> leaveOneBoardOut(const std::vector<CalibrationTarget
   return influences;
 }
 
-/// The board-level sigmas from the re-solves without each board; a warning instead
-/// when too few boards can be left out.
-void addBoardSigmas(const std::vector<BoardInfluence>& influences, const CalibrationProblem& problem,
-                    CalibrationResult* result) {
-  try {
-    const BoardCovariance board = boardJackknife(influences);
-    fillBoardSigmas(board, problem, result);
-    if (board.unsolved > 0)
-      result->warnings.push_back("board-level sigmas from " + std::to_string(board.boards) + " of " +
-                                 std::to_string(influences.size()) + " boards: " + std::to_string(board.unsolved) +
-                                 " cannot be left out without a degenerate problem");
-  } catch (const CalibrationError& e) {
-    result->warnings.push_back(std::string("no board-level sigmas: ") + e.what());
-  }
-}
-
 /// From the homography start (zero distortion), strong lens distortion such as
 /// KITTI's (k1 about -0.37) can lead Levenberg-Marquardt into a local minimum when
 /// every term is free at once. A first solve with k1 the only free distortion term

@@ -44,7 +44,8 @@ tools::ToolUsage usage() {
       .option("out", "DIR", "output folder, created if missing (required)")
       .option("fix", "NAME,...",
               "shorthand for --fixed: holds each NAME at the value of its --NAME VALUE (NAME: fx0 fy0 cx0 cy0 k10 k20 "
-              "p10 p20 k30, the same ending in 1, baseline [m])");
+              "p10 p20 k30, the same ending in 1, in 2 and 3 for the colour cameras of --camera 02=..., 03=..., "
+              "baseline [m])");
   for (const std::string& name : core::fixableIntrinsicNames()) usage.option(name, "VALUE", "");
   usage.option(kFixBaseline, "VALUE", "")
       .alias("square", "square_m", "M")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "oneshot_calib/calibration/multi_camera_calibrator.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
@@ -64,16 +65,76 @@ TEST(MultiCameraCalibrator, TwoCamerasGiveTheStereoCalibration) {
     EXPECT_NEAR(pair.parameters[i].value, stereo.parameters[i].value, 1e-6 * scale) << stereo.parameters[i].fullName();
     EXPECT_NEAR(pair.parameters[i].sigma, stereo.parameters[i].sigma, 1e-3 * stereo.parameters[i].sigma + 1e-12)
         << stereo.parameters[i].fullName();
+    // The board-level sigmas: the same leave-one-board-out re-solves, by the joint problem.
+    EXPECT_NEAR(pair.parameters[i].board_sigma, stereo.parameters[i].board_sigma,
+                1e-2 * stereo.parameters[i].board_sigma + 1e-12)
+        << stereo.parameters[i].fullName();
   }
   EXPECT_NEAR(pair.rms_left_px, stereo.rms_left_px, 1e-9);
   EXPECT_NEAR(pair.rms_right_px, stereo.rms_right_px, 1e-9);
   EXPECT_EQ(multi.num_targets, static_cast<int>(stereo.board_poses.size()));
+  ASSERT_TRUE(stereo.board_sigmas);
+  EXPECT_TRUE(pair.board_sigmas);
+}
+
+/// The board-level (jackknife) sigmas of the colour cameras 02 and 03 cover the truth:
+/// over seeds 11-13 (never used elsewhere in this file) at least 90 % of their
+/// parameters' errors are within 3 board sigmas (the target: 95 % within 3).
+TEST(MultiCameraCalibrator, BoardSigmasOfTheColourCamerasCoverTheTruth) {
+  const MultiCameraRig truth = MultiCameraRig::kitti_2011_09_26();
+  int covered = 0, total = 0;
+  for (unsigned seed = 11; seed <= 13; ++seed) {
+    const MultiCameraResult result = MultiCameraCalibrator().calibrate(fourCameraProblem(truth, seed, 0.03));
+    for (const std::string& warning : result.warnings)
+      EXPECT_EQ(warning.find("board-level"), std::string::npos) << "seed " << seed << ": " << warning;
+    for (int k = 2; k < 4; ++k) {
+      const CalibrationResult& pair = result.pairs[k - 1];
+      ASSERT_TRUE(pair.board_sigmas) << "seed " << seed << " camera " << k;
+      const Eigen::VectorXd values = synthetic::reportedTruth(truth.pair(k));
+      for (size_t i = 0; i < pair.parameters.size(); ++i) {
+        const ParameterEstimate& p = pair.parameters[i];
+        if (p.fullName().rfind("left.", 0) == 0) continue;  // camera 00's, the same in every pair
+        EXPECT_GT(p.board_sigma, 0.0) << p.fullName();
+        covered += std::abs(p.value - values[i]) <= 3.0 * p.board_sigma;
+        ++total;
+      }
+    }
+  }
+  std::printf("colour cameras: %d of %d errors within 3 board sigmas\n", covered, total);
+  EXPECT_GE(covered, 0.9 * total) << covered << " of " << total << " within 3 board sigmas";
+}
+
+/// leave_one_board_out with four cameras: each pair reports one re-solve per target of
+/// its own (the placement it went to left out), most of them solved.
+TEST(MultiCameraCalibrator, LeavesEachBoardOutForEveryPair) {
+  const MultiCameraRig truth = MultiCameraRig::kitti_2011_09_26();
+  MultiCameraProblem problem = fourCameraProblem(truth, 4, 0.03);
+  problem.options.leave_one_board_out = true;
+  problem.options.board_sigmas = false;
+  const MultiCameraResult result = MultiCameraCalibrator().calibrate(problem);
+  for (int k = 1; k < 4; ++k) {
+    const CalibrationResult& pair = result.pairs[k - 1];
+    EXPECT_FALSE(pair.board_sigmas);
+    ASSERT_EQ(pair.leave_one_out.size(), pair.board_poses.size()) << "camera " << k;
+    int solved = 0;
+    for (size_t j = 0; j < pair.leave_one_out.size(); ++j) {
+      const BoardInfluence& influence = pair.leave_one_out[j];
+      EXPECT_EQ(influence.target, static_cast<int>(j));
+      if (!influence.solved) continue;
+      ++solved;
+      ASSERT_EQ(influence.shift.size(), static_cast<Eigen::Index>(pair.parameters.size()));
+      // One board of about ten moves fx by a fraction of a px, not by tens.
+      EXPECT_LT(std::abs(influence.shift[pair.parameterIndex("right.fx")]), 10.0) << "camera " << k;
+    }
+    EXPECT_GE(solved, static_cast<int>(pair.leave_one_out.size()) - 2) << "camera " << k;
+  }
 }
 
 TEST(MultiCameraCalibrator, RecoversFourCamerasFromNoisyCorners) {
   const MultiCameraRig truth = MultiCameraRig::kitti_2011_09_26();
   for (const unsigned seed : {1u, 2u}) {
-    const MultiCameraProblem problem = fourCameraProblem(truth, seed, 0.03);
+    MultiCameraProblem problem = fourCameraProblem(truth, seed, 0.03);
+    problem.options.board_sigmas = false;  // formal sigmas below; the board-level ones have a test of their own
     const MultiCameraResult result = MultiCameraCalibrator().calibrate(problem);
     ASSERT_EQ(result.pairs.size(), 3u);
     ASSERT_EQ(result.rig.size(), 4);
@@ -107,9 +168,16 @@ TEST(MultiCameraCalibrator, RecoversFourCamerasFromNoisyCorners) {
 TEST(MultiCameraCalibrator, RefusesWhatItCannotSolve) {
   const MultiCameraRig truth = MultiCameraRig::kitti_2011_09_26();
   MultiCameraProblem problem = fourCameraProblem(truth, 1, 0.03);
-  MultiCameraProblem fixed = problem;
-  fixed.options.fixed.left.fix(Intrinsic::fx, 980.0);
-  EXPECT_THROW(MultiCameraCalibrator().calibrate(fixed), InvalidInputError);
+  // A fixed parameter of camera 03 in a rig of three.
+  MultiCameraProblem three = problem;
+  three.frames.front().sizes_px.resize(3);
+  three.frames.front().boards.resize(3);
+  three.options.fixed.camera(3).fix(Intrinsic::fx, 960.0);
+  EXPECT_THROW(MultiCameraCalibrator().calibrate(three), InvalidInputError);
+  // Camera 02's fixes are not the stereo calibration's.
+  CalibrationProblem stereo = pairProblem(problem, 1);
+  stereo.options.fixed.camera(2).fix(Intrinsic::fx, 960.0);
+  EXPECT_THROW(StereoCalibrator().calibrate(stereo), InvalidInputError);
   MultiCameraProblem one_camera = problem;
   one_camera.frames.front().sizes_px.resize(1);
   one_camera.frames.front().boards.resize(1);
@@ -123,4 +191,29 @@ TEST(MultiCameraCalibrator, RefusesWhatItCannotSolve) {
   } catch (const CalibrationError& e) {
     EXPECT_NE(std::string(e.what()).find("cameras 00 and 03"), std::string::npos) << e.what();
   }
+}
+
+/// Camera 02's fx held at a value 1 px off the truth: the value exactly, no sigma; the
+/// other cameras' fx stay free (camera 03's within the free solve's bounds), and camera
+/// 01's fixed baseline (2 mm off) is held for camera 01 alone.
+TEST(MultiCameraCalibrator, HoldsFixedParametersOfACameraTwo) {
+  const MultiCameraRig truth = MultiCameraRig::kitti_2011_09_26();
+  MultiCameraProblem problem = fourCameraProblem(truth, 5, 0.03);
+  const double fx2 = truth.cameras[2].fx + 1.0;
+  const double baseline_m = truth.t_cam_cam0_m[1].norm() + 0.002;
+  problem.options.fixed.camera(2).fix(Intrinsic::fx, fx2);
+  problem.options.fixed.baseline_m = baseline_m;
+  problem.options.board_sigmas = false;
+  const MultiCameraResult result = MultiCameraCalibrator().calibrate(problem);
+  const ParameterEstimate& held = result.pairs[1].parameter("right.fx");
+  EXPECT_EQ(held.value, fx2);
+  EXPECT_TRUE(held.fixed);
+  EXPECT_EQ(held.sigma, 0.0);
+  EXPECT_EQ(result.rig.cameras[2].fx, fx2);
+  EXPECT_NEAR(result.rig.t_cam_cam0_m[1].norm(), baseline_m, 1e-12);
+  // Camera 03's baseline (0.48 m, 01's 0.54 m) free: near its own truth.
+  EXPECT_NEAR(result.rig.t_cam_cam0_m[3].norm(), truth.t_cam_cam0_m[3].norm(), 0.002);
+  EXPECT_FALSE(result.pairs[2].parameter("right.fx").fixed);
+  EXPECT_LT(std::abs(error(result, truth, 3, "right.fx")), 4.5);
+  EXPECT_NE(result.rig.cameras[3].fx, fx2);
 }

@@ -82,7 +82,7 @@ TEST(OptionSchema, SetsFieldsOfEveryTypeFromText) {
                                            {"robust_loss", "huber"},
                                            {"use_corner_covariances", "false"},
                                            {"max_iterations", "50"},
-                                           {"fixed", "fx0=975.5,cy1=180,baseline_m=0.54"},
+                                           {"fixed", "fx0=975.5,cy1=180,cx2=600.5,baseline_m=0.54"},
                                            {"not_an_option", "1"}}),
             5);
   EXPECT_DOUBLE_EQ(calibration.square_m, 0.06);
@@ -91,9 +91,11 @@ TEST(OptionSchema, SetsFieldsOfEveryTypeFromText) {
   EXPECT_EQ(calibration.max_iterations, 50);
   EXPECT_DOUBLE_EQ(calibration.fixed.left.value(core::Intrinsic::fx), 975.5);
   EXPECT_DOUBLE_EQ(calibration.fixed.right.value(core::Intrinsic::cy), 180.0);
+  EXPECT_DOUBLE_EQ(calibration.fixed.camera(2).value(core::Intrinsic::cx), 600.5);  // camera 02
   EXPECT_EQ(calibration.fixed.left.count() + calibration.fixed.right.count(), 2);
+  EXPECT_EQ(calibration.fixed.colour[1].count(), 0);
   EXPECT_DOUBLE_EQ(*calibration.fixed.baseline_m, 0.54);
-  EXPECT_EQ(core::optionText(calibration.fixed), "fx0=975.5,cy1=180,baseline_m=0.54");
+  EXPECT_EQ(core::optionText(calibration.fixed), "fx0=975.5,cy1=180,cx2=600.5,baseline_m=0.54");
 
   core::CalibrationOutputOptions output;
   core::setOptions(output, {{"size_rect_px", "1241x376"}, {"left_camera_name", "cam0"}});
@@ -125,7 +127,7 @@ TEST(OptionSchema, RejectsBadTextAndOutOfRangeValuesNamingOptionValueAndRange) {
 
   core::CalibrationOptions calibration;
   EXPECT_THROW(core::setOptions(calibration, {{"robust_loss", "tukey"}}), core::InvalidInputError);
-  EXPECT_THROW(core::setOptions(calibration, {{"fixed", "fx2=1"}}), core::InvalidInputError);
+  EXPECT_THROW(core::setOptions(calibration, {{"fixed", "fx4=1"}}), core::InvalidInputError);
   EXPECT_THROW(core::setOptions(calibration, {{"fixed", "fx0"}}), core::InvalidInputError);
   core::CalibrationOutputOptions output;
   EXPECT_THROW(core::setOptions(output, {{"size_rect_px", "0x375"}}), core::InvalidInputError);

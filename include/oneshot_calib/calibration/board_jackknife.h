@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "oneshot_calib/calibration/calibration_problem.h"
 #include "oneshot_calib/calibration/calibration_result.h"
 
 namespace oneshot_calib::core {
@@ -26,5 +27,11 @@ struct BoardCovariance {
 /// fewer than kMinJackknifeBoards removals were solved, InvalidInputError when the
 /// solved shifts differ in length.
 BoardCovariance boardJackknife(const std::vector<BoardInfluence>& influences);
+
+/// The board-level sigmas of result (fillBoardSigmas) from the re-solves without each
+/// board; a warning in result instead when too few boards can be left out, and one
+/// naming how many were when some cannot.
+void addBoardSigmas(const std::vector<BoardInfluence>& influences, const CalibrationProblem& problem,
+                    CalibrationResult* result);
 
 }  // namespace oneshot_calib::core

@@ -25,7 +25,8 @@ IfOptionsOf<Options, CalibrationOptions> forEachOption(Options& options, Visitor
         options.initial_focal_px);
   visit(OptionSpec{"fixed", "",
                    "parameters held at given values: NAME=VALUE,... with NAME fx0 fy0 cx0 cy0 k10 k20 p10 p20 k30, "
-                   "the same ending in 1 (right camera), baseline_m [m]"},
+                   "the same ending in 1 (right camera), in 2 and 3 (KITTI's colour cameras 02, 03: more than two "
+                   "cameras only), baseline_m [m]"},
         options.fixed);
   visit(OptionSpec{"robust_loss", "robust loss on each corner's whitened residual",
                    {{"none", static_cast<int>(RobustLoss::none)},

@@ -45,10 +45,20 @@ struct FixedRightPose {
   Eigen::Vector3d t_right_left_m = Eigen::Vector3d::Zero();
 };
 
+/// Cameras whose intrinsics FixedParameters holds: KITTI's 00-03.
+constexpr int kMaxFixedCameras = 4;
+
 /// Parameters held fixed during the solve (e.g. by the grid-search refinement).
 struct FixedParameters {
   CameraFixes left;
   CameraFixes right;
+  /// KITTI's colour cameras 02 and 03: the multi-camera calibration only (the stereo
+  /// calibration refuses them, InvalidInputError).
+  std::array<CameraFixes, 2> colour;
+  /// Camera k's fixes (KITTI's number: left, right, colour[0], colour[1]); throws
+  /// InvalidInputError for k outside [0, kMaxFixedCameras).
+  CameraFixes& camera(int k);
+  const CameraFixes& camera(int k) const;
   /// The baseline |t_right_left| held at this value [m]; the direction of t_right_left stays free.
   std::optional<double> baseline_m;
   /// The whole right pose held at this value (takes precedence over baseline_m).

@@ -3,7 +3,8 @@
 /// the stereo model's functors (reprojection_error.h: camera 0's corners through
 /// LeftReprojectionError, camera k's through RightReprojectionError with camera k's
 /// pose blocks), camera k's direction on a sphere manifold, the solver and covariance
-/// of bundle_adjustment.h. No fixed parameters.
+/// of bundle_adjustment.h. Fixed intrinsics of every camera (FixedParameters::camera),
+/// camera 01's fixed baseline or pose.
 #include <memory>
 #include <vector>
 
@@ -17,9 +18,10 @@ namespace oneshot_calib::core {
 class MultiCameraAdjustment {
  public:
   /// The parameters are optimised in place and must outlive this object;
-  /// weight_by_covariances whitens each corner by its covariance (else 1 px^2).
+  /// weight_by_covariances whitens each corner by its covariance (else 1 px^2);
+  /// left_out_target >= 0 leaves that target's corners out (its pose stays as it is).
   MultiCameraAdjustment(const std::vector<MultiCameraTarget>& targets, const CalibrationOptions& options,
-                        bool weight_by_covariances, MultiCameraParameters* parameters);
+                        bool weight_by_covariances, MultiCameraParameters* parameters, int left_out_target = -1);
   ~MultiCameraAdjustment();
   MultiCameraAdjustment(const MultiCameraAdjustment&) = delete;
   MultiCameraAdjustment& operator=(const MultiCameraAdjustment&) = delete;

@@ -6,6 +6,8 @@
 /// merged into one placement per board camera 0 sees (multi_camera_target.h), then
 /// Levenberg-Marquardt on the reprojection error of all cameras
 /// (multi_camera_adjustment.h). With two cameras it is the stereo calibration.
+/// Board-level sigmas and leave_one_board_out: the joint problem re-solved without each
+/// placement (multi_camera_board_influence.h), each pair's jackknife over those.
 #include "oneshot_calib/calibration/multi_camera_problem.h"
 #include "oneshot_calib/calibration/multi_camera_result.h"
 
@@ -14,7 +16,7 @@ namespace oneshot_calib::core {
 class MultiCameraCalibrator {
  public:
   /// Throws InvalidInputError for malformed input (fewer than two cameras, frames
-  /// whose camera counts differ, fixed parameters or leave_one_board_out, and as
+  /// whose camera counts differ, fixed parameters of a camera the rig has not, and as
   /// StereoCalibrator), CalibrationError naming the camera pair for a pair from which
   /// no calibration can be computed (as StereoCalibrator::calibrate).
   MultiCameraResult calibrate(const MultiCameraProblem& problem) const;

@@ -20,8 +20,9 @@ struct MultiCameraFrame {
 
 struct MultiCameraProblem {
   std::vector<MultiCameraFrame> frames;
-  /// As for a stereo calibration; `fixed` and `leave_one_board_out` are not supported
-  /// with more than two cameras (InvalidInputError).
+  /// As for a stereo calibration; `fixed` holds camera k's intrinsics by
+  /// FixedParameters::camera(k) (fx2 ... k33 of cameras 02, 03), its baseline and pose
+  /// are camera 01's.
   CalibrationOptions options;
   BoardCatalogue boards;  ///< the boards' squares by grid size; empty: options.square_m
 };
