@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Four-camera calibration benchmark on rendered KITTI rigs: synth_scene --cameras 4 ->
 # calibrate --camera 00..03 (detector + one N-camera solve) -> compare_calibration of
-# each pair (00, 0k) against the truth. Figures: docs/benchmarks.md, "Four cameras".
+# each pair (00, 0k) against the truth (the last line also with the board-level sigmas,
+# err/max of compare_calibration). Figures: docs/benchmarks.md, "Four cameras".
 # Usage: scripts/benchmark_fourcam.sh [SEEDS (default "11 12 13 14 15")] [OUT_DIR] [SYNTH_SCENE_OPTIONS]
 set -euo pipefail
 export PATH=/usr/bin:$PATH
@@ -44,4 +45,6 @@ for seed in $SEEDS; do for k in 2 3; do cat "$OUT/seed$seed/compare_0$k.txt"; do
   $1 == "right.cx" || $1 == "right.cy" { m++; if ($5 <= 1.5 && $5 >= -1.5) c++ }
   $1 == "baseline_m" { if ($4 <= 0.0005 && $4 >= -0.0005) b++ }
   $1 ~ /^(right|extrinsics)\./ { z++; r = ($6 < 0 ? -$6 : $6); if (r <= 3) zk++ }
-  END { printf "\ncolour cameras 02, 03: |fx err| <= 1 px in %d of %d, |cx|, |cy| err <= 1.5 px in %d of %d, baseline err <= 0.5 mm in %d of %d, |err/sigma| <= 3 in %d of %d (%.1f %%) of their parameters and poses\n", f, n, c, m, b, n, zk, z, 100 * zk / z }'
+  $1 ~ /^(right|extrinsics)\./ && NF >= 8 { zb++; r = ($8 < 0 ? -$8 : $8); if (r <= 3) zbk++ }
+  END { printf "\ncolour cameras 02, 03: |fx err| <= 1 px in %d of %d, |cx|, |cy| err <= 1.5 px in %d of %d, baseline err <= 0.5 mm in %d of %d, |err/sigma| <= 3 in %d of %d (%.1f %%) of their parameters and poses\n", f, n, c, m, b, n, zk, z, 100 * zk / z
+        if (zb > 0) printf "with the larger of the formal and the board-level sigma: |err/sigma| <= 3 in %d of %d (%.1f %%)\n", zbk, zb, 100 * zbk / zb }'
