@@ -4,11 +4,13 @@
 /// two-camera shorthand and bad --camera arguments.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
 #include "oneshot_calib/io/camera_info_yaml.h"
 #include "oneshot_calib/io/kitti_calibration.h"
+#include "support/text_file.h"
 #include "tool_run.h"
 
 namespace fs = std::filesystem;
@@ -57,6 +59,19 @@ TEST_F(CalibrateCamerasCli, FourCamerasInOneSolve) {
   }
   for (const char* report : {"out/report_01.yaml", "out/report_02.yaml", "out/report_03.yaml"})
     EXPECT_TRUE(fs::exists(path(report))) << report;
+  // Board-level sigmas for every pair, as for two cameras.
+  EXPECT_NE(oneshot_calib::test::slurp(path("out/report_03.yaml")).find("board_sigma: "), std::string::npos);
+
+  // --fix of a colour camera's parameter and --leave-one-out with four cameras.
+  const double fx2 = truth.cameras.rig.cameras[2].fx + 3.0;
+  const ToolRun fixed = run("calibrate", cameras() + " --square 0.06 --fix fx2 --fx2 " + std::to_string(fx2) +
+                                             " --leave-one-out --out " + path("fixed"));
+  ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+  const core::KittiCameras held = core::readKittiCameras(path("fixed/calib_cam_to_cam.txt"));
+  EXPECT_NEAR(held.cameras.rig.cameras[2].fx, fx2, 1e-3);
+  EXPECT_GT(std::abs(held.cameras.rig.cameras[3].fx - fx2), 1e-2) << "camera 03's fx is free";
+  for (const char* report : {"fixed/report_01.yaml", "fixed/report_02.yaml", "fixed/report_03.yaml"})
+    EXPECT_NE(oneshot_calib::test::slurp(path(report)).find("leave_one_board_out:"), std::string::npos) << report;
 }
 
 TEST_F(CalibrateCamerasCli, KittiRawDriveWithFourCameraFolders) {
