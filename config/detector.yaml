@@ -32,6 +32,12 @@ curvature_min_points: 6
 # edge_noise_correlation [-], plus edge_model_error_px [px] squared.
 edge_noise_correlation: 4.0
 edge_model_error_px: 0.012
+# Corners of squares too small along one axis for their short sides' segments: from
+# the long sides' junctions (neighbours across the short side at most
+# max_short_side_ratio [-] times the long side, segments plus junction gap, apart),
+# located along the long edge by the intensity's point symmetry [-].
+short_side_corners: true
+max_short_side_ratio: 0.8
 # Replace corners that disagree with their row and column neighbours by the grid's
 # prediction, and fuse imprecise corners with it (grid_consistency.h) [-].
 repair_grid_outliers: true

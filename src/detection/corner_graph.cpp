@@ -3,16 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "oneshot_calib/detection/short_side_corners.h"
+
 namespace oneshot_calib::core {
 namespace {
-
-/// Two collinear segments of opposite sign meeting end to start.
-struct Junction {
-  int first = -1, second = -1;  ///< left / up segment, right / down segment
-  cv::Point2d point_px;
-  cv::Point2d direction;
-  double min_length_px = 0.0;
-};
 
 /// Buckets points on a coarse grid for neighbourhood queries: add() every point, then
 /// finish(), then forEachNear(). The grid is dense (cells in one array, each cell's
@@ -67,8 +61,8 @@ double cross(const cv::Point2d& a, const cv::Point2d& b) { return a.x * b.y - a.
 
 constexpr double kBucketCell = 16.0;
 
-/// Pairs H (or V) segments whose end meets the start of a collinear one of the
-/// opposite sign, greedily by gap.
+}  // namespace
+
 std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool horizontal, const DetectorOptions& o) {
   PointBuckets starts(kBucketCell, segs.size());
   double max_length = 0.0;
@@ -123,6 +117,8 @@ std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool h
   }
   return junctions;
 }
+
+namespace {
 
 /// Corners where one of the four segments is missing (occluded, or too short to
 /// survive): a junction left unmatched meets the end of a single perpendicular
@@ -244,6 +240,7 @@ std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>
   }
   addThreeSegmentCorners(segments, h, h_used, false, options, &corners);
   addThreeSegmentCorners(segments, v, v_used, true, options, &corners);
+  if (options.short_side_corners) addShortSideCorners(segments, h, v, options, &corners);
   return corners;
 }
 
@@ -261,6 +258,10 @@ void linkCornerCandidates(std::vector<CornerCandidate>* corners, const std::vect
     const int r = c.right >= 0 ? ends_at[c.right] : -1, d = c.down >= 0 ? ends_at[c.down] : -1;
     if (r >= 0 && (*corners)[r].positive != c.positive) c.right_neighbour = r;
     if (d >= 0 && (*corners)[d].positive != c.positive) c.down_neighbour = d;
+    // Neighbours across a short side (short_side_corners.h) share no segment.
+    const auto across = [&](int k) { return k >= 0 && !dropped[k] && (*corners)[k].positive != c.positive ? k : -1; };
+    if (c.right_neighbour < 0) c.right_neighbour = across(c.across_right);
+    if (c.down_neighbour < 0) c.down_neighbour = across(c.across_down);
   }
 }
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "oneshot_calib/detection/symmetric_corner_locator.h"
+
 namespace oneshot_calib::core {
 namespace {
 
@@ -287,6 +289,7 @@ bool CornerRefiner::refine(const CornerCandidate& candidate, RefinedCorner* out)
 }
 
 bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out, Workspace* ws) const {
+  if ((c.left < 0 && c.right < 0) || (c.up < 0 && c.down < 0)) return refineAlongLongEdge(c, out, ws);
   cv::Point2d position = c.position_px;
   cv::Point2d t_h = direction(c.left) + direction(c.right);
   cv::Point2d t_v = direction(c.up) + direction(c.down);
@@ -294,12 +297,13 @@ bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out, Workspa
   t_v *= 1.0 / std::hypot(t_v.x, t_v.y);
   // Candidates whose quadrants contradict their sign already at the start (most
   // candidates that are no corner) are dropped before any fit.
-  if (!quadrantsAlternate(c, position, t_h, t_v, false, &ws->patch)) return false;
+  const auto along_long_edge = [&] { return c.short_side_px > 0.0 && refineAlongLongEdge(c, out, ws); };
+  if (!quadrantsAlternate(c, position, t_h, t_v, false, &ws->patch)) return along_long_edge();
   // Two passes: the second re-centres the local frames on the first estimate.
   for (int pass = 0; pass < 2; ++pass) {
     EdgeFit h, v;
     if (!fitEdge(c.left, c.right, position, t_h, &h, ws) || !fitEdge(c.up, c.down, position, t_v, &v, ws))
-      return false;
+      return along_long_edge();
     if (!intersect(h, v, position, out)) return false;
     position = out->position_px;
     t_h = h.t + h.b * h.n;
@@ -311,12 +315,14 @@ bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out, Workspa
   for (int s : {c.left, c.right, c.up, c.down})
     if (s >= 0) min_length = std::min(min_length, segments_[s].length_px);
   const cv::Point2d moved = out->position_px - c.position_px;
-  return std::hypot(moved.x, moved.y) <= std::max(2.0, 0.5 * min_length) &&
-         quadrantsAlternate(c, out->position_px, t_h, t_v, true, &ws->patch);
+  return (std::hypot(moved.x, moved.y) <= std::max(2.0, 0.5 * min_length) &&
+          quadrantsAlternate(c, out->position_px, t_h, t_v, true, &ws->patch)) ||
+         along_long_edge();
 }
 
 bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point2d& p, const cv::Point2d& t_h,
-                                       const cv::Point2d& t_v, bool with_margin, cv::Mat* patch) const {
+                                       const cv::Point2d& t_v, bool with_margin, cv::Mat* patch,
+                                       double min_reach_px) const {
   // Half a square side along each edge: the mean length of the edge's segments.
   const auto reach = [&](int a, int b) {
     double sum = 0;
@@ -326,7 +332,7 @@ bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point
         sum += segments_[s].length_px;
         ++n;
       }
-    return 0.5 * sum / n;
+    return std::max(n > 0 ? 0.5 * sum / n : 0.0, min_reach_px);
   };
   const cv::Point2d dh = reach(c.left, c.right) * t_h, dv = reach(c.up, c.down) * t_v;
   const auto at = [&](const cv::Point2d& q) {
@@ -339,6 +345,44 @@ bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point
   const double bright = c.positive ? std::min(tr, bl) : std::min(tl, br);
   const double range = std::max({tl, tr, bl, br}) - std::min({tl, tr, bl, br});
   return bright - dark > (with_margin ? std::max(options_.min_gradient, 0.25 * range) : 0.0);
+}
+
+bool CornerRefiner::refineAlongLongEdge(const CornerCandidate& c, RefinedCorner* out, Workspace* ws) const {
+  if (!options_.short_side_corners || c.short_side_px <= 0.0) return false;
+  const auto mean_length = [&](int a, int b) {
+    return a >= 0 && b >= 0 ? 0.5 * (segments_[a].length_px + segments_[b].length_px) : 0.0;
+  };
+  const double h_length = mean_length(c.left, c.right), v_length = mean_length(c.up, c.down);
+  if (h_length == 0.0 && v_length == 0.0) return false;
+  const bool long_is_v = v_length >= h_length;
+  const int before = long_is_v ? c.up : c.left, after = long_is_v ? c.down : c.right;
+  const double long_length = std::max(h_length, v_length);
+  cv::Point2d t = direction(before) + direction(after);
+  t *= 1.0 / std::hypot(t.x, t.y);
+  // The short edge's direction, taken perpendicular to the long one for the quadrants.
+  const auto across = [&](const cv::Point2d& d) { return long_is_v ? cv::Point2d(d.y, -d.x) : cv::Point2d(-d.y, d.x); };
+  const auto alternate = [&](const cv::Point2d& p, const cv::Point2d& d, bool with_margin) {
+    return long_is_v ? quadrantsAlternate(c, p, across(d), d, with_margin, &ws->patch, 0.5 * c.short_side_px)
+                     : quadrantsAlternate(c, p, d, across(d), with_margin, &ws->patch, 0.5 * c.short_side_px);
+  };
+  cv::Point2d position = c.position_px;
+  if (!alternate(position, t, false)) return false;
+  // D sampled inside the squares beside the long edge, clear of the next long edge;
+  // the search along it within a quarter of the long square.
+  const double lateral_px = std::clamp(0.4 * c.short_side_px, 1.0, 3.0);
+  const double window_px = std::clamp(0.25 * long_length, 1.5, 3.0);
+  const SymmetricCornerLocator locator(gradients_.smoothed, options_);
+  for (int pass = 0; pass < 2; ++pass) {
+    EdgeFit fit;
+    if (!fitEdge(before, after, position, t, &fit, ws)) return false;
+    const LongEdge edge{fit.origin, fit.t, fit.n, fit.a, fit.b, fit.c, fit.var_a};
+    if (!locator.locate(edge, lateral_px, window_px, out)) return false;
+    position = out->position_px;
+    t = fit.t + fit.b * fit.n;
+    t *= 1.0 / std::hypot(t.x, t.y);
+  }
+  const cv::Point2d moved = out->position_px - c.position_px;
+  return std::hypot(moved.x, moved.y) <= std::max(2.0, 0.5 * c.short_side_px) && alternate(position, t, true);
 }
 
 cv::Point2d CornerRefiner::direction(int segment) const {

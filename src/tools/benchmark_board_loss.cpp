@@ -9,7 +9,7 @@
 /// benchmark_board_loss [--seeds N] [--first-seed N] [--conditions LIST] [--max-yaw DEG] [--min-square PX]
 ///                      [--NAME VALUE: detector options]
 /// Prints (Markdown) the completeness per condition and short-axis square size, the
-/// losing stage of the incomplete boards, and the list of them. Figures:
+/// corner RMS of the complete boards per size, the losing stage of the incomplete boards, and the list of them. Figures:
 /// docs/benchmarks.md ("Foreshortened boards").
 #include <algorithm>
 #include <cmath>
@@ -171,6 +171,7 @@ std::string binName(int bin) {
 
 struct ConditionTally {
   std::map<int, std::pair<int, int>> complete_present;  ///< per bin
+  std::map<int, std::vector<double>> corner_errors_px;  ///< per bin, the complete boards' corners
   std::map<std::string, int> stage_boards;              ///< incomplete boards (>= 4 px) by losing stage
   BoardLoss corners;                                    ///< corner counts summed over them
   int false_boards = 0;
@@ -210,8 +211,12 @@ int run(const tools::CommandLine& args) {
           const core::Board& truth = frame.truth[t];
           const auto [short_px, long_px] = squareSizesPx(truth);
           const int bin = binOf(short_px);
-          const bool complete = std::any_of(evaluation.matches.begin(), evaluation.matches.end(),
-                                            [&](const core::BoardMatch& m) { return m.truth_index == static_cast<int>(t); });
+          const auto match = std::find_if(evaluation.matches.begin(), evaluation.matches.end(),
+                                          [&](const core::BoardMatch& m) { return m.truth_index == static_cast<int>(t); });
+          const bool complete = match != evaluation.matches.end();
+          if (complete)
+            tally.corner_errors_px[bin].insert(tally.corner_errors_px[bin].end(), match->corner_errors_px.begin(),
+                                               match->corner_errors_px.end());
           std::pair<int, int>& counts = tally.complete_present[bin];
           counts.first += complete;
           ++counts.second;
@@ -251,6 +256,21 @@ int run(const tools::CommandLine& args) {
     for (int bin = -1; bin < static_cast<int>(kBinEdges.size()); ++bin)
       std::printf(" %d / %d |", tally.complete_present[bin].first, tally.complete_present[bin].second);
     std::printf(" %d |\n", tally.false_boards);
+  }
+  std::printf("\nCorner RMS of the complete boards [px] (corners):\n\n| condition |");
+  for (int bin = -1; bin < static_cast<int>(kBinEdges.size()); ++bin) std::printf(" short side %s |", binName(bin).c_str());
+  std::printf("\n|---|");
+  for (size_t i = 0; i <= kBinEdges.size(); ++i) std::printf("---|");
+  std::printf("\n");
+  for (const tools::ImagingCondition& condition : conditions) {
+    ConditionTally& tally = tallies[condition.name];
+    std::printf("| %s |", condition.name.c_str());
+    for (int bin = -1; bin < static_cast<int>(kBinEdges.size()); ++bin) {
+      const core::ErrorStats stats = core::errorStats(tally.corner_errors_px[bin]);
+      if (stats.count == 0) std::printf(" - |");
+      else std::printf(" %.4f (%zu) |", stats.rms_px, stats.count);
+    }
+    std::printf("\n");
   }
   std::printf("\nIncomplete boards (short side >= 4 px) by the first stage that loses corners, and lost corners:\n\n"
               "| condition | candidates | refiner | links | assembly | corners without candidate (of them lacking a "

@@ -59,6 +59,15 @@ struct DetectorOptions {
   /// Measured against rendered truth, docs/detector.md.
   double edge_noise_correlation = 4.0;
   double edge_model_error_px = 0.012;
+  /// Corners of squares too small along one axis for their short sides' segments
+  /// (short_side_corners.h): candidates from junctions of the long sides alone, linked
+  /// to the junctions on the neighbouring parallel long edges at most
+  /// max_short_side_ratio times the long side (the segments' mean length plus the
+  /// junction's gap) away, and located along
+  /// their long edge by the intensity's point symmetry (symmetric_corner_locator.h),
+  /// as are corners whose short edge's fit fails.
+  bool short_side_corners = true;
+  double max_short_side_ratio = 0.8;
   /// Replace corners that disagree with their row and column neighbours by the
   /// grid's prediction (grid_consistency.h).
   bool repair_grid_outliers = true;

@@ -93,12 +93,16 @@ class CornerRefiner {
   /// they support; false if one side has no inlier left or the fit is degenerate.
   bool refitInliers(const Workspace& ws, EdgeFit* fit) const;
   static bool intersect(const EdgeFit& h, const EdgeFit& v, const cv::Point2d& start, RefinedCorner* out);
+  /// A short-side corner (short_side_corners.h), or one whose short edge's fit failed:
+  /// its long edge (the longer of the two with both segments) fitted as any edge, the
+  /// corner along it by the intensity's point symmetry (symmetric_corner_locator.h).
+  bool refineAlongLongEdge(const CornerCandidate& c, RefinedCorner* out, Workspace* ws) const;
   cv::Point2d direction(int segment) const;
-  /// Whether the quadrants around p, half a square side along t_h and t_v, are dark
-  /// and bright as the candidate's sign says: by a margin (min_gradient, a quarter of
-  /// their range) if with_margin, else at all.
+  /// Whether the quadrants around p, half a square side along t_h and t_v (at least
+  /// min_reach_px), are dark and bright as the candidate's sign says: by a margin
+  /// (min_gradient, a quarter of their range) if with_margin, else at all.
   bool quadrantsAlternate(const CornerCandidate& c, const cv::Point2d& p, const cv::Point2d& t_h,
-                          const cv::Point2d& t_v, bool with_margin, cv::Mat* patch) const;
+                          const cv::Point2d& t_v, bool with_margin, cv::Mat* patch, double min_reach_px = 0.0) const;
 
   const ImageGradients& gradients_;
   const EdgePixels& edges_;

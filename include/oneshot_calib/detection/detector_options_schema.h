@@ -73,6 +73,15 @@ IfOptionsOf<Options, DetectorOptions> forEachOption(Options& options, Visitor&& 
   visit(OptionSpec{"edge_model_error_px", "px", "corner covariance: model error added to each edge offset's sigma "
                    "(in quadrature)", 0.0, 10.0},
         options.edge_model_error_px);
+  visit(OptionSpec{"short_side_corners", "",
+                   "corners of squares too small along one axis for their short sides' segments: from the long "
+                   "sides' junctions, located along the long edge by the intensity's point symmetry"},
+        options.short_side_corners);
+  visit(OptionSpec{"max_short_side_ratio", "",
+                   "short-side corners: neighbours across the short side at most this times the long side "
+                   "(segments plus junction gap) apart",
+                   0.0, 10.0},
+        options.max_short_side_ratio);
   visit(OptionSpec{"repair_grid_outliers", "",
                    "replace corners that disagree with their grid neighbours by the grid's prediction; fuse "
                    "imprecise corners with it"},
