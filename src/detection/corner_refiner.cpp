@@ -289,7 +289,12 @@ bool CornerRefiner::refine(const CornerCandidate& candidate, RefinedCorner* out)
 }
 
 bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out, Workspace* ws) const {
+  // Short-side corners along their long edge; so are, first, corners across a short
+  // side whose short edge has one segment only (often a stray one); and corners across
+  // a short side whose edge fits fail.
   if ((c.left < 0 && c.right < 0) || (c.up < 0 && c.down < 0)) return refineAlongLongEdge(c, out, ws);
+  const bool long_edge_first = c.short_side_px > 0.0 && ((c.left < 0) != (c.right < 0) || (c.up < 0) != (c.down < 0));
+  if (long_edge_first && refineAlongLongEdge(c, out, ws)) return true;
   cv::Point2d position = c.position_px;
   cv::Point2d t_h = direction(c.left) + direction(c.right);
   cv::Point2d t_v = direction(c.up) + direction(c.down);
@@ -297,7 +302,7 @@ bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out, Workspa
   t_v *= 1.0 / std::hypot(t_v.x, t_v.y);
   // Candidates whose quadrants contradict their sign already at the start (most
   // candidates that are no corner) are dropped before any fit.
-  const auto along_long_edge = [&] { return c.short_side_px > 0.0 && refineAlongLongEdge(c, out, ws); };
+  const auto along_long_edge = [&] { return !long_edge_first && c.short_side_px > 0.0 && refineAlongLongEdge(c, out, ws); };
   if (!quadrantsAlternate(c, position, t_h, t_v, false, &ws->patch)) return along_long_edge();
   // Two passes: the second re-centres the local frames on the first estimate.
   for (int pass = 0; pass < 2; ++pass) {
@@ -359,13 +364,20 @@ bool CornerRefiner::refineAlongLongEdge(const CornerCandidate& c, RefinedCorner*
   const double long_length = std::max(h_length, v_length);
   cv::Point2d t = direction(before) + direction(after);
   t *= 1.0 / std::hypot(t.x, t.y);
-  // The short edge's direction, taken perpendicular to the long one for the quadrants.
+  // The quadrants half the short side across the long edge (whatever segments the
+  // short edge has), the short edge taken perpendicular to the long one.
+  CornerCandidate long_only = c;
+  (long_is_v ? long_only.left : long_only.up) = -1;
+  (long_is_v ? long_only.right : long_only.down) = -1;
   const auto across = [&](const cv::Point2d& d) { return long_is_v ? cv::Point2d(d.y, -d.x) : cv::Point2d(-d.y, d.x); };
   const auto alternate = [&](const cv::Point2d& p, const cv::Point2d& d, bool with_margin) {
-    return long_is_v ? quadrantsAlternate(c, p, across(d), d, with_margin, &ws->patch, 0.5 * c.short_side_px)
-                     : quadrantsAlternate(c, p, d, across(d), with_margin, &ws->patch, 0.5 * c.short_side_px);
+    const double reach_px = 0.5 * c.short_side_px;
+    return long_is_v ? quadrantsAlternate(long_only, p, across(d), d, with_margin, &ws->patch, reach_px)
+                     : quadrantsAlternate(long_only, p, d, across(d), with_margin, &ws->patch, reach_px);
   };
-  cv::Point2d position = c.position_px;
+  // From the long edge's junction: a stray short segment may have moved the candidate.
+  const cv::Point2d start = 0.5 * (segments_[before].end_px + segments_[after].start_px);
+  cv::Point2d position = start;
   if (!alternate(position, t, false)) return false;
   // D sampled inside the squares beside the long edge, clear of the next long edge;
   // the search along it within a quarter of the long square.
@@ -381,7 +393,7 @@ bool CornerRefiner::refineAlongLongEdge(const CornerCandidate& c, RefinedCorner*
     t = fit.t + fit.b * fit.n;
     t *= 1.0 / std::hypot(t.x, t.y);
   }
-  const cv::Point2d moved = out->position_px - c.position_px;
+  const cv::Point2d moved = out->position_px - start;
   return std::hypot(moved.x, moved.y) <= std::max(2.0, 0.5 * c.short_side_px) && alternate(position, t, true);
 }
 

@@ -1,0 +1,105 @@
+// Short-side corners (short_side_corners.h, symmetric_corner_locator.h): a strongly
+// foreshortened board whose squares are 4-5 px along the short axis found complete
+// with accurate corners, and no board on textured images without boards.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "oneshot_calib/detection/board_detector.h"
+#include "oneshot_calib/evaluation/detection_evaluation.h"
+#include "support/detector_fixtures.h"
+#include "support/textured_images.h"
+
+namespace oneshot_calib::core::test {
+namespace {
+
+/// A 7x9 board 3 m in front of the camera, turned about the camera's y axis by yaw_deg:
+/// squares of 14.4 px along v, 14.4 cos(yaw) px along u.
+BoardTarget yawedBoard(double yaw_deg) {
+  BoardTarget b;
+  b.rows = 7;
+  b.cols = 9;
+  b.square_m = 0.06;
+  b.margin_squares = 1.0;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Vector3d centre_board(0.5 * (b.cols - 1) * b.square_m, 0.5 * (b.rows - 1) * b.square_m, 0.0);
+  b.T_cam0_board.linear() = R;
+  b.T_cam0_board.translation() = Eigen::Vector3d(0.011, -0.006, 3.0) - R * centre_board;
+  return b;
+}
+
+/// Mean distance between neighbouring corners along the board's columns (u) [px].
+double meanColumnStepPx(const Board& b) {
+  double sum = 0.0;
+  for (int r = 0; r < b.rows; ++r)
+    for (int c = 0; c + 1 < b.cols; ++c) sum += cv::norm(b.corner(r, c + 1) - b.corner(r, c));
+  return sum / (b.rows * (b.cols - 1));
+}
+
+DetectionEvaluation detectForeshortened(double yaw_deg, bool short_side_corners, double* short_side_px) {
+  Scene scene;
+  scene.rig = smallPinholeRig(300, 240);
+  scene.boards = {yawedBoard(yaw_deg)};
+  const RenderedView view = renderLeft(scene, kittiRender(41, 8));
+  *short_side_px = meanColumnStepPx(view.truth.at(0));
+  DetectorOptions options;
+  options.short_side_corners = short_side_corners;
+  return evaluateDetections(view.truth, BoardDetector(options).detect(view.image));
+}
+
+TEST(ShortSideCorners, ForeshortenedBoardWithFourToFivePixelSquaresFoundComplete) {
+  for (const double yaw_deg : {71.0, 73.0}) {
+    SCOPED_TRACE("yaw " + std::to_string(yaw_deg));
+    double short_px = 0.0;
+    const DetectionEvaluation with = detectForeshortened(yaw_deg, true, &short_px);
+    std::printf("[ measured ] yaw %.0f deg, squares %.2f px along u: %zu complete, corner RMS %.4f px, "
+                "%zu partial, %zu false boards\n", yaw_deg, short_px, with.matches.size(), with.corners.rms_px, with.partial.size(),
+                with.false_boards.size());
+    ASSERT_GE(short_px, 4.0);
+    ASSERT_LT(short_px, 5.0);
+    ASSERT_EQ(with.matches.size(), 1u);
+    EXPECT_TRUE(with.false_boards.empty());
+    EXPECT_LT(with.corners.rms_px, 0.08);
+    // Without short-side corners the board is not found complete: the path is what finds it.
+    const DetectionEvaluation without = detectForeshortened(yaw_deg, false, &short_px);
+    EXPECT_TRUE(without.matches.empty());
+  }
+}
+
+/// Random tall narrow bars (3-7 px wide, 8-20 px high) of random grey levels: parallel
+/// vertical edges a few pixels apart, as on a foreshortened board, but no checkerboard.
+cv::Mat bars(const cv::Size& size, unsigned seed) {
+  std::mt19937 rng(seed);
+  cv::Mat image(size, CV_8UC1, cv::Scalar(128));
+  for (int i = 0; i < size.area() / 60; ++i) {
+    const cv::Point corner(static_cast<int>(rng() % size.width), static_cast<int>(rng() % size.height));
+    const cv::Point extent(3 + static_cast<int>(rng() % 5), 8 + static_cast<int>(rng() % 13));
+    cv::rectangle(image, corner, corner + extent, cv::Scalar(static_cast<double>(rng() % 256)), cv::FILLED);
+  }
+  cv::GaussianBlur(image, image, cv::Size(0, 0), 0.9);
+  return image;
+}
+
+TEST(ShortSideCorners, NoBoardOnTexturedImages) {
+  const cv::Size size(1392, 512);
+  const BoardDetector detector;
+  for (const unsigned seed : {1u, 2u, 3u}) {
+    for (const auto& [name, image] :
+         {std::pair<std::string, cv::Mat>{"blobs", oneshot_calib::test::texture(size, seed)}, {"bars", bars(size, seed)}}) {
+      const std::vector<Board> detected = detector.detect(image);
+      std::printf("[ measured ] %s seed %u: %zu boards\n", name.c_str(), seed, detected.size());
+      EXPECT_TRUE(detected.empty()) << name << " seed " << seed << ": " << detected.size() << " false boards, the first "
+                                    << sizeText(detected.front());
+    }
+  }
+}
+
+}  // namespace
+}  // namespace oneshot_calib::core::test
