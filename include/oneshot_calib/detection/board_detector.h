@@ -10,9 +10,12 @@
 ///   edge_segments    -> connected same-class edge points, one segment per square side
 ///   corner_graph     -> X-junctions of four segments = corner candidates, linked into
 ///                       a grid graph through the segments they share
+///   short_side_corners -> candidates from the long sides' junctions where the short
+///                       sides leave no segments, linked across the short side
 ///   grid_assembler   -> integer grid coordinates, consistency checks, full rectangles
 ///   corner_refiner   -> RANSAC fit of each corner's two lines (local, curvature-aware),
-///                       intersection and its covariance
+///                       intersection and its covariance; short-side corners along
+///                       their long edge (symmetric_corner_locator)
 #include <memory>
 #include <vector>
 
