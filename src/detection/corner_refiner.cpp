@@ -384,6 +384,10 @@ bool CornerRefiner::refineAlongLongEdge(const CornerCandidate& c, RefinedCorner*
   const double lateral_px = std::clamp(0.4 * c.short_side_px, 1.0, 3.0);
   const double window_px = std::clamp(0.25 * long_length, 1.5, 3.0);
   const SymmetricCornerLocator locator(gradients_.smoothed, options_);
+  // A cheap look along the segments' own line first: most candidates that are no
+  // corner show no zero crossing there, and need no edge fit.
+  const LongEdge rough{start, t, cv::Point2d(-t.y, t.x)};
+  if (!locator.locate(rough, lateral_px, window_px, out)) return false;
   for (int pass = 0; pass < 2; ++pass) {
     EdgeFit fit;
     if (!fitEdge(before, after, position, t, &fit, ws)) return false;
