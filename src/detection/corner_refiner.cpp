@@ -36,26 +36,71 @@ struct ModelFit {
 using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
 using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>;
 
+/// Whether ldlt (of the symmetric k x k matrix A) has rcond() < min_rcond, without
+/// Eigen's estimator where a bound settles it. The estimate of ||A^-1||_1 is a norm
+/// ||A^-1 x||_1 / ||x||_1, so at most ||A^-1||_1 <= ||L^-T||_1 ||D^-1||_1 ||L^-1||_1 <=
+/// (1 + max |L_ij|)^(2(k - 1)) / min |D_i| (L unit lower triangular): a bound on
+/// ||A||_1 ||A^-1||_1 a hundred times below 1 / min_rcond means rcond() >= min_rcond.
+/// Only the rest (about none in practice) runs the estimator: the same answer, cheaper.
+bool illConditioned(const Eigen::LDLT<SmallMatrix>& ldlt, const SmallMatrix& A, double min_rcond) {
+  const int k = static_cast<int>(A.rows());
+  const SmallMatrix& ld = ldlt.matrixLDLT();
+  double l_max = 0.0, d_min = std::fabs(ld(0, 0)), a_norm = 0.0;
+  for (int j = 0; j < k; ++j) {
+    d_min = std::min(d_min, std::fabs(ld(j, j)));
+    double column = 0.0;
+    for (int i = 0; i < k; ++i) {
+      column += std::fabs(A(i, j));
+      if (i > j) l_max = std::max(l_max, std::fabs(ld(i, j)));
+    }
+    a_norm = std::max(a_norm, column);
+  }
+  double l_inverse_norm = 1.0;  // (1 + l_max)^(k - 1)
+  for (int i = 1; i < k; ++i) l_inverse_norm *= 1.0 + l_max;
+  const double condition_bound = a_norm * l_inverse_norm * l_inverse_norm / d_min;
+  if (condition_bound < 0.01 / min_rcond) return false;  // a NaN or infinite bound goes on to the estimate
+  return ldlt.rcond() < min_rcond;
+}
+
+/// The normal equations of a model of K terms through the points: AtA (symmetric,
+/// one sum per element of the lower triangle, mirrored) and Aty; returns the number of
+/// points. Sums in plain arrays of the compile-time size, in the order of the points.
+template <int K, typename Points>
+int normalEquations(const Points& points, const EdgeModel& model, SmallMatrix* AtA, SmallVector* Aty) {
+  double ata[K][K] = {}, aty[K] = {};
+  int n = 0;
+  double row[4];
+  points([&](double s, double d) {
+    model.basis(s, row);
+    for (int i = 0; i < K; ++i) {
+      aty[i] += row[i] * d;
+      for (int j = 0; j <= i; ++j) ata[i][j] += row[i] * row[j];
+    }
+    ++n;
+  });
+  AtA->resize(K, K);
+  Aty->resize(K);
+  for (int i = 0; i < K; ++i) {
+    (*Aty)(i) = aty[i];
+    for (int j = 0; j <= i; ++j) (*AtA)(i, j) = (*AtA)(j, i) = ata[i][j];
+  }
+  return n;
+}
+
 /// Least squares of the model through the points that points(visit) passes to
 /// visit(s, d), by its normal equations; the offset's variance only if with_variance.
 template <typename Points>
 bool leastSquares(const Points& points, const EdgeModel& model, bool with_variance, ModelFit* fit) {
   const int k = model.terms();
-  SmallMatrix AtA = SmallMatrix::Zero(k, k);
-  SmallVector Aty = SmallVector::Zero(k);
-  int n = 0;
+  SmallMatrix AtA;
+  SmallVector Aty;
+  const int n = k == 2   ? normalEquations<2>(points, model, &AtA, &Aty)
+                : k == 3 ? normalEquations<3>(points, model, &AtA, &Aty)
+                         : normalEquations<4>(points, model, &AtA, &Aty);
   double row[4];
-  points([&](double s, double d) {
-    model.basis(s, row);
-    for (int i = 0; i < k; ++i) {
-      Aty(i) += row[i] * d;
-      for (int j = 0; j < k; ++j) AtA(i, j) += row[i] * row[j];
-    }
-    ++n;
-  });
   if (n < k) return false;
   const Eigen::LDLT<SmallMatrix> ldlt(AtA);
-  if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) return false;
+  if (ldlt.info() != Eigen::Success || illConditioned(ldlt, AtA, 1e-12)) return false;
   const SmallVector x = ldlt.solve(Aty);
   fit->coeffs.setZero();
   fit->coeffs.head(k) = x;
@@ -83,6 +128,22 @@ double evaluate(const ModelFit& fit, const EdgeModel& model, double s) {
   double v = 0;
   for (int j = 0; j < model.terms(); ++j) v += fit.coeffs(j) * row[j];
   return v;
+}
+
+/// The float image's value at q, bilinear: what cv::getRectSubPix gives for a 1x1 patch,
+/// the same arithmetic in the same order where the four pixels lie inside the image
+/// (its own test), OpenCV's border handling elsewhere (in *patch).
+float sampleBilinear(const cv::Mat& image, const cv::Point2f& q, cv::Mat* patch) {
+  const int x = cvFloor(q.x), y = cvFloor(q.y);
+  if (x < 0 || x >= image.cols - 1 || y < 0 || y >= image.rows - 1) {
+    cv::getRectSubPix(image, cv::Size(1, 1), q, *patch);
+    return patch->at<float>(0, 0);
+  }
+  const float a = q.x - x, b = q.y - y;
+  const float a11 = (1.f - a) * (1.f - b), a12 = a * (1.f - b), a21 = (1.f - a) * b, a22 = a * b;
+  const float* top = image.ptr<float>(y) + x;
+  const float* bottom = image.ptr<float>(y + 1) + x;
+  return top[0] * a11 + top[1] * a12 + bottom[0] * a21 + bottom[1] * a22;
 }
 
 /// The (s, d) points of one RANSAC trial.
@@ -340,10 +401,7 @@ bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point
     return std::max(n > 0 ? 0.5 * sum / n : 0.0, min_reach_px);
   };
   const cv::Point2d dh = reach(c.left, c.right) * t_h, dv = reach(c.up, c.down) * t_v;
-  const auto at = [&](const cv::Point2d& q) {
-    cv::getRectSubPix(gradients_.smoothed, cv::Size(1, 1), cv::Point2f(q), *patch);
-    return static_cast<double>(patch->at<float>(0, 0));
-  };
+  const auto at = [&](const cv::Point2d& q) { return static_cast<double>(sampleBilinear(gradients_.smoothed, cv::Point2f(q), patch)); };
   const double tl = at(p - dh - dv), tr = at(p + dh - dv), bl = at(p - dh + dv), br = at(p + dh + dv);
   // positive: the top-left quadrant is dark, so TL and BR are dark, TR and BL bright.
   const double dark = c.positive ? std::max(tl, br) : std::max(tr, bl);
