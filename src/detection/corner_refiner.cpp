@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "oneshot_calib/detection/symmetric_corner_locator.h"
+
 namespace oneshot_calib::core {
 namespace {
 
@@ -432,6 +434,12 @@ bool CornerRefiner::refine(const CornerCandidate& candidate, RefinedCorner* out)
 }
 
 bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out, Workspace* ws) const {
+  // Short-side corners along their long edge; so are, first, corners across a short
+  // side whose short edge has one segment only (often a stray one); and corners across
+  // a short side whose edge fits fail.
+  if ((c.left < 0 && c.right < 0) || (c.up < 0 && c.down < 0)) return refineAlongLongEdge(c, out, ws);
+  const bool long_edge_first = c.short_side_px > 0.0 && ((c.left < 0) != (c.right < 0) || (c.up < 0) != (c.down < 0));
+  if (long_edge_first && refineAlongLongEdge(c, out, ws)) return true;
   cv::Point2d position = c.position_px;
   cv::Point2d t_h = direction(c.left) + direction(c.right);
   cv::Point2d t_v = direction(c.up) + direction(c.down);
@@ -439,12 +447,13 @@ bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out, Workspa
   t_v *= 1.0 / std::hypot(t_v.x, t_v.y);
   // Candidates whose quadrants contradict their sign already at the start (most
   // candidates that are no corner) are dropped before any fit.
-  if (!quadrantsAlternate(c, position, t_h, t_v, false, &ws->patch)) return false;
+  const auto along_long_edge = [&] { return !long_edge_first && c.short_side_px > 0.0 && refineAlongLongEdge(c, out, ws); };
+  if (!quadrantsAlternate(c, position, t_h, t_v, false, &ws->patch)) return along_long_edge();
   // Two passes: the second re-centres the local frames on the first estimate.
   for (int pass = 0; pass < 2; ++pass) {
     EdgeFit h, v;
     if (!fitEdge(c.left, c.right, position, t_h, &h, ws) || !fitEdge(c.up, c.down, position, t_v, &v, ws))
-      return false;
+      return along_long_edge();
     if (!intersect(h, v, position, out)) return false;
     position = out->position_px;
     t_h = h.t + h.b * h.n;
@@ -456,12 +465,14 @@ bool CornerRefiner::refine(const CornerCandidate& c, RefinedCorner* out, Workspa
   for (int s : {c.left, c.right, c.up, c.down})
     if (s >= 0) min_length = std::min(min_length, segments_[s].length_px);
   const cv::Point2d moved = out->position_px - c.position_px;
-  return std::hypot(moved.x, moved.y) <= std::max(2.0, 0.5 * min_length) &&
-         quadrantsAlternate(c, out->position_px, t_h, t_v, true, &ws->patch);
+  return (std::hypot(moved.x, moved.y) <= std::max(2.0, 0.5 * min_length) &&
+          quadrantsAlternate(c, out->position_px, t_h, t_v, true, &ws->patch)) ||
+         along_long_edge();
 }
 
 bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point2d& p, const cv::Point2d& t_h,
-                                       const cv::Point2d& t_v, bool with_margin, cv::Mat* patch) const {
+                                       const cv::Point2d& t_v, bool with_margin, cv::Mat* patch,
+                                       double min_reach_px) const {
   // Half a square side along each edge: the mean length of the edge's segments.
   const auto reach = [&](int a, int b) {
     double sum = 0;
@@ -471,7 +482,7 @@ bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point
         sum += segments_[s].length_px;
         ++n;
       }
-    return 0.5 * sum / n;
+    return std::max(n > 0 ? 0.5 * sum / n : 0.0, min_reach_px);
   };
   const cv::Point2d dh = reach(c.left, c.right) * t_h, dv = reach(c.up, c.down) * t_v;
   const auto at = [&](const cv::Point2d& q) { return static_cast<double>(sampleBilinear(gradients_.smoothed, cv::Point2f(q), patch)); };
@@ -481,6 +492,55 @@ bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point
   const double bright = c.positive ? std::min(tr, bl) : std::min(tl, br);
   const double range = std::max({tl, tr, bl, br}) - std::min({tl, tr, bl, br});
   return bright - dark > (with_margin ? std::max(options_.min_gradient, 0.25 * range) : 0.0);
+}
+
+bool CornerRefiner::refineAlongLongEdge(const CornerCandidate& c, RefinedCorner* out, Workspace* ws) const {
+  if (!options_.short_side_corners || c.short_side_px <= 0.0) return false;
+  const auto mean_length = [&](int a, int b) {
+    return a >= 0 && b >= 0 ? 0.5 * (segments_[a].length_px + segments_[b].length_px) : 0.0;
+  };
+  const double h_length = mean_length(c.left, c.right), v_length = mean_length(c.up, c.down);
+  if (h_length == 0.0 && v_length == 0.0) return false;
+  const bool long_is_v = v_length >= h_length;
+  const int before = long_is_v ? c.up : c.left, after = long_is_v ? c.down : c.right;
+  const double long_length = std::max(h_length, v_length);
+  cv::Point2d t = direction(before) + direction(after);
+  t *= 1.0 / std::hypot(t.x, t.y);
+  // The quadrants half the short side across the long edge (whatever segments the
+  // short edge has), the short edge taken perpendicular to the long one.
+  CornerCandidate long_only = c;
+  (long_is_v ? long_only.left : long_only.up) = -1;
+  (long_is_v ? long_only.right : long_only.down) = -1;
+  const auto across = [&](const cv::Point2d& d) { return long_is_v ? cv::Point2d(d.y, -d.x) : cv::Point2d(-d.y, d.x); };
+  const auto alternate = [&](const cv::Point2d& p, const cv::Point2d& d, bool with_margin) {
+    const double reach_px = 0.5 * c.short_side_px;
+    return long_is_v ? quadrantsAlternate(long_only, p, across(d), d, with_margin, &ws->patch, reach_px)
+                     : quadrantsAlternate(long_only, p, d, across(d), with_margin, &ws->patch, reach_px);
+  };
+  // From the long edge's junction: a stray short segment may have moved the candidate.
+  const cv::Point2d start = 0.5 * (segments_[before].end_px + segments_[after].start_px);
+  cv::Point2d position = start;
+  if (!alternate(position, t, false)) return false;
+  // D sampled inside the squares beside the long edge, clear of the next long edge;
+  // the search along it within a quarter of the long square.
+  const double lateral_px = std::clamp(0.4 * c.short_side_px, 1.0, 3.0);
+  const double window_px = std::clamp(0.25 * long_length, 1.5, 3.0);
+  const SymmetricCornerLocator locator(gradients_.smoothed, options_);
+  // A cheap look along the segments' own line first: most candidates that are no
+  // corner show no zero crossing there, and need no edge fit.
+  const LongEdge rough{start, t, cv::Point2d(-t.y, t.x)};
+  if (!locator.locate(rough, lateral_px, window_px, out)) return false;
+  for (int pass = 0; pass < 2; ++pass) {
+    EdgeFit fit;
+    if (!fitEdge(before, after, position, t, &fit, ws)) return false;
+    const LongEdge edge{fit.origin, fit.t, fit.n, fit.a, fit.b, fit.c, fit.var_a};
+    if (!locator.locate(edge, lateral_px, window_px, out)) return false;
+    position = out->position_px;
+    t = fit.t + fit.b * fit.n;
+    t *= 1.0 / std::hypot(t.x, t.y);
+  }
+  const cv::Point2d moved = out->position_px - start;
+  return std::hypot(moved.x, moved.y) <= std::max(2.0, 0.5 * c.short_side_px) && alternate(position, t, true);
 }
 
 cv::Point2d CornerRefiner::direction(int segment) const {

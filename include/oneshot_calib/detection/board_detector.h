@@ -10,9 +10,12 @@
 ///   edge_segments    -> connected same-class edge points, one segment per square side
 ///   corner_graph     -> X-junctions of four segments = corner candidates, linked into
 ///                       a grid graph through the segments they share
+///   short_side_corners -> candidates from the long sides' junctions where the short
+///                       sides leave no segments, linked across the short side
 ///   grid_assembler   -> integer grid coordinates, consistency checks, full rectangles
 ///   corner_refiner   -> RANSAC fit of each corner's two lines (local, curvature-aware),
-///                       intersection and its covariance
+///                       intersection and its covariance; short-side corners along
+///                       their long edge (symmetric_corner_locator)
 #include <memory>
 #include <vector>
 
@@ -59,6 +62,15 @@ struct DetectorOptions {
   /// Measured against rendered truth, docs/detector.md.
   double edge_noise_correlation = 4.0;
   double edge_model_error_px = 0.012;
+  /// Corners of squares too small along one axis for their short sides' segments
+  /// (short_side_corners.h): candidates from junctions of the long sides alone, linked
+  /// to the junctions on the neighbouring parallel long edges at most
+  /// max_short_side_ratio times the long side (the segments' mean length plus the
+  /// junction's gap) away, and located along
+  /// their long edge by the intensity's point symmetry (symmetric_corner_locator.h),
+  /// as are corners whose short edge's fit fails.
+  bool short_side_corners = true;
+  double max_short_side_ratio = 1.0;
   /// Replace corners that disagree with their row and column neighbours by the
   /// grid's prediction (grid_consistency.h).
   bool repair_grid_outliers = true;
