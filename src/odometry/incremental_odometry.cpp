@@ -16,7 +16,9 @@ const OdometryBackEndOptions& checked(const OdometryBackEndOptions& options) {
 }  // namespace
 
 IncrementalOdometry::IncrementalOdometry(const RectifiedStereoCamera& camera, const OdometryBackEndOptions& options)
-    : camera_(camera), options_(checked(options)), estimator_(camera, options) {}
+    : camera_(camera), options_(checked(options)), estimator_(camera, options) {
+  if (options.window_frames >= 2) window_.emplace(camera, options);
+}
 
 OdometryStep IncrementalOdometry::add(const TrackedFrame& frame) {
   OdometryStep step;
@@ -29,6 +31,11 @@ OdometryStep IncrementalOdometry::add(const TrackedFrame& frame) {
     step.inliers = motion.inliers;
     step.valid = motion.valid;
     T_0_prev_ = T_0_prev_ * last_motion_.inverse();
+  }
+  if (window_) {
+    const std::deque<Eigen::Isometry3d>& window = window_->add(frame, T_0_prev_);
+    T_0_prev_ = window.back();
+    step.refined_T_0.assign(window.begin(), window.end() - 1);
   }
   step.T_0_k = T_0_prev_;
   previous_ = frame;

@@ -7,6 +7,8 @@
 #include <ceres/ceres.h>
 #include <opencv2/calib3d.hpp>
 
+#include "oneshot_calib/odometry/refinement_solve.h"
+#include "oneshot_calib/odometry/robust_reprojection_loss.h"
 #include "oneshot_calib/odometry/stereo_reprojection_error.h"
 
 namespace oneshot_calib::core {
@@ -18,15 +20,6 @@ int samplesNeeded(double confidence, int inliers, int points) {
   if (clean >= 1.0) return 1;
   if (clean <= 0.0) return std::numeric_limits<int>::max();
   return static_cast<int>(std::ceil(std::log(1.0 - confidence) / std::log(1.0 - clean)));
-}
-
-Eigen::Isometry3d fromMotionBlock(const double* motion) {
-  Eigen::Matrix3d R;
-  ceres::AngleAxisToRotationMatrix(motion, ceres::ColumnMajorAdapter3x3(R.data()));
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R;
-  T.translation() = Eigen::Vector3d(motion[3], motion[4], motion[5]);
-  return T;
 }
 
 }  // namespace
@@ -58,28 +51,15 @@ Eigen::Isometry3d MotionEstimator::refine(const Eigen::Isometry3d& initial,
                                           const std::vector<StereoObservation>& next,
                                           const std::vector<int>& points) const {
   double motion[6];
-  const Eigen::Matrix3d R = initial.linear();
-  ceres::RotationMatrixToAngleAxis(ceres::ColumnMajorAdapter3x3(R.data()), motion);
-  for (int i = 0; i < 3; ++i) motion[3 + i] = initial.translation()[i];
-  // Huber within, then Tukey's biweight over the Huber cost, saturating where the
-  // reprojection error reaches outlier_px: every point's weight falls smoothly to 0 there.
-  const double huber_px = options_.huber_px, outlier_px = std::max(options_.outlier_px, options_.huber_px);
-  ceres::HuberLoss huber(huber_px);
-  ceres::TukeyLoss tukey(std::sqrt(2.0 * huber_px * outlier_px - huber_px * huber_px));
-  ceres::ComposedLoss loss(&tukey, ceres::DO_NOT_TAKE_OWNERSHIP, &huber, ceres::DO_NOT_TAKE_OWNERSHIP);
+  toMotionBlock(initial, motion);
+  RobustReprojectionLoss loss(options_.huber_px, options_.outlier_px);
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
   for (const int i : points) {
-    problem.AddResidualBlock(StereoReprojectionError::Create(camera_, X_prev_m[i], next[i]), &loss, motion);
+    problem.AddResidualBlock(StereoReprojectionError::Create(camera_, X_prev_m[i], next[i]), loss.get(), motion);
   }
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
-  solver.max_num_iterations = options_.refinement_iterations;
-  solver.num_threads = 1;
-  solver.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
+  solveRefinement(&problem, ceres::DENSE_QR, options_.refinement_iterations);
   return fromMotionBlock(motion);
 }
 

@@ -13,6 +13,10 @@ OdometryResult OdometryBackEnd::run(const TrackSet& tracks) const {
   for (const TrackedFrame& frame : tracks.frames) {
     const bool first = odometry.frames() == 0;
     const OdometryStep step = odometry.add(frame);
+    const size_t refined = step.refined_T_0.size();
+    for (size_t j = 0; j < refined; ++j) {
+      result.poses[result.poses.size() - refined + j] = step.refined_T_0[j].matrix();
+    }
     result.poses.push_back(step.T_0_k.matrix());
     if (first) continue;
     result.inliers.push_back(step.inliers);

@@ -1,6 +1,7 @@
 #include "oneshot_calib/odometry/odometry_front_end.h"
 
 #include <algorithm>
+#include <ctime>
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/odometry/feature_detector.h"
@@ -9,13 +10,24 @@
 #include "oneshot_calib/odometry/temporal_tracker.h"
 
 namespace oneshot_calib::core {
+namespace {
+
+/// Adds the CPU time since *start to *total (when given) [ms]; resets *start to now.
+void lap(std::clock_t* start, double* total) {
+  const std::clock_t now = std::clock();
+  if (total != nullptr) *total += 1e3 * static_cast<double>(now - *start) / CLOCKS_PER_SEC;
+  *start = now;
+}
+
+}  // namespace
 
 OdometryFrontEnd::OdometryFrontEnd(const OdometryFrontEndOptions& options) : options_(options) {
   checkOptions(options);
   if (options.patch_size_px % 2 == 0) throw InvalidInputError("option patch_size_px must be odd");
 }
 
-TrackedFrame OdometryFrontEnd::process(const cv::Mat& left_rect, const cv::Mat& right_rect) {
+TrackedFrame OdometryFrontEnd::process(const cv::Mat& left_rect, const cv::Mat& right_rect,
+                                       OdometryFrontEndTimings* timings) {
   if (left_rect.type() != CV_8UC1 || right_rect.type() != CV_8UC1 || left_rect.size() != right_rect.size() ||
       left_rect.empty()) {
     throw InvalidInputError("odometry front end: both images must be 8-bit grey of one size");
@@ -26,6 +38,7 @@ TrackedFrame OdometryFrontEnd::process(const cv::Mat& left_rect, const cv::Mat& 
                             "x" + std::to_string(size_px_.height) + " px");
   }
   size_px_ = left_rect.size();
+  std::clock_t clock = std::clock();
   const TemporalTracker tracker(options_);
   std::vector<cv::Mat> pyramid = tracker.pyramid(left_rect);
   std::vector<cv::Point2f> positions;
@@ -40,11 +53,13 @@ TrackedFrame OdometryFrontEnd::process(const cv::Mat& left_rect, const cv::Mat& 
     }
     tracks_ = std::move(kept);
   }
+  lap(&clock, timings ? &timings->tracking_ms : nullptr);
   positions.clear();
   for (const Track& track : tracks_) positions.push_back(track.left_px);
   for (const cv::Point2f& corner : FeatureDetector(options_).detect(left_rect, positions)) {
     tracks_.push_back({next_id_++, corner, std::nullopt});
   }
+  lap(&clock, timings ? &timings->detection_ms : nullptr);
   const StereoMatcher matcher(options_);
   // Where new features' rows are searched from: the tracks' median row offset; when no
   // track has one (the first frame), the median of every feature's match over all
@@ -77,6 +92,7 @@ TrackedFrame OdometryFrontEnd::process(const cv::Mat& left_rect, const cv::Mat& 
   }
   tracks_ = std::move(matched);
   previous_pyramid_ = std::move(pyramid);
+  lap(&clock, timings ? &timings->matching_ms : nullptr);
   return frame;
 }
 

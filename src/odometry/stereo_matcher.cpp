@@ -60,6 +60,20 @@ std::vector<float> StereoMatcher::rowScores(const cv::Mat& from, const cv::Mat& 
   }
   const double template_variance = template_sum2 - static_cast<double>(template_sum) * template_sum / n;
   if (!(template_variance > 0.0)) return scores;
+  // cross[j]: the patch's products with the j-th searched patch, one template pixel at
+  // a time over every j (a loop the compiler vectorises; integer sums, exact).
+  const int searched = max_disparity + 1;
+  std::vector<int> cross(static_cast<size_t>(searched), 0);
+  int* const cross_j = cross.data();
+  for (int r = -half; r <= half; ++r) {
+    const unsigned char* row_to = to.ptr<unsigned char>(v_to + r) + x0;
+    const unsigned char* row_from = from.ptr<unsigned char>(v + r) + u - half;
+    for (int c = 0; c < patch; ++c) {
+      const int f = row_from[c];
+      const unsigned char* t = row_to + c;
+      for (int j = 0; j < searched; ++j) cross_j[j] += f * t[j];
+    }
+  }
   int window_sum = 0, window_sum2 = 0;
   for (int c = 0; c < patch; ++c) {
     window_sum += column_sum[static_cast<size_t>(c)];
@@ -70,14 +84,8 @@ std::vector<float> StereoMatcher::rowScores(const cv::Mat& from, const cv::Mat& 
       window_sum += column_sum[static_cast<size_t>(j + patch - 1)] - column_sum[static_cast<size_t>(j - 1)];
       window_sum2 += column_sum2[static_cast<size_t>(j + patch - 1)] - column_sum2[static_cast<size_t>(j - 1)];
     }
-    int cross = 0;
-    for (int r = -half; r <= half; ++r) {
-      const unsigned char* row_to = to.ptr<unsigned char>(v_to + r) + x0 + j;
-      const unsigned char* row_from = from.ptr<unsigned char>(v + r) + u - half;
-      for (int c = 0; c < patch; ++c) cross += row_from[c] * row_to[c];
-    }
     const double variance = window_sum2 - static_cast<double>(window_sum) * window_sum / n;
-    const double covariance = cross - static_cast<double>(template_sum) * window_sum / n;
+    const double covariance = cross_j[j] - static_cast<double>(template_sum) * window_sum / n;
     if (variance > 0.0) {
       scores[static_cast<size_t>(j)] = static_cast<float>(covariance / std::sqrt(template_variance * variance));
     }

@@ -17,6 +17,7 @@
 #include "oneshot_calib/io/kitti_calibration.h"
 #include "oneshot_calib/odometry/odometry_back_end.h"
 #include "oneshot_calib/odometry/odometry_metric.h"
+#include "oneshot_calib/odometry/odometry_options_schema.h"
 #include "oneshot_calib/odometry/track_converter.h"
 #include "oneshot_calib/simulation/synthetic_tracks.h"
 #include "support/command_line.h"
@@ -30,7 +31,8 @@ using namespace oneshot_calib;
 namespace {
 
 tools::ToolUsage usage() {
-  tools::ToolUsage usage("benchmark_odometry [--frames N] [--seed S] [--drive DIR] [--drive-frames N]",
+  tools::ToolUsage usage("benchmark_odometry [--frames N] [--seed S] [--drive DIR] [--drive-frames N] "
+                         "[--NAME VALUE ...]",
                          "Accuracy (KITTI metric) and speed of the stereo odometry under the true and mis-set\n"
                          "calibrations, against an OpenCV baseline; with --drive also on rendered images and the\n"
                          "cached back end against full runs. Single thread (cv::setNumThreads(1)).");
@@ -38,7 +40,9 @@ tools::ToolUsage usage() {
       .option("seed", "S", "seed of the synthetic tracks", "1")
       .option("drive", "DIR",
               "a synth_drive folder (image_00/data, image_01/data, poses.txt, true_calib_cam_to_cam.txt)")
-      .option("drive-frames", "N", "use the drive's first N frames", "all");
+      .option("drive-frames", "N", "use the drive's first N frames", "all")
+      .options("front end options", core::OdometryFrontEndOptions())
+      .options("back end options", core::OdometryBackEndOptions());
   return usage;
 }
 
@@ -101,19 +105,19 @@ struct CachedRun {
 };
 
 CachedRun cachedRun(const core::TrackSet& reference_tracks, const core::StereoCalibration& reference,
-                    const Candidate& candidate) {
+                    const Candidate& candidate, const core::OdometryBackEndOptions& options) {
   CachedRun run;
   const double frames = static_cast<double>(std::max<size_t>(1, reference_tracks.frames.size()));
   double start = tools::processCpuMs();
   run.tracks = core::TrackConverter(reference, candidate.calibration).convert(reference_tracks);
   run.convert_ms = (tools::processCpuMs() - start) / frames;
   start = tools::processCpuMs();
-  run.result = core::OdometryBackEnd().run(run.tracks);
+  run.result = core::OdometryBackEnd(options).run(run.tracks);
   run.back_end_ms = (tools::processCpuMs() - start) / frames;
   return run;
 }
 
-void syntheticTable(int frames, std::uint64_t seed) {
+void syntheticTable(int frames, std::uint64_t seed, const core::OdometryBackEndOptions& back_options) {
   core::StereoCalibration truth;
   truth.rig = core::StereoRig::kitti_2011_09_26();
   truth.rectification = core::computeRectification(truth.rig);
@@ -126,7 +130,7 @@ void syntheticTable(int frames, std::uint64_t seed) {
   std::printf("| calibration | t_err [%%] | r_err [deg/100m] | OpenCV t_err [%%] | OpenCV r_err [deg/100m] | "
               "conversion [ms/frame] | back end [ms/frame] |\n|---|---|---|---|---|---|---|\n");
   for (const Candidate& candidate : candidates(truth, false)) {
-    const CachedRun run = cachedRun(drive.tracks, truth, candidate);
+    const CachedRun run = cachedRun(drive.tracks, truth, candidate, back_options);
     const Errors ours = errorsOf(drive.truth, run.result.poses);
     const Errors opencv = errorsOf(drive.truth, tools::opencvOdometry(run.tracks));
     std::printf("| %s | %.3f | %.4f | %.3f | %.4f | %.3f | %.3f |\n", candidate.name.c_str(), ours.t_percent,
@@ -140,7 +144,8 @@ double differencePercent(double cached, double full) {
   return full > 0.0 ? 100.0 * std::abs(cached - full) / full : 0.0;
 }
 
-void driveTables(const fs::path& dir, int max_frames) {
+void driveTables(const fs::path& dir, int max_frames, const core::OdometryFrontEndOptions& front_options,
+                 const core::OdometryBackEndOptions& back_options) {
   const core::StereoCalibration truth = core::readKittiCalibration((dir / "true_calib_cam_to_cam.txt").string()).stereo;
   core::PoseSequence ground_truth = core::readPoseFile((dir / "poses.txt").string());
   std::vector<tools::ImagePairPaths> files = tools::numberedFramePairs((dir / "image_00" / "data").string(),
@@ -153,25 +158,28 @@ void driveTables(const fs::path& dir, int max_frames) {
   const auto track = [&](const core::StereoCalibration& calibration, tools::SequenceTiming* timing) {
     tools::StereoFrameSource source(files);
     const core::StereoRectifier rectifier(calibration);
-    return tools::trackSequence(source, &rectifier, calibration.rectification, core::OdometryFrontEndOptions(), true,
-                                timing);
+    return tools::trackSequence(source, &rectifier, calibration.rectification, front_options, true, timing);
   };
   tools::SequenceTiming timing;
   const core::TrackSet reference = track(truth, &timing);
   const double frames = static_cast<double>(files.size());
   std::printf("## Drive %s: %zu frames, %.0f features a frame\n\n", dir.string().c_str(), files.size(),
               featuresPerFrame(reference));
-  std::printf("front end (rectification + features): %.2f ms a frame CPU, %.2f ms wall; reading images %.2f ms\n\n",
+  std::printf("front end (rectification + features): %.2f ms a frame CPU, %.2f ms wall; reading images %.2f ms\n",
               timing.front_end_cpu_ms / frames, timing.front_end_ms / frames, timing.read_ms / frames);
+  std::printf("of which CPU a frame: rectification %.2f ms, tracking (pyramid + KLT) %.2f ms, new corners %.2f ms, "
+              "stereo matching %.2f ms\n\n",
+              timing.rectification_cpu_ms / frames, timing.stages.tracking_ms / frames,
+              timing.stages.detection_ms / frames, timing.stages.matching_ms / frames);
   std::printf("| calibration | full t_err [%%] | full r_err [deg/100m] | cached t_err [%%] | cached r_err "
               "[deg/100m] | t diff [%%] | r diff [%%] | OpenCV t_err [%%] | OpenCV r_err [deg/100m] | conversion + "
               "back end [ms/frame] |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Candidate& candidate : candidates(truth, true)) {
-    const CachedRun cached = cachedRun(reference, truth, candidate);
+    const CachedRun cached = cachedRun(reference, truth, candidate, back_options);
     tools::SequenceTiming full_timing;
     const core::TrackSet full_tracks =
         candidate.name == "true" ? reference : track(candidate.calibration, &full_timing);
-    const Errors full = errorsOf(ground_truth, core::OdometryBackEnd().run(full_tracks).poses);
+    const Errors full = errorsOf(ground_truth, core::OdometryBackEnd(back_options).run(full_tracks).poses);
     const Errors fast = errorsOf(ground_truth, cached.result.poses);
     const Errors opencv = errorsOf(ground_truth, tools::opencvOdometry(cached.tracks));
     std::printf("| %s | %.3f | %.4f | %.3f | %.4f | %.1f | %.1f | %.3f | %.4f | %.3f |\n", candidate.name.c_str(),
@@ -185,8 +193,14 @@ void driveTables(const fs::path& dir, int max_frames) {
 
 int run(const tools::CommandLine& args) {
   cv::setNumThreads(1);
-  syntheticTable(args.integer("frames", 500, 20), static_cast<std::uint64_t>(args.integer("seed", 1, 0)));
-  if (args.has("drive")) driveTables(args.value("drive"), args.integer("drive-frames", 0, 2));
+  core::OdometryFrontEndOptions front_options;
+  core::OdometryBackEndOptions back_options;
+  args.apply(&front_options);
+  args.apply(&back_options);
+  syntheticTable(args.integer("frames", 500, 20), static_cast<std::uint64_t>(args.integer("seed", 1, 0)), back_options);
+  if (args.has("drive")) {
+    driveTables(args.value("drive"), args.integer("drive-frames", 0, 2), front_options, back_options);
+  }
   return tools::kExitSuccess;
 }
 

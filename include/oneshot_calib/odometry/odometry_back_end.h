@@ -21,6 +21,8 @@ struct OdometryBackEndOptions {
   double huber_px = 1.0;             ///< Huber loss scale of the refinement [px]
   double outlier_px = 4.5;           ///< the refinement's weight of a point falls smoothly to 0 at this error [px]
   int refinement_iterations = 10;    ///< Ceres iterations of the refinement
+  int window_frames = 0;             ///< poses of the last N frames refined jointly at every frame (0 or 1: off)
+  int window_iterations = 5;         ///< Ceres iterations of the sliding-window refinement
   int seed = 1;                      ///< RANSAC's random seed (runs are repeatable)
 };
 

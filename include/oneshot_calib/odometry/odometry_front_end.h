@@ -32,6 +32,14 @@ struct OdometryFrontEndOptions {
   double max_forward_backward_px = 0.5;    ///< forward-backward KLT disagreement that ends a track [px]
 };
 
+/// CPU time of the front end's stages, added up over process() calls [ms]: std::clock,
+/// the process's CPU time, so a stage's own cost when the caller runs one thread.
+struct OdometryFrontEndTimings {
+  double tracking_ms = 0.0;   ///< image pyramid and KLT forward and backward (temporal_tracker.h)
+  double detection_ms = 0.0;  ///< new corners (feature_detector.h)
+  double matching_ms = 0.0;   ///< stereo matches (stereo_matcher.h)
+};
+
 class OdometryFrontEnd {
  public:
   /// Throws InvalidInputError for options out of range.
@@ -39,7 +47,9 @@ class OdometryFrontEnd {
 
   /// The next frame: both images rectified, CV_8UC1, the size of the first frame's.
   /// Returns its features, sorted by track id. Throws InvalidInputError otherwise.
-  TrackedFrame process(const cv::Mat& left_rect, const cv::Mat& right_rect);
+  /// With `timings`, each stage's CPU time is added to it.
+  TrackedFrame process(const cv::Mat& left_rect, const cv::Mat& right_rect,
+                       OdometryFrontEndTimings* timings = nullptr);
 
  private:
   struct Track {

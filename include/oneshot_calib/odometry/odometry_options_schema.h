@@ -25,6 +25,12 @@ IfOptionsOf<Options, OdometryBackEndOptions> forEachOption(Options& options, Vis
         options.outlier_px);
   visit(OptionSpec{"refinement_iterations", "", "Ceres iterations of the motion refinement", 0.0, 1000.0},
         options.refinement_iterations);
+  visit(OptionSpec{"window_frames", "",
+                   "poses of the last N frames refined jointly at every frame, the oldest held fixed (0 or 1: off)",
+                   0.0, 50.0},
+        options.window_frames);
+  visit(OptionSpec{"window_iterations", "", "Ceres iterations of the sliding-window refinement", 1.0, 1000.0},
+        options.window_iterations);
   visit(OptionSpec{"seed", "", "RANSAC's random seed (runs are repeatable)", 0.0, 2147483647.0}, options.seed);
 }
 

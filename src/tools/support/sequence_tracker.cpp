@@ -38,7 +38,8 @@ core::TrackSet trackSequence(StereoFrameSource& source, const core::StereoRectif
       left_rect = left;
       right_rect = right;
     }
-    tracks.frames.push_back(front_end.process(left_rect, right_rect));
+    timing->rectification_cpu_ms += processCpuMs() - cpu_start;
+    tracks.frames.push_back(front_end.process(left_rect, right_rect, &timing->stages));
     timing->front_end_ms += msSince(start);
     timing->front_end_cpu_ms += processCpuMs() - cpu_start;
     if (bar) bar->update(i + 1);

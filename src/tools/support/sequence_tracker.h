@@ -13,6 +13,8 @@ struct SequenceTiming {
   double read_ms = 0.0;           ///< reading and decoding the images, all frames, wall time [ms]
   double front_end_ms = 0.0;      ///< rectification and front end, all frames, wall time [ms]
   double front_end_cpu_ms = 0.0;  ///< the same in CPU time of the process (all threads) [ms]
+  double rectification_cpu_ms = 0.0;     ///< of that, the rectification (CPU, all frames) [ms]
+  core::OdometryFrontEndTimings stages;  ///< and the front end's stages (CPU, all frames)
 };
 
 /// The track set of the sequence, its header the reference rectification (its size, or
