@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,10 @@ tools::ToolUsage usage() {
       .option("drive", "DIR",
               "a synth_drive folder (image_00/data, image_01/data, poses.txt, true_calib_cam_to_cam.txt)")
       .option("drive-frames", "N", "use the drive's first N frames", "all")
+      .option("candidates", "I,J,...",
+              "with --drive, only these rows of the drive's table (0 the truth, in the table's order; e.g. to\n"
+              "split it over processes)",
+              "all")
       .options("front end options", core::OdometryFrontEndOptions())
       .options("back end options", core::OdometryBackEndOptions());
   return usage;
@@ -144,8 +150,24 @@ double differencePercent(double cached, double full) {
   return full > 0.0 ? 100.0 * std::abs(cached - full) / full : 0.0;
 }
 
-void driveTables(const fs::path& dir, int max_frames, const core::OdometryFrontEndOptions& front_options,
-                 const core::OdometryBackEndOptions& back_options) {
+/// The rows of --candidates (`text`: indices of the drive table's rows), all when empty.
+std::vector<bool> selectedRows(const std::string& text, size_t rows) {
+  if (text.empty()) return std::vector<bool>(rows, true);
+  std::vector<bool> selected(rows, false);
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) {
+    char* end = nullptr;
+    const long row = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || row < 0 || row >= static_cast<long>(rows)) {
+      throw tools::UsageError("--candidates: '" + item + "' is no row index 0.." + std::to_string(rows - 1));
+    }
+    selected[static_cast<size_t>(row)] = true;
+  }
+  return selected;
+}
+
+void driveTables(const fs::path& dir, int max_frames, const std::string& rows_text,
+                 const core::OdometryFrontEndOptions& front_options, const core::OdometryBackEndOptions& back_options) {
   const core::StereoCalibration truth = core::readKittiCalibration((dir / "true_calib_cam_to_cam.txt").string()).stereo;
   core::PoseSequence ground_truth = core::readPoseFile((dir / "poses.txt").string());
   std::vector<tools::ImagePairPaths> files = tools::numberedFramePairs((dir / "image_00" / "data").string(),
@@ -174,7 +196,12 @@ void driveTables(const fs::path& dir, int max_frames, const core::OdometryFrontE
   std::printf("| calibration | full t_err [%%] | full r_err [deg/100m] | cached t_err [%%] | cached r_err "
               "[deg/100m] | t diff [%%] | r diff [%%] | OpenCV t_err [%%] | OpenCV r_err [deg/100m] | conversion + "
               "back end [ms/frame] |\n|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const Candidate& candidate : candidates(truth, true)) {
+  std::fflush(stdout);
+  const std::vector<Candidate> list = candidates(truth, true);
+  const std::vector<bool> rows = selectedRows(rows_text, list.size());
+  for (size_t row = 0; row < list.size(); ++row) {
+    if (!rows[row]) continue;
+    const Candidate& candidate = list[row];
     const CachedRun cached = cachedRun(reference, truth, candidate, back_options);
     tools::SequenceTiming full_timing;
     const core::TrackSet full_tracks =
@@ -187,6 +214,7 @@ void driveTables(const fs::path& dir, int max_frames, const core::OdometryFrontE
                 differencePercent(fast.t_percent, full.t_percent),
                 differencePercent(fast.r_deg_per_100m, full.r_deg_per_100m), opencv.t_percent, opencv.r_deg_per_100m,
                 cached.convert_ms + cached.back_end_ms);
+    std::fflush(stdout);
   }
   std::printf("\n");
 }
@@ -198,8 +226,10 @@ int run(const tools::CommandLine& args) {
   args.apply(&front_options);
   args.apply(&back_options);
   syntheticTable(args.integer("frames", 500, 20), static_cast<std::uint64_t>(args.integer("seed", 1, 0)), back_options);
+  std::fflush(stdout);
   if (args.has("drive")) {
-    driveTables(args.value("drive"), args.integer("drive-frames", 0, 2), front_options, back_options);
+    driveTables(args.value("drive"), args.integer("drive-frames", 0, 2), args.valueOr("candidates", ""),
+                front_options, back_options);
   }
   return tools::kExitSuccess;
 }

@@ -20,10 +20,10 @@ OdometryBackEndOptions withWindow(int frames) {
   return options;
 }
 
-/// A noisy drive: 0.5 px on every coordinate, 5 % outliers.
-SyntheticTracks noisyDrive(std::uint64_t seed) {
+/// A noisy drive: 0.5 px on every coordinate, 5 % outliers; 120 m (segments of 100 m).
+SyntheticTracks noisyDrive(std::uint64_t seed, int frames = 120) {
   SyntheticTrackOptions options;
-  options.frames = 150;
+  options.frames = frames;
   options.noise_px = 0.5;
   options.seed = seed;
   return makeSyntheticTracks(test::kittiRigCalibration(), options);
@@ -44,13 +44,13 @@ TEST(SlidingWindowRefiner, ReducesTheErrorOfNoisyTracks) {
 }
 
 TEST(SlidingWindowRefiner, IsRepeatable) {
-  const SyntheticTracks drive = noisyDrive(3);
+  const SyntheticTracks drive = noisyDrive(3, 30);
   const OdometryBackEnd back_end(withWindow(4));
   EXPECT_EQ(back_end.run(drive.tracks).poses, back_end.run(drive.tracks).poses);
 }
 
 TEST(SlidingWindowRefiner, HoldsTheOldestPoseAndMovesTheOthers) {
-  const SyntheticTracks drive = noisyDrive(3);
+  const SyntheticTracks drive = noisyDrive(3, 5);
   const RectifiedStereoCamera camera = RectifiedStereoCamera::fromTracks(drive.tracks);
   SlidingWindowRefiner window(camera, withWindow(3));
   // Poses off the truth by 0.2 m (frames 1, 2): the window pulls them back; frame 0 stays.
