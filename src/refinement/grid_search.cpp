@@ -57,7 +57,7 @@ class Search {
     const long n_px = static_cast<long>(std::floor(options.range_px / options.step_px + 1e-9));
     const long n_mm = static_cast<long>(std::floor(options.baseline_range_mm / options.baseline_step_mm + 1e-9));
     limits_ = {n_px, n_px, n_px, n_mm};
-    units_ = {options.step_px, options.step_px, options.step_px, options.baseline_step_mm * 1e-3};
+    units_ = gridSteps(options);
   }
 
   GridSearchOutcome run() {
@@ -122,9 +122,9 @@ class Search {
     }
   }
 
-  /// Runs one batch and moves best_ to its best valid candidate; ties (the metric keeps
-  /// the devkit's float resolution) go to the other objective, then to the candidate
-  /// nearest the current best.
+  /// Runs one batch and moves best_ to its best valid candidate: the least objective,
+  /// those within tie_tolerance of it tied; ties go to the other objective, then to the
+  /// candidate nearest the current best.
   void batch(const std::string& name, const std::vector<Offsets>& points, SearchObjective objective) {
     std::vector<Candidate> candidates;
     for (const Offsets& p : points) candidates.push_back(candidate(p));
@@ -135,23 +135,30 @@ class Search {
     outcome_.batches.push_back(name);
     const SearchObjective other =
         objective == SearchObjective::r_err ? SearchObjective::t_err : SearchObjective::r_err;
-    double best_value = std::numeric_limits<double>::infinity(), best_other = best_value;
-    long best_distance = 0;
-    const Offsets previous = best_;
-    bool found = false;
+    std::vector<size_t> valid;
+    double least = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < results.size(); ++i) {
       const std::string text = candidates[i].text();
       if (!results_.count(text)) order_.push_back(text);
       results_[text] = results[i];
-      if (results[i].failed()) continue;
+      if (results[i].failed() || !std::isfinite(objectiveValue(results[i], objective))) continue;
+      valid.push_back(i);
+      least = std::min(least, objectiveValue(results[i], objective));
+    }
+    const double tied_below = least + options_.tie_tolerance * std::fabs(least);
+    double best_other = std::numeric_limits<double>::infinity(), best_value = best_other;
+    long best_distance = 0;
+    const Offsets previous = best_;
+    bool found = false;
+    for (const size_t i : valid) {
       const double value = objectiveValue(results[i], objective);
+      if (value > tied_below) continue;
       const double second = objectiveValue(results[i], other);
-      if (!std::isfinite(value)) continue;
       long distance = 0;
       for (int d = 0; d < 4; ++d) distance += std::labs(points[i][d] - previous[d]);
-      const bool better = !found || value < best_value ||
-                          (value == best_value && (second < best_other ||
-                                                   (second == best_other && distance < best_distance)));
+      const bool better = !found || second < best_other ||
+                          (second == best_other && (value < best_value ||
+                                                    (value == best_value && distance < best_distance)));
       if (better) {
         found = true;
         best_value = value;
@@ -196,6 +203,10 @@ Candidate gridCandidate(const std::array<double, 4>& values) {
   return candidate;
 }
 
+std::array<double, 4> gridSteps(const GridSearchOptions& options) {
+  return {options.step_px, options.step_px, options.step_px, options.baseline_step_mm * 1e-3};
+}
+
 double objectiveValue(const CandidateResult& result, SearchObjective objective) {
   return result.value(objective == SearchObjective::r_err ? "r_err_deg_per_100m" : "t_err_pct");
 }
@@ -206,6 +217,7 @@ GridSearch::GridSearch(const GridSearchOptions& options) : options_(options) {
                             optionText(options.baseline_step_mm) + " mm");
   if (!(options.range_px >= 0.0) || !(options.baseline_range_mm >= 0.0))
     throw InvalidInputError("the grid ranges must not be negative");
+  if (!(options.tie_tolerance >= 0.0)) throw InvalidInputError("tie_tolerance must not be negative");
   if (options.max_coordinate_rounds < 1) throw InvalidInputError("max_coordinate_rounds must be at least 1");
   if (options.stage_passes < 1) throw InvalidInputError("stage_passes must be at least 1");
 }

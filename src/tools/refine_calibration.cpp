@@ -25,6 +25,7 @@
 #include "oneshot_calib/refinement/grid_inputs.h"
 #include "oneshot_calib/refinement/grid_search_options_schema.h"
 #include "oneshot_calib/refinement/grid_search_report.h"
+#include "oneshot_calib/refinement/grid_slice.h"
 #include "oneshot_calib/refinement/slurm_options_schema.h"
 #include "oneshot_calib/refinement/stage_worker.h"
 #include "support/calibration_input.h"
@@ -95,24 +96,30 @@ std::string storedReference(const core::StereoCalibration& calibration, const st
   return path;
 }
 
-/// The objective over the slice of the evaluated candidates through `best` in which
-/// only the parameters x and y (indices into gridParameterNames) vary.
-cv::Mat sliceHeatMap(const core::GridSearchOutcome& outcome, int x, int y, core::SearchObjective objective) {
+/// The heat map of the objective over the slice (gridSlice) of parameters x and y
+/// (indices into gridParameterNames: fx0, cx0, cy0) through the best: every finest-grid
+/// cell, the start framed white, the best red.
+cv::Mat sliceHeatMap(const core::GridSearchOutcome& outcome, const core::GridSearchOptions& options, int x, int y,
+                     core::SearchObjective objective) {
+  const core::GridSlice slice = core::gridSlice(outcome, core::gridSteps(options), x, y, objective);
   std::vector<tools::HeatCell> cells;
-  for (const core::CandidateResult& r : outcome.evaluated) {
-    bool in_slice = true;
-    for (int d = 0; d < 4; ++d)
-      if (d != x && d != y && r.candidate.values[d].second != outcome.best.candidate.values[d].second) in_slice = false;
-    if (!in_slice) continue;
-    cells.push_back({r.candidate.values[x].second, r.candidate.values[y].second,
-                     r.failed() ? NAN : core::objectiveValue(r, objective)});
-  }
-  const char* names[] = {"left fx [px]", "left cx [px]", "left cy [px]", "baseline [m]"};
-  return tools::drawHeatMap(cells,
-                            {std::string(objective == core::SearchObjective::r_err ? "r_err [deg/100m]" : "t_err [%]") +
-                                 " through the best (red frame)",
-                             names[x], names[y]},
-                            {900, 700});
+  for (const core::GridSliceCell& c : slice.cells)
+    cells.push_back({c.steps[0] * slice.steps[0], c.steps[1] * slice.steps[1], c.evaluated ? c.value : NAN,
+                     c.evaluated && !c.exact});
+  const char* names[] = {"left fx", "left cx", "left cy", "baseline"};
+  const std::string objective_name = objective == core::SearchObjective::r_err ? "r_err" : "t_err";
+  tools::HeatMapLabels labels;
+  labels.plot = {objective_name + " over (" + names[x] + ", " + names[y] + "), the other two at the best's",
+                 std::string(names[x]) + " - start [px] (absolute below)",
+                 std::string(names[y]) + " - start [px] (absolute)"};
+  labels.value_label = objective == core::SearchObjective::r_err ? "r_err [deg/100m]" : "t_err [%]";
+  labels.origin = {slice.centre[0], slice.centre[1]};
+  labels.legend = {"red: the refined best; white frame: the start; grey: not evaluated (or failed)",
+                   "white dot: a coarser level's candidate, its other two values not the best's (the nearest evaluated)"};
+  const std::vector<tools::HeatMark> marks = {
+      {0.0, 0.0, cv::Scalar(255, 255, 255)},
+      {slice.best_steps[0] * slice.steps[0], slice.best_steps[1] * slice.steps[1], cv::Scalar(0, 0, 255)}};
+  return tools::drawHeatMap(cells, labels, {1000, 800}, marks);
 }
 
 void printTable(const core::CandidateResult& start, const core::CandidateResult& refined,
@@ -210,9 +217,9 @@ int run(const tools::CommandLine& args) {
   core::writeTextFile((fs::path(out) / "candidates.csv").string(),
                       core::gridCandidatesCsv(outcome.evaluated, drive_names));
   tools::writeImageFile((fs::path(out) / "heatmap_fx_cx.png").string(),
-                        sliceHeatMap(outcome, 0, 1, search_options.intrinsics_objective));
+                        sliceHeatMap(outcome, search_options, 0, 1, search_options.intrinsics_objective));
   tools::writeImageFile((fs::path(out) / "heatmap_cx_cy.png").string(),
-                        sliceHeatMap(outcome, 1, 2, search_options.intrinsics_objective));
+                        sliceHeatMap(outcome, search_options, 1, 2, search_options.intrinsics_objective));
   const core::CalibrationResult refined = evaluator->solve(outcome.best.candidate);
   const core::PublishedCalibration published =
       core::writeCalibrationOutputs((fs::path(out) / "refined").string(), refined, output_options);

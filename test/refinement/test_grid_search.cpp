@@ -105,6 +105,31 @@ TEST(GridSearch, BaselineFirstRunsTheBaselineStageFirst) {
   EXPECT_EQ(outcome.batches.front().rfind("baseline_", 0), 0u);
 }
 
+TEST(GridSearch, CandidatesWithinTheTieToleranceOfTheLeastAreChosenByTheOtherObjective) {
+  // r_err least at fx +2 (0.1000) but barely (fx +1: 0.1005, +0.5 %), t_err lower at fx +1.
+  const StageRunner runner = [](const std::string&, const std::vector<Candidate>& candidates) {
+    std::vector<CandidateResult> results;
+    for (const Candidate& c : candidates) {
+      const double dfx = c.values[0].second - kCentre[0];
+      CandidateResult r;
+      r.candidate = c;
+      const double r_err = dfx == 2.0 ? 0.1 : dfx == 1.0 ? 0.1005 : 0.2 + 0.01 * std::fabs(dfx);
+      r.values = {{"t_err_pct", dfx == 1.0 ? 0.3 : 0.5}, {"r_err_deg_per_100m", r_err}};
+      results.push_back(r);
+    }
+    return results;
+  };
+  GridSearchOptions o = options(SearchStrategy::full);
+  o.range_px = 3;
+  o.baseline_range_mm = 0;
+  o.tie_tolerance = 0.0;
+  EXPECT_DOUBLE_EQ(GridSearch(o).run(kCentre, runner).best.candidate.values[0].second, kCentre[0] + 2.0);
+  o.tie_tolerance = 0.004;  // 0.1005 is not within 0.4 % of 0.1
+  EXPECT_DOUBLE_EQ(GridSearch(o).run(kCentre, runner).best.candidate.values[0].second, kCentre[0] + 2.0);
+  o.tie_tolerance = 0.01;
+  EXPECT_DOUBLE_EQ(GridSearch(o).run(kCentre, runner).best.candidate.values[0].second, kCentre[0] + 1.0);
+}
+
 TEST(GridSearch, BadOptionsAreRejected) {
   GridSearchOptions o;
   o.step_px = 0.0;
@@ -114,6 +139,9 @@ TEST(GridSearch, BadOptionsAreRejected) {
   EXPECT_THROW(GridSearch{o}, InvalidInputError);
   o = GridSearchOptions();
   o.stage_passes = 0;
+  EXPECT_THROW(GridSearch{o}, InvalidInputError);
+  o = GridSearchOptions();
+  o.tie_tolerance = -0.01;
   EXPECT_THROW(GridSearch{o}, InvalidInputError);
 }
 

@@ -23,8 +23,8 @@ namespace oneshot_calib::core {
 /// the level before; coordinate: one parameter's line at a time, repeated until a round
 /// changes nothing.
 enum class SearchStrategy { coarse_to_fine, full, coordinate };
-/// What a stage minimises: the pooled mean r_err [deg/100 m] or t_err [%]; ties (the
-/// metric keeps the devkit's float resolution) go to the other, then to the candidate
+/// What a stage minimises: the pooled mean r_err [deg/100 m] or t_err [%]; ties (within
+/// GridSearchOptions::tie_tolerance of the least) go to the other, then to the candidate
 /// nearest the best so far.
 enum class SearchObjective { r_err, t_err };
 
@@ -39,6 +39,10 @@ struct GridSearchOptions {
   SearchObjective intrinsics_objective = SearchObjective::r_err;  ///< objective of the fx, cx, cy stage
   SearchObjective baseline_objective = SearchObjective::t_err;    ///< objective of the baseline stage
   bool baseline_first = false;      ///< search the baseline before fx, cx, cy
+  /// Candidates of a batch whose objective is within this fraction of the batch's least
+  /// (value <= least x (1 + tie_tolerance)) are tied, and the other objective chooses
+  /// among them (then the candidate nearest the best so far); 0: exact ties only.
+  double tie_tolerance = 0.01;
   int max_coordinate_rounds = 5;    ///< most rounds of the coordinate search
   /// Passes over both stages: after the first, each pass searches +-1 step around the
   /// best in each stage (the other stage's values held at their new best), until a
@@ -50,6 +54,9 @@ struct GridSearchOptions {
 const std::array<const char*, 4>& gridParameterNames();
 /// The candidate holding fx0, cx0, cy0 and baseline_m at `values`.
 Candidate gridCandidate(const std::array<double, 4>& values);
+/// The finest grid steps of fx0, cx0, cy0 [px] and baseline_m [m]: grid values are
+/// centre + k x step.
+std::array<double, 4> gridSteps(const GridSearchOptions& options);
 /// A result's objective value; throws InvalidInputError when it has none.
 double objectiveValue(const CandidateResult& result, SearchObjective objective);
 
@@ -67,8 +74,8 @@ struct GridSearchOutcome {
 
 class GridSearch {
  public:
-  /// Throws InvalidInputError for a step that is not positive, a negative range,
-  /// max_coordinate_rounds < 1 or stage_passes < 1.
+  /// Throws InvalidInputError for a step that is not positive, a negative range or
+  /// tie_tolerance, max_coordinate_rounds < 1 or stage_passes < 1.
   explicit GridSearch(const GridSearchOptions& options);
 
   /// Searches around centre = {fx0, cx0, cy0, baseline_m}. Throws ExecutionError naming

@@ -28,6 +28,11 @@ IfOptionsOf<Options, GridSearchOptions> forEachOption(Options& options, Visitor&
                     {"t_err", static_cast<int>(SearchObjective::t_err)}}},
         options.baseline_objective);
   visit(OptionSpec{"baseline_first", "", "search the baseline before fx, cx, cy"}, options.baseline_first);
+  visit(OptionSpec{"tie_tolerance", "",
+                   "fraction of a batch's least objective within which candidates are tied, the other objective "
+                   "choosing among them",
+                   0.0, 1.0},
+        options.tie_tolerance);
   visit(OptionSpec{"max_coordinate_rounds", "", "most rounds of the coordinate search", 1.0, 1000.0},
         options.max_coordinate_rounds);
   visit(OptionSpec{"stage_passes", "", "passes over both stages at most; after the first, +-1 step around the best until a pass changes nothing", 1.0,
