@@ -20,6 +20,7 @@
 #include "oneshot_calib/detection/grid_assembler.h"
 #include "oneshot_calib/detection/grid_consistency.h"
 #include "oneshot_calib/detection/image_gradients.h"
+#include "oneshot_calib/detection/junction_model_refiner.h"
 
 namespace oneshot_calib::core {
 
@@ -170,6 +171,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   linkCornerCandidates(&candidates, ws.dropped_flags, segments.size());
 
   assembleGrids(candidates, options_.min_rows, options_.min_cols, &ws.grid_buffers, &ws.grids);
+  const JunctionModelRefiner junctions(grey, options_.junction_model);
   std::vector<Board> boards;
   boards.reserve(ws.grids.size());
   for (const CornerGrid& grid : ws.grids) {
@@ -182,6 +184,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
       board.corners_px.push_back(refined[index].position_px);
       board.covariances_px2.push_back(refined[index].covariance_px2);
     }
+    junctions.refineBoard(&board);
     if (options_.repair_grid_outliers) repairGridOutliers(&board, options_.grid_consistency);
     boards.push_back(std::move(board));
   }

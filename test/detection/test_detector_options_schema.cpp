@@ -1,5 +1,5 @@
 // The DetectorOptions schema (forEachOption) and config/detector.yaml must list every
-// DetectorOptions field (and those of its GridConsistencyOptions) with the struct's
+// DetectorOptions field (and those of its JunctionModelOptions and GridConsistencyOptions) with the struct's
 // default: this test reads the structs' declarations and compares. The documentation's table is checked
 // for every schema by test_option_schema. (Working directory: the package's source
 // folder.)
@@ -41,9 +41,12 @@ std::vector<Field> declaredFields(const std::string& path, const std::string& na
   return fields;
 }
 
-/// DetectorOptions' own fields, then those of its grid_consistency (GridConsistencyOptions).
+/// DetectorOptions' own fields, then those of its junction_model (JunctionModelOptions) and
+/// grid_consistency (GridConsistencyOptions).
 std::vector<Field> declaredFields() {
   std::vector<Field> fields = declaredFields("include/oneshot_calib/detection/board_detector.h", "DetectorOptions");
+  for (const Field& f : declaredFields("include/oneshot_calib/detection/junction_model_refiner.h", "JunctionModelOptions"))
+    fields.push_back(f);
   for (const Field& f : declaredFields("include/oneshot_calib/detection/grid_consistency.h", "GridConsistencyOptions"))
     fields.push_back(f);
   return fields;
@@ -107,7 +110,7 @@ TEST(DetectorOptionsSchema, YamlFileLoadsAsTheDefaults) {
   core::DetectorOptions options;
   options.min_rows = 7;
   options.fit_curvature = false;
-  EXPECT_EQ(core::setOptions(options, core::readOptionFile("config/detector.yaml")), 26);
+  EXPECT_EQ(core::setOptions(options, core::readOptionFile("config/detector.yaml")), 30);
   EXPECT_EQ(options.min_rows, core::DetectorOptions().min_rows);
   EXPECT_TRUE(options.fit_curvature);
   EXPECT_EQ(options.gaussian_sigma_px, core::DetectorOptions().gaussian_sigma_px);

@@ -32,7 +32,8 @@ using oneshot_calib::test::expectSchemaMatchesDeclaration;
 TEST(OptionSchema, EverySchemaListsItsStructsFieldsInOrder) {
   expectSchemaMatchesDeclaration<core::DetectorOptions>(
       "include/oneshot_calib/detection/board_detector.h", "DetectorOptions", {},
-      {{"grid_consistency", {"include/oneshot_calib/detection/grid_consistency.h", "GridConsistencyOptions"}}});
+      {{"junction_model", {"include/oneshot_calib/detection/junction_model_refiner.h", "JunctionModelOptions"}},
+       {"grid_consistency", {"include/oneshot_calib/detection/grid_consistency.h", "GridConsistencyOptions"}}});
   expectSchemaMatchesDeclaration<core::CalibrationOptions>(
       "include/oneshot_calib/calibration/calibration_problem.h", "CalibrationOptions", {"matching"});
   expectSchemaMatchesDeclaration<core::CalibrationOutputOptions>("include/oneshot_calib/io/calibration_outputs.h",

@@ -16,6 +16,8 @@
 ///   corner_refiner   -> RANSAC fit of each corner's two lines (local, curvature-aware),
 ///                       intersection and its covariance; short-side corners along
 ///                       their long edge (symmetric_corner_locator)
+///   junction_model_refiner -> corners of small squares by a 2-D blurred X-junction fit
+///   grid_consistency -> corners that disagree with their grid neighbours
 #include <memory>
 #include <vector>
 
@@ -23,6 +25,7 @@
 
 #include "oneshot_calib/detection/board.h"
 #include "oneshot_calib/detection/grid_consistency.h"
+#include "oneshot_calib/detection/junction_model_refiner.h"
 
 namespace oneshot_calib::core {
 
@@ -81,6 +84,8 @@ struct DetectorOptions {
   /// candidate at a time; 0: one per core. The output is the same, to the last bit,
   /// for any number of threads. The helper threads are kept between calls.
   int detector_threads = 0;
+  /// The junction-model stage (junction_model_refiner.h), before grid consistency.
+  JunctionModelOptions junction_model;
   /// The grid-consistency stage (with repair_grid_outliers).
   GridConsistencyOptions grid_consistency;
 };

@@ -31,8 +31,26 @@ IfOptionsOf<Options, GridConsistencyOptions> forEachOption(Options& options, Vis
         options.weak_variance_ratio);
 }
 
+/// Calls visit(spec, field) for each field of `options` (a JunctionModelOptions, const
+/// or not): the junction-model stage, part of the detector's options.
+template <typename Options, typename Visitor>
+IfOptionsOf<Options, JunctionModelOptions> forEachOption(Options& options, Visitor&& visit) {
+  visit(OptionSpec{"junction_max_square_px", "px", "junction model: corners whose local square side is below this are "
+                   "fitted by a 2-D blurred X-junction model (0: off)", 0.0, 1000.0},
+        options.junction_max_square_px);
+  visit(OptionSpec{"junction_window_ratio", "", "junction model: window radius as a share of the local square side "
+                   "(at most 8 px)", 0.1, 2.0},
+        options.junction_window_ratio);
+  visit(OptionSpec{"junction_max_shift_px", "px", "junction model: a fit moving the corner farther than this is not "
+                   "used", 0.0, 10.0},
+        options.junction_max_shift_px);
+  visit(OptionSpec{"junction_model_error_px", "px", "junction model: model error added to the corner's sigma per axis "
+                   "(in quadrature)", 0.0, 10.0},
+        options.junction_model_error_px);
+}
+
 /// Calls visit(spec, field) for each field of `options` (a DetectorOptions, const or not),
-/// its grid_consistency's fields last.
+/// its junction_model's and grid_consistency's fields last.
 template <typename Options, typename Visitor>
 IfOptionsOf<Options, DetectorOptions> forEachOption(Options& options, Visitor&& visit) {
   visit(OptionSpec{"gaussian_sigma_px", "px", "sigma of the 5x5 Gaussian before the Sobel filter", 0.1, 10.0},
@@ -91,6 +109,7 @@ IfOptionsOf<Options, DetectorOptions> forEachOption(Options& options, Visitor&& 
   visit(OptionSpec{"detector_threads", "", "threads of the detector (gradients, edge pixels, corner refinement), 0: one "
                    "per core (same output for any number)", 0.0, 64.0},
         options.detector_threads);
+  forEachOption(options.junction_model, visit);
   forEachOption(options.grid_consistency, visit);
 }
 

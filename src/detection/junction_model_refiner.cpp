@@ -1,0 +1,310 @@
+#include "oneshot_calib/detection/junction_model_refiner.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace oneshot_calib::core {
+namespace {
+
+constexpr int kMaxRadius = 8;                              ///< largest window radius [px]
+constexpr int kMaxPixels = (2 * kMaxRadius + 3) * (2 * kMaxRadius + 3);
+constexpr int kParams = 7;                                 ///< c (2), two angles, sigma, mean, amplitude
+constexpr int kMaxEvaluations = 30;
+constexpr double kConvergedPx = 1e-4;
+constexpr double kStartSigmaPx = 1.0;
+constexpr double kMinSigmaPx = 0.25, kMaxSigmaPx = 4.0;
+constexpr double kMaxCorrelation = 0.95;                   ///< |n1.n2|: edges within 18 deg of parallel fail
+constexpr double kInvSqrt2 = 0.70710678118654752440;
+constexpr double kInvSqrt2Pi = 0.39894228040143267794;
+constexpr double kPi = 3.14159265358979323846;
+
+/// 6-point Gauss-Legendre nodes and weights on [-1, 1].
+constexpr std::array<double, 6> kNodes = {-0.9324695142031521, -0.6612093864662645, -0.2386191860831969,
+                                          0.2386191860831969,  0.6612093864662645,  0.9324695142031521};
+constexpr std::array<double, 6> kWeights = {0.1713244923791704, 0.3607615730481386, 0.4679139345726910,
+                                            0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
+
+using Params = Eigen::Matrix<double, kParams, 1>;
+using Matrix = Eigen::Matrix<double, kParams, kParams>;
+
+struct Pixel {
+  double du, dv;  ///< from the window's fixed origin [px]
+  double value;
+};
+
+/// What one parameter set needs per pixel, computed once per evaluation.
+struct Geometry {
+  Eigen::Vector2d c, n1, n2, t1, t2;
+  double sigma, mean, amplitude;
+  double rho, s, inv_s;
+  double half_alpha;                  ///< half of asin(rho), the quadrature's interval
+  std::array<double, 6> sin_phi, inv_two_cos2;
+  bool valid = false;
+
+  explicit Geometry(const Params& p) {
+    c = p.head<2>();
+    n1 = {std::cos(p(2)), std::sin(p(2))};
+    n2 = {std::cos(p(3)), std::sin(p(3))};
+    t1 = {-n1.y(), n1.x()};
+    t2 = {-n2.y(), n2.x()};
+    sigma = p(4), mean = p(5), amplitude = p(6);
+    rho = n1.dot(n2);
+    valid = std::fabs(rho) < kMaxCorrelation && sigma > kMinSigmaPx && sigma < kMaxSigmaPx;
+    s = std::sqrt(std::max(1e-12, 1.0 - rho * rho));
+    inv_s = 1.0 / s;
+    half_alpha = 0.5 * std::asin(std::clamp(rho, -1.0, 1.0));
+    for (size_t j = 0; j < kNodes.size(); ++j) {
+      const double phi = half_alpha * (1.0 + kNodes[j]);
+      sin_phi[j] = std::sin(phi);
+      const double cos_phi = std::cos(phi);
+      inv_two_cos2[j] = 0.5 / (cos_phi * cos_phi);
+    }
+  }
+
+  /// The blurred junction E at offset d from the corner, and its derivatives by h, k, rho.
+  double junction(double h, double k, double* e_h, double* e_k, double* e_rho) const {
+    const double hh = h * h, kk = k * k, hk = h * k;
+    double q = 0.0;
+    // The integrand is below exp(-(h^2 + k^2)(1 - |rho|) / 2): negligible far from both edges.
+    if ((hh + kk) * (1.0 - std::fabs(rho)) < 60.0) {
+      for (size_t j = 0; j < kNodes.size(); ++j)
+        q += kWeights[j] * std::exp(-(hh + kk - 2.0 * hk * sin_phi[j]) * inv_two_cos2[j]);
+      q *= half_alpha / (2.0 * kPi);
+    }
+    const double phi_h = kInvSqrt2Pi * std::exp(-0.5 * hh), phi_k = kInvSqrt2Pi * std::exp(-0.5 * kk);
+    *e_h = 2.0 * phi_h * std::erf((k - rho * h) * inv_s * kInvSqrt2);
+    *e_k = 2.0 * phi_k * std::erf((h - rho * k) * inv_s * kInvSqrt2);
+    *e_rho = 2.0 / (kPi * s) * std::exp(-(hh - 2.0 * rho * hk + kk) * 0.5 * inv_s * inv_s);
+    return std::erf(h * kInvSqrt2) * std::erf(k * kInvSqrt2) + 4.0 * q;
+  }
+
+  /// Model value at d = x - c and its gradient by the parameters.
+  double model(const Eigen::Vector2d& d, Params* jac) const {
+    const double a = n1.dot(d), b = n2.dot(d);
+    const double h = a / sigma, k = b / sigma;
+    double e_h, e_k, e_rho;
+    const double e = junction(h, k, &e_h, &e_k, &e_rho);
+    const double inv_sigma = 1.0 / sigma;
+    const Eigen::Vector2d de_dc = -(e_h * n1 + e_k * n2) * inv_sigma;
+    (*jac)(0) = amplitude * de_dc.x();
+    (*jac)(1) = amplitude * de_dc.y();
+    (*jac)(2) = amplitude * (e_h * t1.dot(d) * inv_sigma + e_rho * t1.dot(n2));
+    (*jac)(3) = amplitude * (e_k * t2.dot(d) * inv_sigma + e_rho * n1.dot(t2));
+    (*jac)(4) = amplitude * -(e_h * h + e_k * k) * inv_sigma;
+    (*jac)(5) = 1.0;
+    (*jac)(6) = e;
+    return mean + amplitude * e;
+  }
+};
+
+/// The window's pixels and the fit's sums.
+struct Window {
+  std::array<Pixel, kMaxPixels> pixels;
+  int count = 0;
+  Eigen::Vector2d origin;
+  double radius = 0.0;
+  double clip = std::numeric_limits<double>::infinity();
+
+  /// Taper of a pixel for a window centred at c: (1 - r^2 / R^2)^2 inside R.
+  double weight(const Pixel& px, const Eigen::Vector2d& c) const {
+    const double du = origin.x() + px.du - c.x(), dv = origin.y() + px.dv - c.y();
+    const double q = 1.0 - (du * du + dv * dv) / (radius * radius);
+    return q > 0.0 ? q * q : 0.0;
+  }
+};
+
+struct Sums {
+  Matrix h = Matrix::Zero();       ///< sum w J J^T
+  Matrix b = Matrix::Zero();       ///< sum w^2 J J^T (the sandwich's middle)
+  Params g = Params::Zero();       ///< sum w J r
+  double cost = 0.0;               ///< sum w r^2
+  double weight = 0.0;             ///< sum w
+  int used = 0;                    ///< pixels of positive weight
+};
+
+/// The weighted sums of the model `p` over the window tapered about `centre`; with
+/// `jacobian` false only the cost.
+bool accumulate(const Window& w, const Params& p, const Eigen::Vector2d& centre, bool jacobian, Sums* out) {
+  const Geometry geo(p);
+  if (!geo.valid) return false;
+  *out = Sums();
+  Params jac;
+  for (int i = 0; i < w.count; ++i) {
+    const Pixel& px = w.pixels[i];
+    const double wt = w.weight(px, centre);
+    if (wt <= 0.0) continue;
+    const Eigen::Vector2d d(w.origin.x() + px.du - geo.c.x(), w.origin.y() + px.dv - geo.c.y());
+    double m = geo.model(d, &jac);
+    if (m > w.clip) {
+      m = w.clip;
+      jac.setZero();
+    }
+    const double r = px.value - m;
+    out->cost += wt * r * r;
+    out->weight += wt;
+    ++out->used;
+    if (jacobian) {
+      out->h.noalias() += wt * jac * jac.transpose();
+      out->b.noalias() += (wt * wt) * jac * jac.transpose();
+      out->g.noalias() += (wt * r) * jac;
+    }
+  }
+  return out->used > 2 * kParams;
+}
+
+template <typename T>
+void readWindow(const cv::Mat& grey, int u0, int v0, int half, double radius, Window* w) {
+  const double reach = (radius + 1.0) * (radius + 1.0);
+  for (int dv = -half; dv <= half; ++dv) {
+    const T* row = grey.ptr<T>(v0 + dv);
+    for (int du = -half; du <= half; ++du) {
+      if (du * du + dv * dv > reach) continue;
+      w->pixels[w->count++] = {static_cast<double>(du), static_cast<double>(dv), static_cast<double>(row[u0 + du])};
+    }
+  }
+}
+
+double clipLevel(int depth) {
+  if (depth == CV_8U) return 255.0;
+  if (depth == CV_16U) return 65535.0;
+  return std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+JunctionModelRefiner::JunctionModelRefiner(const cv::Mat& grey, const JunctionModelOptions& options)
+    : grey_(grey), options_(options) {}
+
+bool JunctionModelRefiner::fit(const cv::Point2d& start, const cv::Point2d edge_dir[2], double window_radius_px,
+                               JunctionFit* out) const {
+  const double radius = std::min(window_radius_px, static_cast<double>(kMaxRadius));
+  if (!(radius > 1.0) || !std::isfinite(start.x) || !std::isfinite(start.y)) return false;
+  const int u0 = static_cast<int>(std::lround(start.x)), v0 = static_cast<int>(std::lround(start.y));
+  const int half = static_cast<int>(std::ceil(radius)) + 1;
+  if (u0 - half < 0 || v0 - half < 0 || u0 + half >= grey_.cols || v0 + half >= grey_.rows) return false;
+  Window w;
+  w.origin = {static_cast<double>(u0), static_cast<double>(v0)};
+  w.radius = radius;
+  switch (grey_.depth()) {
+    case CV_8U: readWindow<unsigned char>(grey_, u0, v0, half, radius, &w); break;
+    case CV_16U: readWindow<unsigned short>(grey_, u0, v0, half, radius, &w); break;
+    case CV_32F: readWindow<float>(grey_, u0, v0, half, radius, &w); break;
+    default: return false;
+  }
+  const double clip = clipLevel(grey_.depth());
+  bool clipped = false;
+  for (int i = 0; i < w.count; ++i) clipped = clipped || w.pixels[i].value >= clip;
+  if (clipped) w.clip = clip;
+
+  // Start: the given corner and edges, sigma kStartSigmaPx, levels by linear least squares.
+  Params p;
+  p(0) = start.x, p(1) = start.y;
+  for (int k = 0; k < 2; ++k) p(2 + k) = std::atan2(edge_dir[k].x, -edge_dir[k].y);  // normal = edge turned by -90 deg
+  p(4) = kStartSigmaPx, p(5) = 0.0, p(6) = 1.0;
+  {
+    const Geometry geo(p);
+    if (!geo.valid) return false;
+    Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+    Params jac;
+    for (int i = 0; i < w.count; ++i) {
+      const Pixel& px = w.pixels[i];
+      const double wt = w.weight(px, p.head<2>());
+      if (wt <= 0.0 || px.value >= w.clip) continue;
+      const double e = geo.model({w.origin.x() + px.du - p(0), w.origin.y() + px.dv - p(1)}, &jac) - geo.mean;
+      const Eigen::Vector2d row(1.0, e);
+      a.noalias() += wt * row * row.transpose();
+      rhs += wt * px.value * row;
+    }
+    const Eigen::Vector2d levels = a.ldlt().solve(rhs);
+    if (!levels.allFinite() || std::fabs(levels(1)) < 1e-6) return false;
+    p(5) = levels(0), p(6) = levels(1);
+  }
+
+  // Levenberg-Marquardt; the taper is re-centred on each accepted estimate.
+  Sums sums, trial;
+  double lambda = 1e-3;
+  bool converged = false, have_sums = false;
+  for (int evaluation = 0; evaluation < kMaxEvaluations && !converged; ++evaluation) {
+    if (!have_sums) {
+      if (!accumulate(w, p, p.head<2>(), true, &sums)) return false;
+      have_sums = true;
+    }
+    Matrix damped = sums.h;
+    damped.diagonal() += lambda * sums.h.diagonal().cwiseMax(1e-12);
+    const Params step = damped.ldlt().solve(sums.g);
+    if (!step.allFinite()) return false;
+    const Params candidate = p + step;
+    if (accumulate(w, candidate, p.head<2>(), false, &trial) && trial.cost <= sums.cost) {
+      converged = step.head<2>().norm() < kConvergedPx && std::fabs(step(4)) < 1e-3;
+      p = candidate;
+      lambda = std::max(1e-7, lambda / 3.0);
+      have_sums = false;
+    } else {
+      lambda *= 4.0;
+      if (lambda > 1e6) break;
+    }
+  }
+  if (!converged) return false;
+  const cv::Point2d position(p(0), p(1));
+  const cv::Point2d moved = position - start;
+  if (std::hypot(moved.x, moved.y) > options_.junction_max_shift_px) return false;
+
+  // Sandwich covariance from the residuals at the solution.
+  if (!accumulate(w, p, p.head<2>(), true, &sums)) return false;
+  const Eigen::LDLT<Matrix> ldlt(sums.h);
+  if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) return false;
+  const Matrix h_inv = ldlt.solve(Matrix::Identity());
+  const double n = sums.used;
+  const double var_residual = sums.cost / sums.weight * n / (n - kParams);
+  const Matrix cov = var_residual * h_inv * sums.b * h_inv;
+  const double model2 = options_.junction_model_error_px * options_.junction_model_error_px;
+  out->position_px = position;
+  out->covariance_px2 = {cov(0, 0) + model2, cov(0, 1), cov(1, 1) + model2};
+  out->normal_angle_rad[0] = p(2);
+  out->normal_angle_rad[1] = p(3);
+  out->blur_sigma_px = p(4);
+  out->mean = p(5);
+  out->amplitude = std::fabs(p(6));
+  out->residual_rms = std::sqrt(sums.cost / sums.weight);
+  out->clipped = clipped;
+  return out->covariance_px2[0] > 0.0 && out->covariance_px2[2] > 0.0;
+}
+
+int JunctionModelRefiner::refineBoard(Board* board) const {
+  if (options_.junction_max_square_px <= 0.0) return 0;
+  const std::vector<cv::Point2d> start = board->corners_px;
+  const auto at = [&](int r, int c) { return start[static_cast<size_t>(r * board->cols + c)]; };
+  // Direction and mean distance to the neighbours of (r, c) along one grid axis.
+  const auto axis = [&](int r, int c, int dr, int dc, cv::Point2d* dir, double* side) {
+    const int r0 = std::max(0, r - dr), c0 = std::max(0, c - dc);
+    const int r1 = std::min(board->rows - 1, r + dr), c1 = std::min(board->cols - 1, c + dc);
+    const cv::Point2d span = at(r1, c1) - at(r0, c0);
+    const int steps = (r1 - r0) + (c1 - c0);
+    *side = std::hypot(span.x, span.y) / steps;
+    *dir = span * (1.0 / std::hypot(span.x, span.y));
+  };
+  int refined = 0;
+  for (int r = 0; r < board->rows; ++r)
+    for (int c = 0; c < board->cols; ++c) {
+      cv::Point2d dirs[2];
+      double row_side = 0.0, col_side = 0.0;
+      axis(r, c, 0, 1, &dirs[0], &row_side);
+      axis(r, c, 1, 0, &dirs[1], &col_side);
+      const double side = std::min(row_side, col_side);
+      if (!(side < options_.junction_max_square_px)) continue;
+      JunctionFit fitted;
+      if (!fit(at(r, c), dirs, options_.junction_window_ratio * side, &fitted)) continue;
+      const size_t i = static_cast<size_t>(r * board->cols + c);
+      board->corners_px[i] = fitted.position_px;
+      board->covariances_px2[i] = fitted.covariance_px2;
+      ++refined;
+    }
+  return refined;
+}
+
+}  // namespace oneshot_calib::core
