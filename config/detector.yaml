@@ -48,11 +48,13 @@ min_cols: 3
 detector_threads: 0
 # Junction model (junction_model_refiner.h): corners whose local square side is below
 # junction_max_square_px [px] (0: off) re-located by a 2-D blurred X-junction fitted to
-# the pixels within junction_window_ratio [-] times the side (at most 8 px); a fit moving
+# the pixels within junction_window_ratio [-] times the side, at most
+# junction_max_window_px [px] (8 at most); a fit moving
 # the corner more than junction_max_shift_px [px] is not used; junction_model_error_px
 # [px] is added to its sigma per axis.
 junction_max_square_px: 0.0
 junction_window_ratio: 0.7
+junction_max_window_px: 8.0
 junction_max_shift_px: 0.5
 junction_model_error_px: 0.01
 # Grid consistency (with repair_grid_outliers): a corner outlier_sigma [-] standard

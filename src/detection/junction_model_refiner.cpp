@@ -15,12 +15,15 @@ constexpr int kMaxPixels = (2 * kMaxRadius + 3) * (2 * kMaxRadius + 3);
 constexpr int kParams = 7;                                 ///< c (2), two angles, sigma, mean, amplitude
 constexpr int kMaxEvaluations = 30;
 constexpr double kConvergedPx = 1e-4;
+constexpr int kMaxRounds = 4;           ///< re-centrings of the taper
+constexpr double kCentredPx = 2e-3;     ///< the taper's centre counts as the estimate within this
 constexpr double kStartSigmaPx = 1.0;
 constexpr double kMinSigmaPx = 0.25, kMaxSigmaPx = 4.0;
 constexpr double kMaxCorrelation = 0.95;                   ///< |n1.n2|: edges within 18 deg of parallel fail
 constexpr double kInvSqrt2 = 0.70710678118654752440;
 constexpr double kInvSqrt2Pi = 0.39894228040143267794;
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kNegligible = 18.0;
 
 /// 6-point Gauss-Legendre nodes and weights on [-1, 1].
 constexpr std::array<double, 6> kNodes = {-0.9324695142031521, -0.6612093864662645, -0.2386191860831969,
@@ -67,19 +70,24 @@ struct Geometry {
 
   /// The blurred junction E at offset d from the corner, and its derivatives by h, k, rho.
   double junction(double h, double k, double* e_h, double* e_k, double* e_rho) const {
+    // Terms below exp(-kNegligible) (1e-8 of the amplitude) are left out: far from an
+    // edge its erf is +-1 and its density 0.
     const double hh = h * h, kk = k * k, hk = h * k;
     double q = 0.0;
-    // The integrand is below exp(-(h^2 + k^2)(1 - |rho|) / 2): negligible far from both edges.
-    if ((hh + kk) * (1.0 - std::fabs(rho)) < 60.0) {
+    // Q's integrand is below exp(-(h^2 + k^2)(1 - |rho|) / 2).
+    if ((hh + kk) * (1.0 - std::fabs(rho)) < 2.0 * kNegligible) {
       for (size_t j = 0; j < kNodes.size(); ++j)
         q += kWeights[j] * std::exp(-(hh + kk - 2.0 * hk * sin_phi[j]) * inv_two_cos2[j]);
       q *= half_alpha / (2.0 * kPi);
     }
-    const double phi_h = kInvSqrt2Pi * std::exp(-0.5 * hh), phi_k = kInvSqrt2Pi * std::exp(-0.5 * kk);
-    *e_h = 2.0 * phi_h * std::erf((k - rho * h) * inv_s * kInvSqrt2);
-    *e_k = 2.0 * phi_k * std::erf((h - rho * k) * inv_s * kInvSqrt2);
-    *e_rho = 2.0 / (kPi * s) * std::exp(-(hh - 2.0 * rho * hk + kk) * 0.5 * inv_s * inv_s);
-    return std::erf(h * kInvSqrt2) * std::erf(k * kInvSqrt2) + 4.0 * q;
+    const bool near_h = hh < 2.0 * kNegligible, near_k = kk < 2.0 * kNegligible;
+    *e_h = near_h ? 2.0 * kInvSqrt2Pi * std::exp(-0.5 * hh) * std::erf((k - rho * h) * inv_s * kInvSqrt2) : 0.0;
+    *e_k = near_k ? 2.0 * kInvSqrt2Pi * std::exp(-0.5 * kk) * std::erf((h - rho * k) * inv_s * kInvSqrt2) : 0.0;
+    const double rho_exponent = (hh - 2.0 * rho * hk + kk) * 0.5 * inv_s * inv_s;
+    *e_rho = rho_exponent < kNegligible ? 2.0 / (kPi * s) * std::exp(-rho_exponent) : 0.0;
+    const double erf_h = near_h ? std::erf(h * kInvSqrt2) : (h > 0.0 ? 1.0 : -1.0);
+    const double erf_k = near_k ? std::erf(k * kInvSqrt2) : (k > 0.0 ? 1.0 : -1.0);
+    return erf_h * erf_k + 4.0 * q;
   }
 
   /// Model value at d = x - c and its gradient by the parameters.
@@ -126,9 +134,17 @@ struct Sums {
   int used = 0;                    ///< pixels of positive weight
 };
 
-/// The weighted sums of the model `p` over the window tapered about `centre`; with
-/// `jacobian` false only the cost.
-bool accumulate(const Window& w, const Params& p, const Eigen::Vector2d& centre, bool jacobian, Sums* out) {
+/// m += w j j^T, upper triangle only.
+inline void addOuterProduct(const Params& j, double w, Matrix* m) {
+  for (int c = 0; c < kParams; ++c) {
+    const double wj = w * j(c);
+    for (int r = 0; r <= c; ++r) (*m)(r, c) += wj * j(r);
+  }
+}
+
+/// The weighted sums of the model `p` over the window tapered about `centre`, h and g
+/// (upper triangle of h only); with `sandwich` also b, and h in full.
+bool accumulate(const Window& w, const Params& p, const Eigen::Vector2d& centre, bool sandwich, Sums* out) {
   const Geometry geo(p);
   if (!geo.valid) return false;
   *out = Sums();
@@ -147,11 +163,13 @@ bool accumulate(const Window& w, const Params& p, const Eigen::Vector2d& centre,
     out->cost += wt * r * r;
     out->weight += wt;
     ++out->used;
-    if (jacobian) {
-      out->h.noalias() += wt * jac * jac.transpose();
-      out->b.noalias() += (wt * wt) * jac * jac.transpose();
-      out->g.noalias() += (wt * r) * jac;
-    }
+    addOuterProduct(jac, wt, &out->h);
+    out->g.noalias() += (wt * r) * jac;
+    if (sandwich) addOuterProduct(jac, wt * wt, &out->b);
+  }
+  if (sandwich) {
+    out->h = out->h.selfadjointView<Eigen::Upper>();
+    out->b = out->b.selfadjointView<Eigen::Upper>();
   }
   return out->used > 2 * kParams;
 }
@@ -181,7 +199,8 @@ JunctionModelRefiner::JunctionModelRefiner(const cv::Mat& grey, const JunctionMo
 
 bool JunctionModelRefiner::fit(const cv::Point2d& start, const cv::Point2d edge_dir[2], double window_radius_px,
                                JunctionFit* out) const {
-  const double radius = std::min(window_radius_px, static_cast<double>(kMaxRadius));
+  const double radius =
+      std::min({window_radius_px, options_.junction_max_window_px, static_cast<double>(kMaxRadius)});
   if (!(radius > 1.0) || !std::isfinite(start.x) || !std::isfinite(start.y)) return false;
   const int u0 = static_cast<int>(std::lround(start.x)), v0 = static_cast<int>(std::lround(start.y));
   const int half = static_cast<int>(std::ceil(radius)) + 1;
@@ -225,31 +244,37 @@ bool JunctionModelRefiner::fit(const cv::Point2d& start, const cv::Point2d edge_
     p(5) = levels(0), p(6) = levels(1);
   }
 
-  // Levenberg-Marquardt; the taper is re-centred on each accepted estimate.
+  // Levenberg-Marquardt with the taper about a fixed centre, one pass over the window
+  // per evaluation (an accepted trial's sums are the next step's); then the taper is
+  // re-centred on the estimate and the fit repeated until the centre stays.
   Sums sums, trial;
-  double lambda = 1e-3;
-  bool converged = false, have_sums = false;
-  for (int evaluation = 0; evaluation < kMaxEvaluations && !converged; ++evaluation) {
-    if (!have_sums) {
-      if (!accumulate(w, p, p.head<2>(), true, &sums)) return false;
-      have_sums = true;
+  bool centred = false;
+  int evaluations = 0;
+  for (int round = 0; round < kMaxRounds && !centred; ++round) {
+    const Eigen::Vector2d centre = p.head<2>();
+    if (!accumulate(w, p, centre, false, &sums)) return false;
+    double lambda = 1e-3;
+    bool converged = false;
+    while (!converged && evaluations++ < kMaxEvaluations) {
+      Matrix damped = sums.h.selfadjointView<Eigen::Upper>();
+      damped.diagonal() += lambda * sums.h.diagonal().cwiseMax(1e-12);
+      const Params step = damped.ldlt().solve(sums.g);
+      if (!step.allFinite()) return false;
+      const Params candidate = p + step;
+      if (accumulate(w, candidate, centre, false, &trial) && trial.cost <= sums.cost) {
+        converged = step.head<2>().norm() < kConvergedPx && std::fabs(step(4)) < 1e-3;
+        p = candidate;
+        lambda = std::max(1e-7, lambda / 3.0);
+        std::swap(sums, trial);
+      } else {
+        lambda *= 4.0;
+        if (lambda > 1e6) return false;
+      }
     }
-    Matrix damped = sums.h;
-    damped.diagonal() += lambda * sums.h.diagonal().cwiseMax(1e-12);
-    const Params step = damped.ldlt().solve(sums.g);
-    if (!step.allFinite()) return false;
-    const Params candidate = p + step;
-    if (accumulate(w, candidate, p.head<2>(), false, &trial) && trial.cost <= sums.cost) {
-      converged = step.head<2>().norm() < kConvergedPx && std::fabs(step(4)) < 1e-3;
-      p = candidate;
-      lambda = std::max(1e-7, lambda / 3.0);
-      have_sums = false;
-    } else {
-      lambda *= 4.0;
-      if (lambda > 1e6) break;
-    }
+    if (!converged) return false;
+    centred = (p.head<2>() - centre).norm() < kCentredPx;
   }
-  if (!converged) return false;
+  if (!centred) return false;
   const cv::Point2d position(p(0), p(1));
   const cv::Point2d moved = position - start;
   if (std::hypot(moved.x, moved.y) > options_.junction_max_shift_px) return false;

@@ -38,9 +38,11 @@ IfOptionsOf<Options, JunctionModelOptions> forEachOption(Options& options, Visit
   visit(OptionSpec{"junction_max_square_px", "px", "junction model: corners whose local square side is below this are "
                    "fitted by a 2-D blurred X-junction model (0: off)", 0.0, 1000.0},
         options.junction_max_square_px);
-  visit(OptionSpec{"junction_window_ratio", "", "junction model: window radius as a share of the local square side "
-                   "(at most 8 px)", 0.1, 2.0},
+  visit(OptionSpec{"junction_window_ratio", "", "junction model: window radius as a share of the local square side",
+                   0.1, 2.0},
         options.junction_window_ratio);
+  visit(OptionSpec{"junction_max_window_px", "px", "junction model: largest window radius", 1.0, 8.0},
+        options.junction_max_window_px);
   visit(OptionSpec{"junction_max_shift_px", "px", "junction model: a fit moving the corner farther than this is not "
                    "used", 0.0, 10.0},
         options.junction_max_shift_px);

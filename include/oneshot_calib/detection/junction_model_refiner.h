@@ -15,7 +15,8 @@
 /// the window reach it (over-exposure), no clip otherwise. Seven parameters: the
 /// corner c, the two normals' angles, sigma, mean and amplitude, fitted by
 /// Levenberg-Marquardt (fixed-size matrices, no allocation) to the raw image's pixels
-/// within a radius of junction_window_ratio times the local square side, tapered and
+/// within a radius of junction_window_ratio times the local square side (at most
+/// junction_max_window_px), tapered and
 /// re-centred on the estimate until it stays (a point-symmetric window about a
 /// point-symmetric junction: what the model does not describe, the next corners
 /// included, then does not move the corner to first order). The corner's covariance
@@ -34,8 +35,10 @@ struct JunctionModelOptions {
   /// Corners whose local square side (the smaller of the mean distances to the row
   /// and to the column neighbours) is below this get the model; 0: the stage is off [px].
   double junction_max_square_px = 0.0;
-  /// Radius of the fit's window as a share of the local square side (at most 8 px).
+  /// Radius of the fit's window as a share of the local square side, at most
+  /// junction_max_window_px (itself at most 8 px).
   double junction_window_ratio = 0.7;
+  double junction_max_window_px = 8.0;
   /// A fit moving the corner farther than this is not used [px].
   double junction_max_shift_px = 0.5;
   /// Model error added in quadrature to the fit's sigma along each axis [px].
@@ -59,7 +62,7 @@ class JunctionModelRefiner {
   JunctionModelRefiner(const cv::Mat& grey, const JunctionModelOptions& options);
 
   /// Fits the junction from `start`, whose edges run along `edge_dir[0]` and
-  /// `edge_dir[1]`, within window_radius_px (at most 8 px). False if the window leaves
+  /// `edge_dir[1]`, within window_radius_px (at most junction_max_window_px and 8 px). False if the window leaves
   /// the image, the fit is degenerate or does not converge, or it moves farther than
   /// junction_max_shift_px.
   bool fit(const cv::Point2d& start, const cv::Point2d edge_dir[2], double window_radius_px, JunctionFit* out) const;
