@@ -79,6 +79,9 @@ struct DetectorWorkspace {
   std::vector<bool> dropped_flags;                 ///< the same for linkCornerCandidates
   GridAssemblerBuffers grid_buffers;
   std::vector<CornerGrid> grids;
+  std::vector<std::pair<int, int>> junction_jobs;  ///< (board, corner) of stage 7
+  std::vector<JunctionFit> junction_fits;          ///< per job, written by the threads
+  std::vector<char> junction_fitted;               ///< per job
 };
 
 BoardDetector::BoardDetector(const DetectorOptions& options)
@@ -106,6 +109,34 @@ int threadCount(int requested, size_t jobs) {
 }
 
 }  // namespace
+
+void BoardDetector::refineJunctions(const cv::Mat& grey, std::vector<Board>* boards, DetectorWorkspace* ws) const {
+  if (options_.junction_model.junction_max_square_px <= 0.0) return;
+  // Every corner of every board is one job; each reads only its board's corners as they
+  // came from stage 6, so the result does not depend on the threads.
+  ws->junction_jobs.clear();
+  for (size_t b = 0; b < boards->size(); ++b)
+    for (size_t i = 0; i < (*boards)[b].corners_px.size(); ++i)
+      ws->junction_jobs.emplace_back(static_cast<int>(b), static_cast<int>(i));
+  const size_t jobs = ws->junction_jobs.size();
+  ws->junction_fits.resize(jobs);
+  ws->junction_fitted.assign(jobs, 0);
+  const JunctionModelRefiner refiner(grey, options_.junction_model);
+  std::atomic<size_t> next{0};
+  ws->pool.run(threadCount(options_.detector_threads, jobs), [&](int) {
+    for (size_t j = next++; j < jobs; j = next++) {
+      const auto [b, i] = ws->junction_jobs[j];
+      ws->junction_fitted[j] = refiner.refineCorner((*boards)[static_cast<size_t>(b)], i, &ws->junction_fits[j]);
+    }
+  });
+  for (size_t j = 0; j < jobs; ++j) {
+    if (!ws->junction_fitted[j]) continue;
+    Board& board = (*boards)[static_cast<size_t>(ws->junction_jobs[j].first)];
+    const size_t i = static_cast<size_t>(ws->junction_jobs[j].second);
+    board.corners_px[i] = ws->junction_fits[j].position_px;
+    board.covariances_px2[i] = ws->junction_fits[j].covariance_px2;
+  }
+}
 
 std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* timings) const {
   DetectorTimings local;
@@ -171,7 +202,6 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   linkCornerCandidates(&candidates, ws.dropped_flags, segments.size());
 
   assembleGrids(candidates, options_.min_rows, options_.min_cols, &ws.grid_buffers, &ws.grids);
-  const JunctionModelRefiner junctions(grey, options_.junction_model);
   std::vector<Board> boards;
   boards.reserve(ws.grids.size());
   for (const CornerGrid& grid : ws.grids) {
@@ -184,10 +214,11 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
       board.corners_px.push_back(refined[index].position_px);
       board.covariances_px2.push_back(refined[index].covariance_px2);
     }
-    junctions.refineBoard(&board);
-    if (options_.repair_grid_outliers) repairGridOutliers(&board, options_.grid_consistency);
     boards.push_back(std::move(board));
   }
+  refineJunctions(grey, &boards, &ws);
+  if (options_.repair_grid_outliers)
+    for (Board& board : boards) repairGridOutliers(&board, options_.grid_consistency);
   std::sort(boards.begin(), boards.end(), [](const Board& a, const Board& b) { return a.centroid().x < b.centroid().x; });
   for (size_t i = 0; i < boards.size(); ++i) boards[i].id = static_cast<int>(i);
   t.boards_ms = lapMs(&clock);

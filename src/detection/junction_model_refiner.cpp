@@ -14,9 +14,9 @@ constexpr int kMaxRadius = 8;                              ///< largest window r
 constexpr int kMaxPixels = (2 * kMaxRadius + 3) * (2 * kMaxRadius + 3);
 constexpr int kParams = 7;                                 ///< c (2), two angles, sigma, mean, amplitude
 constexpr int kMaxEvaluations = 30;
-constexpr double kConvergedPx = 1e-4;
+constexpr double kConvergedPx = 1e-3;
 constexpr int kMaxRounds = 4;           ///< re-centrings of the taper
-constexpr double kCentredPx = 2e-3;     ///< the taper's centre counts as the estimate within this
+constexpr double kCentredPx = 1e-2;     ///< the taper's centre counts as the estimate within this
 constexpr double kStartSigmaPx = 1.0;
 constexpr double kMinSigmaPx = 0.25, kMaxSigmaPx = 4.0;
 constexpr double kMaxCorrelation = 0.95;                   ///< |n1.n2|: edges within 18 deg of parallel fail
@@ -25,11 +25,23 @@ constexpr double kInvSqrt2Pi = 0.39894228040143267794;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNegligible = 18.0;
 
-/// 6-point Gauss-Legendre nodes and weights on [-1, 1].
-constexpr std::array<double, 6> kNodes = {-0.9324695142031521, -0.6612093864662645, -0.2386191860831969,
-                                          0.2386191860831969,  0.6612093864662645,  0.9324695142031521};
-constexpr std::array<double, 6> kWeights = {0.1713244923791704, 0.3607615730481386, 0.4679139345726910,
-                                            0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
+/// 4-point Gauss-Legendre nodes and weights on [-1, 1]: Phi2 within 6e-7 of the amplitude
+/// for |rho| <= 0.7 (edges 45 deg or more apart).
+constexpr std::array<double, 4> kNodes = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                                          0.8611363115940526};
+constexpr std::array<double, 4> kWeights = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                                            0.3478548451374538};
+
+/// erf(x) from exp(-x^2) (Abramowitz and Stegun 7.1.26, absolute error below 1.5e-7,
+/// 1.5e-5 grey levels at an amplitude of 100): the model's Gaussian densities and erfs
+/// share their exponentials.
+inline double erfWithGauss(double x, double gauss) {
+  const double t = 1.0 / (1.0 + 0.3275911 * std::fabs(x));
+  const double poly = t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429))));
+  const double magnitude = 1.0 - poly * gauss;
+  return x < 0.0 ? -magnitude : magnitude;
+}
+inline double erf(double x) { return erfWithGauss(x, std::exp(-x * x)); }
 
 using Params = Eigen::Matrix<double, kParams, 1>;
 using Matrix = Eigen::Matrix<double, kParams, kParams>;
@@ -45,7 +57,7 @@ struct Geometry {
   double sigma, mean, amplitude;
   double rho, s, inv_s;
   double half_alpha;                  ///< half of asin(rho), the quadrature's interval
-  std::array<double, 6> sin_phi, inv_two_cos2;
+  std::array<double, kNodes.size()> sin_phi, inv_two_cos2;
   bool valid = false;
 
   explicit Geometry(const Params& p) {
@@ -74,20 +86,23 @@ struct Geometry {
     // edge its erf is +-1 and its density 0.
     const double hh = h * h, kk = k * k, hk = h * k;
     double q = 0.0;
-    // Q's integrand is below exp(-(h^2 + k^2)(1 - |rho|) / 2).
-    if ((hh + kk) * (1.0 - std::fabs(rho)) < 2.0 * kNegligible) {
+    // Q's integrand is below exp(-(h^2 + k^2 - 2 |h k rho|) / 2), below exp(-(h^2 + k^2) / 2)
+    // where h k and rho differ in sign.
+    if (hh + kk - (hk * rho > 0.0 ? 2.0 * std::fabs(hk * rho) : 0.0) < 2.0 * kNegligible) {
       for (size_t j = 0; j < kNodes.size(); ++j)
         q += kWeights[j] * std::exp(-(hh + kk - 2.0 * hk * sin_phi[j]) * inv_two_cos2[j]);
       q *= half_alpha / (2.0 * kPi);
     }
+    // The density of (h, k) is exp(-h^2 / 2) exp(-z_k^2) with z_k = (k - rho h) / (s sqrt 2),
+    // the argument of the erf in dE/dh: one exponential each.
     const bool near_h = hh < 2.0 * kNegligible, near_k = kk < 2.0 * kNegligible;
-    *e_h = near_h ? 2.0 * kInvSqrt2Pi * std::exp(-0.5 * hh) * std::erf((k - rho * h) * inv_s * kInvSqrt2) : 0.0;
-    *e_k = near_k ? 2.0 * kInvSqrt2Pi * std::exp(-0.5 * kk) * std::erf((h - rho * k) * inv_s * kInvSqrt2) : 0.0;
-    const double rho_exponent = (hh - 2.0 * rho * hk + kk) * 0.5 * inv_s * inv_s;
-    *e_rho = rho_exponent < kNegligible ? 2.0 / (kPi * s) * std::exp(-rho_exponent) : 0.0;
-    const double erf_h = near_h ? std::erf(h * kInvSqrt2) : (h > 0.0 ? 1.0 : -1.0);
-    const double erf_k = near_k ? std::erf(k * kInvSqrt2) : (k > 0.0 ? 1.0 : -1.0);
-    return erf_h * erf_k + 4.0 * q;
+    const double gauss_h = near_h ? std::exp(-0.5 * hh) : 0.0, gauss_k = near_k ? std::exp(-0.5 * kk) : 0.0;
+    const double z_k = (k - rho * h) * inv_s * kInvSqrt2, z_h = (h - rho * k) * inv_s * kInvSqrt2;
+    const double gauss_z_k = near_h ? std::exp(-z_k * z_k) : 0.0;
+    *e_h = near_h ? 2.0 * kInvSqrt2Pi * gauss_h * erfWithGauss(z_k, gauss_z_k) : 0.0;
+    *e_k = near_k ? 2.0 * kInvSqrt2Pi * gauss_k * erf(z_h) : 0.0;
+    *e_rho = 2.0 / (kPi * s) * gauss_h * gauss_z_k;
+    return erfWithGauss(h * kInvSqrt2, gauss_h) * erfWithGauss(k * kInvSqrt2, gauss_k) + 4.0 * q;
   }
 
   /// Model value at d = x - c and its gradient by the parameters.
@@ -300,36 +315,25 @@ bool JunctionModelRefiner::fit(const cv::Point2d& start, const cv::Point2d edge_
   return out->covariance_px2[0] > 0.0 && out->covariance_px2[2] > 0.0;
 }
 
-int JunctionModelRefiner::refineBoard(Board* board) const {
-  if (options_.junction_max_square_px <= 0.0) return 0;
-  const std::vector<cv::Point2d> start = board->corners_px;
-  const auto at = [&](int r, int c) { return start[static_cast<size_t>(r * board->cols + c)]; };
+bool JunctionModelRefiner::refineCorner(const Board& board, int index, JunctionFit* out) const {
+  if (options_.junction_max_square_px <= 0.0) return false;
+  const int r = index / board.cols, c = index % board.cols;
   // Direction and mean distance to the neighbours of (r, c) along one grid axis.
-  const auto axis = [&](int r, int c, int dr, int dc, cv::Point2d* dir, double* side) {
+  const auto axis = [&](int dr, int dc, cv::Point2d* dir, double* side) {
     const int r0 = std::max(0, r - dr), c0 = std::max(0, c - dc);
-    const int r1 = std::min(board->rows - 1, r + dr), c1 = std::min(board->cols - 1, c + dc);
-    const cv::Point2d span = at(r1, c1) - at(r0, c0);
-    const int steps = (r1 - r0) + (c1 - c0);
-    *side = std::hypot(span.x, span.y) / steps;
-    *dir = span * (1.0 / std::hypot(span.x, span.y));
+    const int r1 = std::min(board.rows - 1, r + dr), c1 = std::min(board.cols - 1, c + dc);
+    const cv::Point2d span = board.corner(r1, c1) - board.corner(r0, c0);
+    const double length = std::hypot(span.x, span.y);
+    *side = length / ((r1 - r0) + (c1 - c0));
+    *dir = span * (1.0 / length);
   };
-  int refined = 0;
-  for (int r = 0; r < board->rows; ++r)
-    for (int c = 0; c < board->cols; ++c) {
-      cv::Point2d dirs[2];
-      double row_side = 0.0, col_side = 0.0;
-      axis(r, c, 0, 1, &dirs[0], &row_side);
-      axis(r, c, 1, 0, &dirs[1], &col_side);
-      const double side = std::min(row_side, col_side);
-      if (!(side < options_.junction_max_square_px)) continue;
-      JunctionFit fitted;
-      if (!fit(at(r, c), dirs, options_.junction_window_ratio * side, &fitted)) continue;
-      const size_t i = static_cast<size_t>(r * board->cols + c);
-      board->corners_px[i] = fitted.position_px;
-      board->covariances_px2[i] = fitted.covariance_px2;
-      ++refined;
-    }
-  return refined;
+  cv::Point2d dirs[2];
+  double row_side = 0.0, col_side = 0.0;
+  axis(0, 1, &dirs[0], &row_side);
+  axis(1, 0, &dirs[1], &col_side);
+  const double side = std::min(row_side, col_side);
+  if (!(side < options_.junction_max_square_px)) return false;
+  return fit(board.corner(r, c), dirs, options_.junction_window_ratio * side, out);
 }
 
 }  // namespace oneshot_calib::core

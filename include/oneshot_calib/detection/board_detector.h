@@ -119,6 +119,9 @@ class BoardDetector {
   const DetectorOptions& options() const { return options_; }
 
  private:
+  /// Stage 7 on every corner of `boards`, the threads of `ws` sharing the corners.
+  void refineJunctions(const cv::Mat& grey, std::vector<Board>* boards, DetectorWorkspace* ws) const;
+
   DetectorOptions options_;
   std::shared_ptr<DetectorWorkspace> workspace_;
 };

@@ -67,10 +67,13 @@ class JunctionModelRefiner {
   /// junction_max_shift_px.
   bool fit(const cv::Point2d& start, const cv::Point2d edge_dir[2], double window_radius_px, JunctionFit* out) const;
 
-  /// Re-locates the corners of `board` whose local square side is below junction_max_square_px
-  /// (edge directions and square sides from their grid neighbours); the others and
-  /// those whose fit fails are left as they are. Returns the number re-located.
-  int refineBoard(Board* board) const;
+  /// The fit of corner `index` (row-major) of `board` if its local square side (the
+  /// smaller of its mean distances to its row and to its column neighbours) is below
+  /// junction_max_square_px, from its position with the edges along its grid
+  /// neighbours, in a window of junction_window_ratio times that side; false where it
+  /// is not fitted or the fit fails (the corner then stays as it is). Reads only
+  /// `board`, so the corners of a board may be fitted in any order or at once.
+  bool refineCorner(const Board& board, int index, JunctionFit* out) const;
 
  private:
   const cv::Mat& grey_;
