@@ -52,11 +52,11 @@ detector_threads: 0
 # junction_max_window_px [px] (8 at most); a fit moving
 # the corner more than junction_max_shift_px [px] is not used; junction_model_error_px
 # [px] is added to its sigma per axis.
-junction_max_square_px: 0.0
+junction_max_square_px: 9.0
 junction_window_ratio: 0.7
 junction_max_window_px: 8.0
 junction_max_shift_px: 0.5
-junction_model_error_px: 0.01
+junction_model_error_px: 0.015
 # Grid consistency (with repair_grid_outliers): a corner outlier_sigma [-] standard
 # deviations (and at least min_outlier_px [px]) from its grid prediction is replaced by
 # it, one beyond gross_error_px [px] whatever its variance; at most max_replaced_fraction

@@ -71,8 +71,8 @@ RenderOptions noiseFree() {
 TEST(BoardDetectorBias, NoiseFreeCornersCarryLittleWholeBoardWarp) {
   const ViewErrors e = measure("noise-free, default detector", noiseFree(), DetectorOptions());
   EXPECT_GE(e.boards, 11);
-  // Measured: warp 0.0072 px, 1.41x the variance white noise of the corners' RMS
-  // (0.0207 px) would give; grid consistency smooths part of the rest.
+  // Measured: warp 0.0060 px, 0.89x the variance white noise of the corners' RMS
+  // (0.0217 px) would give (0.0072 px, 1.41x before the junction model).
   EXPECT_LT(std::sqrt(e.split.warp_ms_px2), 0.012);
   EXPECT_LT(e.split.warpRatio(), 2.0);
 }
@@ -82,9 +82,25 @@ TEST(BoardDetectorBias, TheRefinersOwnErrorsAreNearlyWhite) {
   options.repair_grid_outliers = false;
   const ViewErrors e = measure("noise-free, no grid consistency", noiseFree(), options);
   EXPECT_GE(e.boards, 11);
-  // Measured: warp 0.0070 px, ratio 1.27.
+  // Measured: warp 0.0060 px, ratio 0.89 (no corner of this scene is replaced or fused
+  // since the junction model; 0.0070 px, 1.27 before it).
   EXPECT_LT(std::sqrt(e.split.warp_ms_px2), 0.012);
   EXPECT_LT(e.split.warpRatio(), 1.6);
+}
+
+TEST(BoardDetectorBias, TheJunctionModelRemovesTheBlurredCornersWarp) {
+  RenderOptions render = noiseFree();
+  render.blur_sigma_px = 1.3;
+  DetectorOptions lines;
+  lines.junction_model.junction_max_square_px = 0.0;
+  const ViewErrors without = measure("blurred, noise-free, line intersections only", render, lines);
+  const ViewErrors with = measure("blurred, noise-free, default (junction model)", render, DetectorOptions());
+  EXPECT_GE(with.boards, without.boards);
+  // Measured: RMS 0.0199 against 0.0213 px, warp 0.0054 against 0.0073 px, ratio 0.83
+  // against 1.39.
+  EXPECT_LT(std::sqrt(with.split.total_ms_px2), std::sqrt(without.split.total_ms_px2));
+  EXPECT_LT(std::sqrt(with.split.warp_ms_px2), 0.85 * std::sqrt(without.split.warp_ms_px2));
+  EXPECT_LT(with.split.warpRatio(), 1.0);  // the target: no more warp than white noise
 }
 
 TEST(BoardDetectorBias, CovariancesMatchTheErrorsAcrossConditions) {
