@@ -1,5 +1,5 @@
 #pragma once
-/// Stage 7 of the detector: corners that disagree with their own grid.
+/// Stage 8 of the detector: corners that disagree with their own grid.
 ///
 /// Along a row or a column of a board the corners follow a smooth curve (the
 /// projection of a straight line through the lens). Each corner is predicted from
