@@ -7,6 +7,7 @@
 #include <utility>
 
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <chrono>
 #include <mutex>
 #include <thread>
@@ -90,13 +91,24 @@ BoardDetector::BoardDetector(const DetectorOptions& options)
 
 namespace {
 
-/// Milliseconds since *start; resets *start to now.
-double lapMs(std::chrono::steady_clock::time_point* start) {
-  const auto now = std::chrono::steady_clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(now - *start).count();
-  *start = now;
-  return ms;
-}
+/// Where a stage began: the clock and the process's page faults.
+struct StageStart {
+  std::chrono::steady_clock::time_point time = std::chrono::steady_clock::now();
+  long faults = pageFaults();
+
+  static long pageFaults() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_minflt + usage.ru_majflt;
+  }
+  /// Milliseconds and page faults since the start into *ms, *faults; the next stage starts now.
+  void lap(double* ms, long* stage_faults) {
+    const StageStart now;
+    *ms = std::chrono::duration<double, std::milli>(now.time - time).count();
+    *stage_faults = now.faults - faults;
+    *this = now;
+  }
+};
 
 int threadCount(int requested, size_t jobs) {
   const int cores = std::max(1u, std::thread::hardware_concurrency());
@@ -109,7 +121,7 @@ int threadCount(int requested, size_t jobs) {
 std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* timings) const {
   DetectorTimings local;
   DetectorTimings& t = timings != nullptr ? *timings : local;
-  auto clock = std::chrono::steady_clock::now();
+  StageStart stage;
   std::unique_lock<std::mutex> kept(workspace_->in_use, std::try_to_lock);
   DetectorWorkspace own;
   DetectorWorkspace& ws = kept.owns_lock() ? *workspace_ : own;
@@ -126,7 +138,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   const ImageGradients& gradients = ws.gradients;
   for (const GradientStep step : {GradientStep::Convert, GradientStep::Smooth, GradientStep::Differentiate})
     ws.pool.run(workers, [&](int k) { computeImageGradientRows(grey, options_.gaussian_sigma_px, step, band(k), &ws.gradients); });
-  t.gradients_ms = lapMs(&clock);
+  stage.lap(&t.gradients_ms, &t.gradients_faults);
   const EdgePixels& edges = ws.edges;
   ws.edge_bands.resize(static_cast<size_t>(workers));
   const auto band_pixels = [&](int k) { return k == 0 ? &ws.edges.pixels : &ws.edge_bands[k]; };
@@ -143,12 +155,12 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   ws.pool.run(workers, [&](int k) {
     if (k > 0) placeEdgePixelRows(ws.edge_bands[k], ws.band_offsets[k], &ws.edges);
   });
-  t.edge_pixels_ms = lapMs(&clock);
+  stage.lap(&t.edge_pixels_ms, &t.edge_pixels_faults);
   groupEdgeSegments(edges, options_.min_segment_length_px, &ws.segment_buffers, &ws.segments, &ws.pool, workers);
   const std::vector<EdgeSegment>& segments = ws.segments;
-  t.segments_ms = lapMs(&clock);
+  stage.lap(&t.segments_ms, &t.segments_faults);
   std::vector<CornerCandidate> candidates = findCornerCandidates(segments, options_, &ws.pool, workers);
-  t.candidates_ms = lapMs(&clock);
+  stage.lap(&t.candidates_ms, &t.candidates_faults);
 
   // Each candidate refines on its own: the threads take the next one in turn and the
   // result does not depend on which thread refined it.
@@ -165,7 +177,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
       dropped[i] = !refiner.refine(candidates[i], &refined[i], workspace);
   };
   ws.pool.run(threads, [&](int k) { work(&ws.refiners[k]); });
-  t.refine_ms = lapMs(&clock);
+  stage.lap(&t.refine_ms, &t.refine_faults);
   ws.dropped_flags.assign(dropped.begin(), dropped.end());
   linkCornerCandidates(&candidates, ws.dropped_flags, segments.size());
 
@@ -187,7 +199,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   }
   std::sort(boards.begin(), boards.end(), [](const Board& a, const Board& b) { return a.centroid().x < b.centroid().x; });
   for (size_t i = 0; i < boards.size(); ++i) boards[i].id = static_cast<int>(i);
-  t.boards_ms = lapMs(&clock);
+  stage.lap(&t.boards_ms, &t.boards_faults);
   return boards;
 }
 

@@ -6,9 +6,12 @@
 //
 //   benchmark_detector [--seeds N] [--quick] [--conditions a,b,...] [--csv OUT.csv]
 //                      [--kitti PATH] [--speed-only]
+//   benchmark_detector --first-call IMAGE [--threads N]
 //
 // --speed-only: only the speed table (real frame and one synthetic frame, 1 and 2
-// threads: first call, warm median, page faults, stages) and the speed targets.
+// threads: first call, warm median, page faults, stages) and the speed targets. The
+// first call is measured in a fresh process of this binary (--first-call), as a
+// `detect_boards IMAGE` would make it.
 //
 // Prints markdown tables (docs/benchmarks.md). Exit codes: 0 every target met,
 // 1 a target missed (or another failure), 2 bad arguments.
@@ -28,6 +31,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include "oneshot_calib/detection/board_detector.h"
 #include "oneshot_calib/evaluation/detection_evaluation.h"
@@ -36,6 +40,7 @@
 #include "oneshot_calib/simulation/deterministic_rng.h"
 #include "oneshot_calib/errors.h"
 #include "support/command_line.h"
+#include "support/image_sources.h"
 #include "support/one_shot_mono_calibration.h"
 #include "support/opencv_corner_baselines.h"
 #include "support/region_error_grid.h"
@@ -47,7 +52,7 @@ namespace {
 
 tools::ToolUsage usage() {
   tools::ToolUsage usage("benchmark_detector [--seeds N] [--quick] [--conditions LIST] [--csv OUT.csv] [--kitti PATH] "
-                         "[--speed-only]",
+                         "[--speed-only]\n       benchmark_detector --first-call IMAGE [--threads N]",
                          "The detector benchmark (docs/benchmarks.md): ours against OpenCV on rendered scenes and the\n"
                          "real KITTI frame; markdown tables. Exit code 3: a target missed.");
   usage.option("seeds", "N", "scenes 1 to N per condition", "5")
@@ -55,7 +60,10 @@ tools::ToolUsage usage() {
       .option("conditions", "LIST", "comma-separated subset of nominal,blurred,overexposed,rolled", "all")
       .option("csv", "OUT.csv", "also write the summary table as CSV")
       .option("kitti", "PATH", "the real frame", "../shared/data/kitti_garage_left.png beside the checkout")
-      .flag("speed-only", "only the speed table (first call, warm, page faults, stages, 1 and 2 threads) and its targets");
+      .flag("speed-only", "only the speed table (first call, warm, page faults, stages, 1 and 2 threads) and its targets")
+      .option("first-call", "IMAGE",
+              "only the first detection in IMAGE of this fresh process, one line of figures (what the speed table runs)")
+      .option("threads", "N", "detector_threads of --first-call", "0: one per core");
   return usage;
 }
 
@@ -279,31 +287,106 @@ long pageFaults() {
   return usage.ru_minflt + usage.ru_majflt;
 }
 
-/// Speed of a fresh detector with `threads` threads on one image: its first call, then
-/// kSpeedRuns calls interleaved with the gradient pass so that load hits both alike.
-struct SpeedRow {
-  std::string image;
-  int threads = 1;
-  double cold_ms = 0.0, warm_ms = 0.0, pass_ms = 0.0;
-  double warm_cpu_ms = 0.0, pass_cpu_ms = 0.0;  ///< medians of the same calls' CPU time
-  long cold_faults = 0;
-  double warm_faults = 0.0;  ///< per call
-  core::DetectorTimings cold_stages;  ///< of the first call
-  core::DetectorTimings stages;       ///< medians of the warm calls
-  double ratio() const { return warm_ms / pass_ms; }
+/// CPU time of the calling thread so far [ms]: with two detector threads, the calling
+/// thread does its share of every split step and all the serial work, so on an idle
+/// machine the call's wall time is about this (plus any wait for the helper).
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+using StageMs = double core::DetectorTimings::*;
+using StageFaults = long core::DetectorTimings::*;
+const StageMs kStageMs[] = {&core::DetectorTimings::gradients_ms,  &core::DetectorTimings::edge_pixels_ms,
+                            &core::DetectorTimings::segments_ms,   &core::DetectorTimings::candidates_ms,
+                            &core::DetectorTimings::refine_ms,     &core::DetectorTimings::boards_ms};
+const StageFaults kStageFaults[] = {
+    &core::DetectorTimings::gradients_faults,  &core::DetectorTimings::edge_pixels_faults,
+    &core::DetectorTimings::segments_faults,   &core::DetectorTimings::candidates_faults,
+    &core::DetectorTimings::refine_faults,     &core::DetectorTimings::boards_faults};
+
+/// The first call of a fresh process, as `detect_boards IMAGE` makes it: the image read
+/// from its file, a detector constructed, one detection.
+struct FirstCall {
+  double wall_ms = 0.0, cpu_ms = 0.0;  ///< CPU: all threads of the process during the call
+  long faults = 0;
+  core::DetectorTimings stages;
 };
 
-SpeedRow measureSpeed(const std::string& name, const cv::Mat& image, int threads) {
+/// `--first-call IMAGE --threads N`: what the speed table runs in a fresh process of
+/// this binary; prints one line of FirstCall's figures.
+int runFirstCall(const std::string& path, int threads) {
+  const cv::Mat image = core::toGrey(core::readImageFile(path));
   core::DetectorOptions options;
   options.detector_threads = threads;
   const core::BoardDetector detector(options);
+  FirstCall call;
+  const long faults = pageFaults();
+  const double cpu = processCpuMs();
+  call.wall_ms = elapsedMs([&] { detector.detect(image, &call.stages); });
+  call.cpu_ms = processCpuMs() - cpu;
+  call.faults = pageFaults() - faults;
+  std::printf("first-call %.17g %.17g %ld", call.wall_ms, call.cpu_ms, call.faults);
+  for (const StageMs ms : kStageMs) std::printf(" %.17g", call.stages.*ms);
+  for (const StageFaults f : kStageFaults) std::printf(" %ld", call.stages.*f);
+  std::printf("\n");
+  return tools::kExitSuccess;
+}
+
+/// This binary's own path.
+std::string selfPath() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) throw core::IoError("cannot find this program's path (/proc/self/exe): " + error.message());
+  return self.string();
+}
+
+/// Runs `--first-call` in a fresh process of this binary and reads its line.
+FirstCall measureFirstCall(const std::string& image_path, int threads) {
+  const std::string command =
+      "'" + selfPath() + "' --first-call '" + image_path + "' --threads " + std::to_string(threads);
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) throw core::IoError("cannot run " + command);
+  char line[1024] = {0};
+  const bool read = std::fgets(line, sizeof line, pipe) != nullptr;
+  const int status = pclose(pipe);
+  std::istringstream in(read ? line : "");
+  std::string tag;
+  FirstCall call;
+  in >> tag >> call.wall_ms >> call.cpu_ms >> call.faults;
+  for (const StageMs ms : kStageMs) in >> call.stages.*ms;
+  for (const StageFaults f : kStageFaults) in >> call.stages.*f;
+  if (status != 0 || tag != "first-call" || !in) throw core::IoError("no first-call figures from: " + command);
+  return call;
+}
+
+/// Speed of a detector with `threads` threads on one image: the first call of a fresh
+/// process, then kSpeedRuns calls of one detector interleaved with the gradient pass
+/// so that load hits both alike.
+struct SpeedRow {
+  std::string image;
+  int threads = 1;
+  FirstCall first;
+  double warm_ms = 0.0, pass_ms = 0.0;
+  double warm_cpu_ms = 0.0, pass_cpu_ms = 0.0;  ///< medians of the same calls' CPU time
+  double warm_caller_cpu_ms = 0.0;              ///< median CPU time of the calling thread
+  double warm_faults = 0.0;                     ///< per call
+  core::DetectorTimings stages;                 ///< medians of the warm calls
+  double ratio() const { return warm_ms / pass_ms; }
+  double coldOverWarm() const { return first.wall_ms / warm_ms; }
+};
+
+SpeedRow measureSpeed(const std::string& name, const cv::Mat& image, const std::string& image_path, int threads) {
   SpeedRow row;
   row.image = name;
   row.threads = threads;
-  long faults = pageFaults();
-  row.cold_ms = elapsedMs([&] { detector.detect(image, &row.cold_stages); });
-  row.cold_faults = pageFaults() - faults;
-  std::vector<double> pass_ms, detect_ms, pass_cpu_ms, detect_cpu_ms;
+  row.first = measureFirstCall(image_path, threads);
+  core::DetectorOptions options;
+  options.detector_threads = threads;
+  const core::BoardDetector detector(options);
+  detector.detect(image);
+  std::vector<double> pass_ms, detect_ms, pass_cpu_ms, detect_cpu_ms, caller_cpu_ms;
   std::vector<core::DetectorTimings> stages(kSpeedRuns);
   long warm_faults = 0;
   tools::GradientPassImages pass_images;
@@ -312,9 +395,11 @@ SpeedRow measureSpeed(const std::string& name, const cv::Mat& image, int threads
     double cpu = processCpuMs();
     pass_ms.push_back(elapsedMs([&] { tools::gradientPass(image, &pass_images); }));
     pass_cpu_ms.push_back(processCpuMs() - cpu);
-    faults = pageFaults();
+    const long faults = pageFaults();
     cpu = processCpuMs();
+    const double caller_cpu = threadCpuMs();
     detect_ms.push_back(elapsedMs([&] { detector.detect(image, &stages[i]); }));
+    caller_cpu_ms.push_back(threadCpuMs() - caller_cpu);
     detect_cpu_ms.push_back(processCpuMs() - cpu);
     warm_faults += pageFaults() - faults;
   }
@@ -322,53 +407,69 @@ SpeedRow measureSpeed(const std::string& name, const cv::Mat& image, int threads
   row.warm_ms = median(detect_ms);
   row.pass_cpu_ms = median(pass_cpu_ms);
   row.warm_cpu_ms = median(detect_cpu_ms);
+  row.warm_caller_cpu_ms = median(caller_cpu_ms);
   row.warm_faults = static_cast<double>(warm_faults) / kSpeedRuns;
-  const auto stage = [&](double core::DetectorTimings::*field) {
+  for (const StageMs field : kStageMs) {
     std::vector<double> v;
     for (const core::DetectorTimings& t : stages) v.push_back(t.*field);
     row.stages.*field = median(v);
-  };
-  for (auto field : {&core::DetectorTimings::gradients_ms, &core::DetectorTimings::edge_pixels_ms,
-                     &core::DetectorTimings::segments_ms, &core::DetectorTimings::candidates_ms,
-                     &core::DetectorTimings::refine_ms, &core::DetectorTimings::boards_ms})
-    stage(field);
+  }
   return row;
 }
 
-/// Speed on each image with 1 and 2 threads, the first row the first detection of the
-/// process (cold); printed as a table.
-std::vector<SpeedRow> printSpeed(const std::vector<std::pair<std::string, cv::Mat>>& images) {
+/// An image of the speed table: its name, pixels and a file holding them (for the
+/// fresh process of the first call).
+struct SpeedImage {
+  std::string name;
+  cv::Mat image;
+  std::string path;
+};
+
+/// Speed on each image with 1 and 2 threads; printed as tables.
+std::vector<SpeedRow> printSpeed(const std::vector<SpeedImage>& images) {
   std::vector<SpeedRow> rows;
-  for (const auto& [name, image] : images)
-    for (const int threads : {1, 2}) rows.push_back(measureSpeed(name, image, threads));
+  for (const SpeedImage& image : images)
+    for (const int threads : {1, 2}) rows.push_back(measureSpeed(image.name, image.image, image.path, threads));
   std::printf(
-      "### Speed (first call of a fresh detector, then the median of %d calls interleaved with the gradient "
-      "pass: float conversion + GaussianBlur 5x5 + Sobel x, y + magnitude + phase, into images kept between passes)\n\n"
+      "### Speed (first call: a fresh process of this binary reads the image file, constructs a detector and "
+      "detects once, as `detect_boards IMAGE` does; warm: one detector, the median of %d calls interleaved with the "
+      "gradient pass: float conversion + GaussianBlur 5x5 + Sobel x, y + magnitude + phase, into images kept "
+      "between passes)\n\n"
       "| image | threads | gradient pass | first call | faults | warm median | faults / call | warm / pass | "
       "first / warm | gradients | edge pixels | segments | candidates | refine | boards |\n"
       "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
       kSpeedRuns);
-  const auto stage_columns = [](const core::DetectorTimings& t) {
-    char text[120];
-    std::snprintf(text, sizeof text, "%.2f | %.2f | %.2f | %.2f | %.2f | %.2f", t.gradients_ms, t.edge_pixels_ms,
-                  t.segments_ms, t.candidates_ms, t.refine_ms, t.boards_ms);
-    return std::string(text);
+  const auto stage_ms = [](const core::DetectorTimings& t) {
+    std::string text;
+    for (const StageMs ms : kStageMs) text += (text.empty() ? "" : " | ") + cv::format("%.2f", t.*ms);
+    return text;
+  };
+  const auto stage_faults = [](const core::DetectorTimings& t) {
+    std::string text;
+    for (const StageFaults f : kStageFaults) text += (text.empty() ? "" : " | ") + std::to_string(t.*f);
+    return text;
   };
   for (const SpeedRow& r : rows)
     std::printf("| %s | %d | %.2f ms | %.2f ms | %ld | %.2f ms | %.1f | %.2f | %.2f | %s |\n", r.image.c_str(),
-                r.threads, r.pass_ms, r.cold_ms, r.cold_faults, r.warm_ms, r.warm_faults, r.ratio(),
-                r.cold_ms / r.warm_ms, stage_columns(r.stages).c_str());
-  std::printf("\nCPU time of the same warm calls (all threads; medians), robust to other processes' load:\n\n"
-              "| image | threads | gradient pass CPU | warm CPU | warm CPU / pass CPU |\n| --- | --- | --- | --- | --- |\n");
+                r.threads, r.pass_ms, r.first.wall_ms, r.first.faults, r.warm_ms, r.warm_faults, r.ratio(),
+                r.coldOverWarm(), stage_ms(r.stages).c_str());
+  std::printf("\nCPU time (medians of the same warm calls; the first call's own), robust to other processes' load; "
+              "\"calling thread\": its CPU time alone, about the wall time of a call on an idle machine:\n\n"
+              "| image | threads | gradient pass CPU | warm CPU | warm CPU / pass CPU | calling thread | calling thread / "
+              "pass CPU | first call CPU | first CPU / warm CPU |\n"
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const SpeedRow& r : rows)
-    std::printf("| %s | %d | %.2f ms | %.2f ms | %.2f |\n", r.image.c_str(), r.threads, r.pass_cpu_ms, r.warm_cpu_ms,
-                r.warm_cpu_ms / r.pass_cpu_ms);
+    std::printf("| %s | %d | %.2f ms | %.2f ms | %.2f | %.2f ms | %.2f | %.2f ms | %.2f |\n", r.image.c_str(), r.threads,
+                r.pass_cpu_ms, r.warm_cpu_ms, r.warm_cpu_ms / r.pass_cpu_ms, r.warm_caller_cpu_ms,
+                r.warm_caller_cpu_ms / r.pass_cpu_ms, r.first.cpu_ms, r.first.cpu_ms / r.warm_cpu_ms);
   std::printf("\nFirst calls by stage [ms]:\n\n| image | threads | gradients | edge pixels | segments | candidates | "
               "refine | boards |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  for (const SpeedRow& r : rows) std::printf("| %s | %d | %s |\n", r.image.c_str(), r.threads, stage_ms(r.first.stages).c_str());
+  std::printf("\nFirst calls' page faults by stage:\n\n| image | threads | gradients | edge pixels | segments | "
+              "candidates | refine | boards |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const SpeedRow& r : rows)
-    std::printf("| %s | %d | %s |\n", r.image.c_str(), r.threads, stage_columns(r.cold_stages).c_str());
-  std::printf("\nThe first row's first call is the first detection of the process; later first calls reuse "
-              "memory the process already has.\n\n");
+    std::printf("| %s | %d | %s |\n", r.image.c_str(), r.threads, stage_faults(r.first.stages).c_str());
+  std::printf("\n");
   return rows;
 }
 
@@ -512,20 +613,33 @@ std::vector<Condition> selectConditions(const tools::CommandLine& args) {
 int run(const tools::CommandLine& args) {
   const int seeds = static_cast<int>(args.number("seeds", args.has("quick") ? kQuickSeeds : kDefaultSeeds));
   if (seeds < 1) throw tools::UsageError("--seeds must be at least 1");
+  if (args.has("first-call"))
+    return runFirstCall(args.value("first-call"), static_cast<int>(args.number("threads", 0)));
   const std::vector<Condition> conditions = selectConditions(args);
   cv::setNumThreads(1);
   std::printf("benchmark_detector: OpenCV %s, cv::setNumThreads(1): %d thread(s); the detector refines corners in "
               "the threads its detector_threads says (speed table: 1 and 2, elsewhere one per core)\n\n",
               CV_VERSION, cv::getNumThreads());
 
-  // Speed first, so that the first call on the real frame is the process's first detection.
   const std::string kitti_path = args.valueOr("kitti", defaultKittiPath());
-  std::vector<std::pair<std::string, cv::Mat>> speed_images;
+  std::vector<SpeedImage> speed_images;
   const bool have_kitti = std::filesystem::exists(kitti_path);
-  if (have_kitti) speed_images.emplace_back("real KITTI frame", core::toGrey(core::readImageFile(kitti_path)));
-  speed_images.emplace_back("synthetic (" + conditions.front().imaging.name + ", seed 1)",
-                            tools::renderStereoFrames(conditions.front().imaging, 1).front().image);
-  const std::vector<SpeedRow> speed = printSpeed(speed_images);
+  if (have_kitti)
+    speed_images.push_back({"real KITTI frame", core::toGrey(core::readImageFile(kitti_path)), kitti_path});
+  // The synthetic frame goes to a PNG (lossless) for the first call's fresh process.
+  const std::string synthetic_path =
+      (std::filesystem::temp_directory_path() / ("benchmark_detector_" + std::to_string(getpid()) + ".png")).string();
+  speed_images.push_back({"synthetic (" + conditions.front().imaging.name + ", seed 1)",
+                          tools::renderStereoFrames(conditions.front().imaging, 1).front().image, synthetic_path});
+  tools::writeImageFile(synthetic_path, speed_images.back().image);
+  std::vector<SpeedRow> speed;
+  try {
+    speed = printSpeed(speed_images);
+  } catch (...) {
+    std::filesystem::remove(synthetic_path);
+    throw;
+  }
+  std::filesystem::remove(synthetic_path);
   const core::BoardDetector detector;
   std::vector<ConditionResult> results;
   if (!args.has("speed-only")) {
@@ -562,9 +676,12 @@ int run(const tools::CommandLine& args) {
   }
   if (have_kitti) {
     char text[160];
-    std::snprintf(text, sizeof text, "real KITTI frame: first call / warm %.2f <= %.0f", speed.front().cold_ms /
-                  speed.front().warm_ms, kTargetColdOverWarm);
-    all = target(speed.front().cold_ms / speed.front().warm_ms <= kTargetColdOverWarm, text) && all;
+    for (const SpeedRow& r : speed) {
+      if (r.image != "real KITTI frame") continue;
+      std::snprintf(text, sizeof text, "real KITTI frame, %d thread(s): first call of a fresh process / warm %.2f <= %.0f",
+                    r.threads, r.coldOverWarm(), kTargetColdOverWarm);
+      all = target(r.coldOverWarm() <= kTargetColdOverWarm, text) && all;
+    }
   }
   const char* const kitti_target = "KITTI frame: 12 boards of the README's sizes, mono RMS <= 0.10 px (staged start)";
   if (kitti_ok) {

@@ -85,7 +85,8 @@ struct DetectorOptions {
   GridConsistencyOptions grid_consistency;
 };
 
-/// Wall time of each stage of one detect() call [ms].
+/// Wall time of each stage of one detect() call [ms], and the page faults (minor and
+/// major) the process took meanwhile (getrusage, all threads of the process).
 struct DetectorTimings {
   double gradients_ms = 0.0;   ///< stage 1
   double edge_pixels_ms = 0.0; ///< stage 2
@@ -93,6 +94,8 @@ struct DetectorTimings {
   double candidates_ms = 0.0;  ///< stage 4: corner candidates
   double refine_ms = 0.0;      ///< stage 6
   double boards_ms = 0.0;      ///< linking, stage 5 and stage 7
+  long gradients_faults = 0, edge_pixels_faults = 0, segments_faults = 0, candidates_faults = 0, refine_faults = 0,
+       boards_faults = 0;
 };
 
 /// Buffers a detector keeps between calls (board_detector.cpp).
@@ -108,7 +111,7 @@ class BoardDetector {
   /// The full-size images and the refiner's buffers are kept for the next call, so a
   /// detector reused on images of one size allocates no new image; a call made while
   /// another is running (other thread, or a copy of this detector) uses buffers of its own.
-  /// With `timings`, the wall time of each stage.
+  /// With `timings`, the wall time and page faults of each stage.
   std::vector<Board> detect(const cv::Mat& grey, DetectorTimings* timings = nullptr) const;
 
   const DetectorOptions& options() const { return options_; }
