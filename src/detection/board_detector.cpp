@@ -110,6 +110,10 @@ struct StageStart {
   }
 };
 
+/// The share of an image's pixels its edge pixels' lists are sized for at first: a KITTI
+/// frame has 0.067 (47,398 of 712,704 on the garage frame).
+constexpr double kEdgePixelShare = 0.125;
+
 int threadCount(int requested, size_t jobs) {
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   const int wanted = requested > 0 ? requested : cores;
@@ -142,6 +146,11 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   const EdgePixels& edges = ws.edges;
   ws.edge_bands.resize(static_cast<size_t>(workers));
   const auto band_pixels = [&](int k) { return k == 0 ? &ws.edges.pixels : &ws.edge_bands[k]; };
+  // Each list sized once for kEdgePixelShare of its pixels, so that a first call's lists
+  // do not move to fresh memory each time they grow (only the pages written are touched).
+  ws.edges.pixels.reserve(static_cast<size_t>(grey.total() * kEdgePixelShare));
+  for (int k = 1; k < workers; ++k)
+    ws.edge_bands[k].reserve(static_cast<size_t>(band(k).size() * grey.cols * kEdgePixelShare));
   ws.pool.run(workers, [&](int k) {
     extractEdgePixelRows(gradients, options_.min_gradient, band(k), band_pixels(k), &ws.edges.index);
   });

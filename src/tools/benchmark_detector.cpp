@@ -33,6 +33,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include "oneshot_calib/detection/process_malloc_policy.h"
 #include "oneshot_calib/detection/board_detector.h"
 #include "oneshot_calib/evaluation/detection_evaluation.h"
 #include "oneshot_calib/io/encoded_image.h"
@@ -694,4 +695,7 @@ int run(const tools::CommandLine& args) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }
+int main(int argc, char** argv) {
+  core::applyProcessMallocPolicy();  // before the tool starts: detection/process_malloc_policy.h
+  return tools::runTool(argc, argv, usage(), run);
+}

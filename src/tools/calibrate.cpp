@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "oneshot_calib/detection/process_malloc_policy.h"
 #include "oneshot_calib/calibration/calibration_options_schema.h"
 #include "oneshot_calib/calibration/calibration_summary.h"
 #include "oneshot_calib/calibration/multi_camera_calibrator.h"
@@ -131,4 +132,7 @@ int run(const tools::CommandLine& args) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }
+int main(int argc, char** argv) {
+  core::applyProcessMallocPolicy();  // before the tool starts: detection/process_malloc_policy.h
+  return tools::runTool(argc, argv, usage(), run);
+}

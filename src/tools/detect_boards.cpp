@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "oneshot_calib/detection/process_malloc_policy.h"
 #include "oneshot_calib/io/encoded_image.h"
 #include "oneshot_calib/detection/board_detector.h"
 #include "oneshot_calib/detection/board_drawing.h"
@@ -111,4 +112,7 @@ int run(const tools::CommandLine& args) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return tools::runTool(argc, argv, usage(), run); }
+int main(int argc, char** argv) {
+  core::applyProcessMallocPolicy();  // before the tool starts: detection/process_malloc_policy.h
+  return tools::runTool(argc, argv, usage(), run);
+}

@@ -5,19 +5,18 @@
 /// 2 for a file that cannot be read (core::IoError), 4 out of memory (std::bad_alloc),
 /// 1 for anything else (a bad parameter, most often).
 ///
-/// Before anything else it tells glibc's malloc to keep the memory a node frees
-/// (keepFreedMemory): a node at 10 Hz frees and allocates the same image-sized buffers
-/// every frame (roscpp's receive buffers, the messages, OpenCV's images), and with
-/// malloc's defaults each of them comes back from the kernel as fresh pages, hundreds
-/// of page faults a frame (docs/benchmarks.md, "Soak"). The nodelets run in a manager
-/// that is not ours and keep malloc's defaults.
-#include <malloc.h>
-
+/// Before anything else it sets the process's malloc policy
+/// (detection/process_malloc_policy.h): a node at 10 Hz frees and allocates the same
+/// image-sized buffers every frame (roscpp's receive buffers, the messages, OpenCV's
+/// images), and with malloc's defaults each of them comes back from the kernel as fresh
+/// pages, hundreds of page faults a frame (docs/benchmarks.md, "Soak"). The nodelets run
+/// in a manager that is not ours and keep malloc's defaults.
 #include <exception>
 #include <new>
 
 #include <ros/ros.h>
 
+#include "oneshot_calib/detection/process_malloc_policy.h"
 #include "oneshot_calib/errors.h"
 
 namespace oneshot_calib {
@@ -26,24 +25,9 @@ constexpr int kNodeExitBadParameter = 1;
 constexpr int kNodeExitUnreadableFile = 2;
 constexpr int kNodeExitOutOfMemory = 4;
 
-/// Allocations up to this size come from the heap, not from a mapping of their own [bytes]
-/// (glibc's largest: 32 MB on 64-bit; a 1392x512 float image is 2.9 MB).
-constexpr int kNodeMmapThresholdBytes = 32 << 20;
-/// Free memory at the top of a heap is given back to the kernel only beyond this [bytes]:
-/// more than a frame's worth of buffers, so a steady stream of frames reuses its pages.
-constexpr int kNodeTrimThresholdBytes = 256 << 20;
-
-/// Steady state without page faults: freed buffers stay with the process for the next
-/// frame instead of being unmapped or trimmed (mallopt; fixed thresholds also switch
-/// off glibc's adjusting of them).
-inline void keepFreedMemory() {
-  mallopt(M_MMAP_THRESHOLD, kNodeMmapThresholdBytes);
-  mallopt(M_TRIM_THRESHOLD, kNodeTrimThresholdBytes);
-}
-
 template <typename Node>
 int runNode(int argc, char** argv, const char* name) {
-  keepFreedMemory();
+  core::applyProcessMallocPolicy();
   ros::init(argc, argv, name);
   // Outlives the node: when the last NodeHandle goes, roscpp shuts down, rosconsole
   // with it, and the ROS_FATAL below would print nothing.
