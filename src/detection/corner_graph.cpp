@@ -184,16 +184,13 @@ void addThreeSegmentCorners(const std::vector<EdgeSegment>& segs, const std::vec
 
 }  // namespace
 
-std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>& segments,
-                                                  const DetectorOptions& options, DetectorThreadPool* pool,
-                                                  int threads) {
-  std::vector<Junction> h, v;
-  const auto search = [&](int k) {
-    if (k == 0) h = findJunctions(segments, true, options);
-    if (k == 1 || threads < 2 || pool == nullptr) v = findJunctions(segments, false, options);
-  };
-  if (threads >= 2 && pool != nullptr) pool->run(2, search);
-  else search(0);
+namespace {
+
+/// Corners of four segments: each H junction matched to the nearest V junction that
+/// crosses it, at most one corner per junction; appended to *corners.
+void addFourSegmentCorners(const std::vector<EdgeSegment>& segments, const std::vector<Junction>& h,
+                           const std::vector<Junction>& v, std::vector<bool>* h_used, std::vector<bool>* v_used,
+                           std::vector<CornerCandidate>* corners) {
   PointBuckets v_points(kBucketCell, v.size());
   for (size_t i = 0; i < v.size(); ++i) v_points.add(v[i].point_px, static_cast<int>(i));
   v_points.finish();
@@ -222,13 +219,11 @@ std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>
     });
   }
   std::sort(matches.begin(), matches.end(), [](const Match& l, const Match& r) { return l.distance < r.distance; });
-  std::vector<bool> h_used(h.size(), false), v_used(v.size(), false);
-  // At most one corner per H junction and per V junction: the list is sized once.
-  std::vector<CornerCandidate> corners;
-  corners.reserve(h.size() + v.size());
+  h_used->assign(h.size(), false);
+  v_used->assign(v.size(), false);
   for (const Match& m : matches) {
-    if (h_used[m.h] || v_used[m.v]) continue;
-    h_used[m.h] = v_used[m.v] = true;
+    if ((*h_used)[m.h] || (*v_used)[m.v]) continue;
+    (*h_used)[m.h] = (*v_used)[m.v] = true;
     CornerCandidate c;
     c.position_px = m.point;
     c.left = h[m.h].first;
@@ -236,11 +231,47 @@ std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>
     c.up = v[m.v].first;
     c.down = v[m.v].second;
     c.positive = isPositive(segments[c.left].edge_class);
-    corners.push_back(c);
+    corners->push_back(c);
   }
-  addThreeSegmentCorners(segments, h, h_used, false, options, &corners);
-  addThreeSegmentCorners(segments, v, v_used, true, options, &corners);
-  if (options.short_side_corners) addShortSideCorners(segments, h, v, options, &corners);
+}
+
+}  // namespace
+
+std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>& segments,
+                                                  const DetectorOptions& options, DetectorThreadPool* pool,
+                                                  int threads) {
+  const bool two = threads >= 2 && pool != nullptr;
+  std::vector<Junction> h, v;
+  const auto search = [&](int k) {
+    if (k == 0) h = findJunctions(segments, true, options);
+    if (k == 1 || !two) v = findJunctions(segments, false, options);
+  };
+  // At most one corner per H junction and per V junction: the list is sized once.
+  std::vector<CornerCandidate> corners;
+  std::vector<bool> h_used, v_used;
+  std::vector<ShortSideNeighbours> across_h, across_v;
+  // The junctions' neighbours across their edges need the junctions only: on the second
+  // thread while the first matches the junctions into corners.
+  const auto match = [&](int k) {
+    if (k == 0) {
+      corners.reserve(h.size() + v.size());
+      addFourSegmentCorners(segments, h, v, &h_used, &v_used, &corners);
+      addThreeSegmentCorners(segments, h, h_used, false, options, &corners);
+      addThreeSegmentCorners(segments, v, v_used, true, options, &corners);
+    }
+    if ((k == 1 || !two) && options.short_side_corners) {
+      across_v = findShortSideNeighbours(segments, v, true, options);
+      across_h = findShortSideNeighbours(segments, h, false, options);
+    }
+  };
+  if (two) {
+    pool->run(2, search);
+    pool->run(2, match);
+  } else {
+    search(0);
+    match(0);
+  }
+  if (options.short_side_corners) addShortSideCorners(segments, h, v, across_h, across_v, &corners);
   return corners;
 }
 

@@ -10,15 +10,11 @@ namespace {
 /// Neighbours across a short side are at least this far apart [px].
 constexpr double kMinShortSidePx = 2.0;
 
-/// The nearest junction on either side of each junction, across its edge.
-struct Across {
-  int before = -1, after = -1;  ///< left / up neighbour, right / down neighbour
-  double before_px = 0.0, after_px = 0.0;
-};
+}  // namespace
 
-/// For the junctions of one direction (`vertical`: V junctions, neighbours along u).
-std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::vector<Junction>& junctions,
-                               bool vertical, const DetectorOptions& o) {
+std::vector<ShortSideNeighbours> findShortSideNeighbours(const std::vector<EdgeSegment>& segs,
+                                                         const std::vector<Junction>& junctions, bool vertical,
+                                                         const DetectorOptions& o) {
   const auto across_coordinate = [&](int j) { return vertical ? junctions[j].point_px.x : junctions[j].point_px.y; };
   std::vector<int> order(junctions.size());
   std::iota(order.begin(), order.end(), 0);
@@ -32,7 +28,7 @@ std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::
     const EdgeSegment &a = segs[junctions[j].first], &b = segs[junctions[j].second];
     long_side[j] = 0.5 * (a.length_px + b.length_px) + cv::norm(b.start_px - a.end_px);
   }
-  std::vector<Across> across(junctions.size());
+  std::vector<ShortSideNeighbours> across(junctions.size());
   for (size_t j = 0; j < junctions.size(); ++j) {
     const Junction& a = junctions[j];
     const bool positive = isPositive(segs[a.first].edge_class);
@@ -62,9 +58,10 @@ std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::
   return across;
 }
 
-void addAlong(const std::vector<EdgeSegment>& segs, const std::vector<Junction>& junctions, bool vertical,
-              const DetectorOptions& o, std::vector<CornerCandidate>* corners) {
-  const std::vector<Across> across = findAcross(segs, junctions, vertical, o);
+namespace {
+
+void addAlong(const std::vector<EdgeSegment>& segs, const std::vector<Junction>& junctions,
+              const std::vector<ShortSideNeighbours>& across, bool vertical, std::vector<CornerCandidate>* corners) {
   // The corner holding each junction: an existing one with both its segments, or a new one.
   std::vector<int> junction_of_first(segs.size(), -1);
   for (size_t j = 0; j < junctions.size(); ++j) junction_of_first[junctions[j].first] = static_cast<int>(j);
@@ -93,7 +90,7 @@ void addAlong(const std::vector<EdgeSegment>& segs, const std::vector<Junction>&
   for (size_t j = 0; j < junctions.size(); ++j) {
     if (corner_of[j] < 0) continue;
     CornerCandidate& c = (*corners)[corner_of[j]];
-    const Across& a = across[j];
+    const ShortSideNeighbours& a = across[j];
     if (a.after >= 0) (vertical ? c.across_right : c.across_down) = corner_of[a.after];
     for (const auto& [k, distance] : {std::make_pair(a.before, a.before_px), std::make_pair(a.after, a.after_px)})
       if (k >= 0 && corner_of[k] >= 0 && (c.short_side_px == 0.0 || distance < c.short_side_px)) c.short_side_px = distance;
@@ -103,10 +100,10 @@ void addAlong(const std::vector<EdgeSegment>& segs, const std::vector<Junction>&
 }  // namespace
 
 void addShortSideCorners(const std::vector<EdgeSegment>& segments, const std::vector<Junction>& h,
-                         const std::vector<Junction>& v, const DetectorOptions& options,
-                         std::vector<CornerCandidate>* corners) {
-  addAlong(segments, v, true, options, corners);
-  addAlong(segments, h, false, options, corners);
+                         const std::vector<Junction>& v, const std::vector<ShortSideNeighbours>& across_h,
+                         const std::vector<ShortSideNeighbours>& across_v, std::vector<CornerCandidate>* corners) {
+  addAlong(segments, v, across_v, true, corners);
+  addAlong(segments, h, across_h, false, corners);
 }
 
 }  // namespace oneshot_calib::core

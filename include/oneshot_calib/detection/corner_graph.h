@@ -46,7 +46,9 @@ std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segments, bo
 /// max_segment_length_ratio, max_collinear_angle_deg). Each segment end takes part
 /// in at most one corner. Where a junction finds no partner junction, a single
 /// perpendicular segment ending at it makes a three-segment corner. With a pool and
-/// threads > 1, the H and the V junctions are searched on two threads (the same output).
+/// threads > 1, the H and the V junctions are searched on two threads, then the second
+/// finds the junctions' short-side neighbours while the first matches junctions into
+/// corners (the same output).
 std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>& segments,
                                                   const DetectorOptions& options, DetectorThreadPool* pool = nullptr,
                                                   int threads = 1);
