@@ -1,7 +1,6 @@
 #include "oneshot_calib/detection/board_detector.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdlib>
 #include <new>
 #include <utility>
@@ -113,6 +112,8 @@ struct StageStart {
 /// The share of an image's pixels its edge pixels' lists are sized for at first: a KITTI
 /// frame has 0.067 (47,398 of 712,704 on the garage frame).
 constexpr double kEdgePixelShare = 0.125;
+/// Stage 2's bands of rows per thread (with more than one thread).
+constexpr int kEdgeBandsPerThread = 4;
 
 int threadCount(int requested, size_t jobs) {
   const int cores = std::max(1u, std::thread::hardware_concurrency());
@@ -143,26 +144,32 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   for (const GradientStep step : {GradientStep::Convert, GradientStep::Smooth, GradientStep::Differentiate})
     ws.pool.run(workers, [&](int k) { computeImageGradientRows(grey, options_.gaussian_sigma_px, step, band(k), &ws.gradients); });
   stage.lap(&t.gradients_ms, &t.gradients_faults);
+  // Stage 2 in more bands than threads, each thread taking the next band in turn: the
+  // bands' edge pixels differ in number (the boards are not spread evenly over the rows).
   const EdgePixels& edges = ws.edges;
-  ws.edge_bands.resize(static_cast<size_t>(workers));
-  const auto band_pixels = [&](int k) { return k == 0 ? &ws.edges.pixels : &ws.edge_bands[k]; };
+  const int edge_bands = workers == 1 ? 1 : std::min(grey.rows, kEdgeBandsPerThread * workers);
+  const auto edge_band = [&](size_t b) {
+    return cv::Range(grey.rows * static_cast<int>(b) / edge_bands, grey.rows * static_cast<int>(b + 1) / edge_bands);
+  };
+  ws.edge_bands.resize(static_cast<size_t>(edge_bands));
+  const auto band_pixels = [&](size_t b) { return b == 0 ? &ws.edges.pixels : &ws.edge_bands[b]; };
   // Each list sized once for kEdgePixelShare of its pixels, so that a first call's lists
   // do not move to fresh memory each time they grow (only the pages written are touched).
   ws.edges.pixels.reserve(static_cast<size_t>(grey.total() * kEdgePixelShare));
-  for (int k = 1; k < workers; ++k)
-    ws.edge_bands[k].reserve(static_cast<size_t>(band(k).size() * grey.cols * kEdgePixelShare));
-  ws.pool.run(workers, [&](int k) {
-    extractEdgePixelRows(gradients, options_.min_gradient, band(k), band_pixels(k), &ws.edges.index);
+  for (size_t b = 1; b < ws.edge_bands.size(); ++b)
+    ws.edge_bands[b].reserve(static_cast<size_t>(edge_band(b).size() * grey.cols * kEdgePixelShare));
+  ws.pool.runEach(workers, ws.edge_bands.size(), [&](size_t b, int) {
+    extractEdgePixelRows(gradients, options_.min_gradient, edge_band(b), band_pixels(b), &ws.edges.index);
   });
-  ws.band_offsets.resize(static_cast<size_t>(workers));
+  ws.band_offsets.resize(ws.edge_bands.size());
   size_t edge_count = 0;
-  for (int k = 0; k < workers; ++k) {
-    ws.band_offsets[k] = edge_count;
-    edge_count += band_pixels(k)->size();
+  for (size_t b = 0; b < ws.edge_bands.size(); ++b) {
+    ws.band_offsets[b] = edge_count;
+    edge_count += band_pixels(b)->size();
   }
   ws.edges.pixels.resize(edge_count);
-  ws.pool.run(workers, [&](int k) {
-    if (k > 0) placeEdgePixelRows(ws.edge_bands[k], ws.band_offsets[k], &ws.edges);
+  ws.pool.runEach(workers, ws.edge_bands.size() - 1, [&](size_t b, int) {
+    placeEdgePixelRows(ws.edge_bands[b + 1], ws.band_offsets[b + 1], &ws.edges);
   });
   stage.lap(&t.edge_pixels_ms, &t.edge_pixels_faults);
   groupEdgeSegments(edges, options_.min_segment_length_px, &ws.segment_buffers, &ws.segments, &ws.pool, workers);
@@ -178,14 +185,11 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   std::vector<char>& dropped = ws.dropped;
   refined.resize(candidates.size());
   dropped.assign(candidates.size(), 0);
-  std::atomic<size_t> next{0};
   const int threads = threadCount(options_.detector_threads, candidates.size());
   if (ws.refiners.size() < static_cast<size_t>(threads)) ws.refiners.resize(threads);
-  const auto work = [&](CornerRefiner::Workspace* workspace) {
-    for (size_t i = next++; i < candidates.size(); i = next++)
-      dropped[i] = !refiner.refine(candidates[i], &refined[i], workspace);
-  };
-  ws.pool.run(threads, [&](int k) { work(&ws.refiners[k]); });
+  ws.pool.runEach(threads, candidates.size(), [&](size_t i, int k) {
+    dropped[i] = !refiner.refine(candidates[i], &refined[i], &ws.refiners[k]);
+  });
   stage.lap(&t.refine_ms, &t.refine_faults);
   ws.dropped_flags.assign(dropped.begin(), dropped.end());
   linkCornerCandidates(&candidates, ws.dropped_flags, segments.size());
@@ -203,9 +207,12 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
       board.corners_px.push_back(refined[index].position_px);
       board.covariances_px2.push_back(refined[index].covariance_px2);
     }
-    if (options_.repair_grid_outliers) repairGridOutliers(&board, options_.grid_consistency);
     boards.push_back(std::move(board));
   }
+  // Each board's grid consistency is its own: one board at a time per thread.
+  if (options_.repair_grid_outliers)
+    ws.pool.runEach(threadCount(options_.detector_threads, boards.size()), boards.size(),
+                    [&](size_t i, int) { repairGridOutliers(&boards[i], options_.grid_consistency); });
   std::sort(boards.begin(), boards.end(), [](const Board& a, const Board& b) { return a.centroid().x < b.centroid().x; });
   for (size_t i = 0; i < boards.size(); ++i) boards[i].id = static_cast<int>(i);
   stage.lap(&t.boards_ms, &t.boards_faults);

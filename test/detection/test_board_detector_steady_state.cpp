@@ -65,13 +65,15 @@ constexpr int kWarmUpCalls = 6;
 constexpr int kMeasuredCalls = 6;
 /// Windows of kMeasuredCalls measured at most, until one has no page fault.
 constexpr int kMeasuredWindows = 3;
-/// What a steady-state call still allocates on these frames (measured: 149 with one
-/// thread, 199 with two): OpenCV's Gaussian and Sobel filters (about 50 per band of
-/// rows, one band per thread), the corner candidates' search (its lists sized once),
-/// the returned boards (three per board). The helper threads are kept between calls.
-/// Before the buffers were kept it was about 8,000 (a std::map per graph component,
-/// a vector per segment), before the candidates' lists were sized once 261 and 263.
-constexpr long kMaxAllocationsPerCall = 220;
+/// What a steady-state call still allocates on these frames (measured: 165 with one
+/// thread, 221 with two): OpenCV's Gaussian and Sobel filters (about 50 per band of
+/// rows, one band per thread), the edge pixels' setTo (one per band of stage 2: four per
+/// thread with two threads or more), the corner candidates' search (its lists sized
+/// once), the short-side corners' lists (16), the returned boards (three per board). The
+/// helper threads are kept between calls. Before the buffers were kept it was about
+/// 8,000 (a std::map per graph component, a vector per segment), before the candidates'
+/// lists were sized once 261 and 263, before the short-side corners 149 and 199.
+constexpr long kMaxAllocationsPerCall = 240;
 
 long minorFaults() {
   rusage usage{};

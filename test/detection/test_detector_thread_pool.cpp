@@ -1,5 +1,6 @@
 // The detector's kept helper threads: every run calls the task once per thread number,
-// thread 0 on the caller, and runs of different sizes follow one another on one pool.
+// thread 0 on the caller, and runs of different sizes follow one another on one pool;
+// runEach calls every item once.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -37,6 +38,23 @@ TEST(DetectorThreadPool, ARunReturnsOnlyWhenEveryThreadIsDone) {
     });
     EXPECT_EQ(sums[0], 10000) << run;  // i % 2 summed over 0 .. 19999
     EXPECT_EQ(sums[2], 30000) << run;  // i % 4: 6 per 4 numbers, 5000 groups
+  }
+}
+
+TEST(DetectorThreadPool, RunEachCallsEveryItemOnceOnTheRunsThreads) {
+  DetectorThreadPool pool;
+  for (const int threads : {1, 2, 3}) {
+    for (const size_t count : {size_t{0}, size_t{1}, size_t{5}, size_t{200}}) {
+      std::vector<std::atomic<int>> calls(count);
+      std::atomic<bool> threads_in_range{true};
+      pool.runEach(threads, count, [&](size_t i, int k) {
+        ++calls[i];
+        if (k < 0 || k >= threads) threads_in_range = false;
+        for (volatile size_t spin = 0; spin < (i % 7) * 1000; ++spin) {}  // items of unequal cost
+      });
+      for (size_t i = 0; i < count; ++i) EXPECT_EQ(calls[i].load(), 1) << threads << " threads, item " << i;
+      EXPECT_TRUE(threads_in_range) << threads << " threads";
+    }
   }
 }
 

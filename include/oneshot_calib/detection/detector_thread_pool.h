@@ -1,5 +1,6 @@
 #pragma once
 /// The detector's helper threads, started once and kept between calls.
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <mutex>
@@ -24,6 +25,16 @@ class DetectorThreadPool {
   template <typename Task>
   void run(int threads, const Task& task) {
     runErased(threads, [](const void* t, int k) { (*static_cast<const Task*>(t))(k); }, &task);
+  }
+  /// Calls task(i, k) for every item i = 0 .. count - 1, on `threads` threads that each
+  /// take the next item in turn (k: the thread): for items of unequal cost. The caller's
+  /// result must not depend on which thread did which item.
+  template <typename Task>
+  void runEach(int threads, size_t count, const Task& task) {
+    std::atomic<size_t> next{0};
+    run(threads, [&](int k) {
+      for (size_t i = next++; i < count; i = next++) task(i, k);
+    });
   }
 
  private:
