@@ -105,11 +105,12 @@ void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmen
   parent.resize(static_cast<size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
   const cv::Mat& index = edges.index;
-  // The four neighbours that come earlier in row order: left, and the three above.
-  for (int i = 0; i < n; ++i) {
+  // Each pixel joins the four neighbours that come earlier in row order (left, and the
+  // three above) that lie in [lowest, i).
+  const auto join_earlier = [&](int i, int lowest) {
     const EdgePixel& p = edges.pixels[i];
     const auto join = [&](int j) {
-      if (j >= 0 && edges.pixels[j].edge_class == p.edge_class) unite(parent, i, j);
+      if (j >= lowest && edges.pixels[j].edge_class == p.edge_class) unite(parent, i, j);
     };
     const bool left = p.x > 0, right = p.x + 1 < index.cols;
     if (left) join(index.ptr<int>(p.y)[p.x - 1]);
@@ -119,6 +120,27 @@ void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmen
       join(above[0]);
       if (right) join(above[1]);
     }
+  };
+  // In bands of rows, one per thread: a band's pixels join those of the band only (their
+  // trees stay inside it), then each band's first row joins the band above. Joining under
+  // the smaller root makes every component's root its first pixel, whatever the order.
+  const int bands = pool != nullptr ? std::max(1, std::min(threads, index.rows)) : 1;
+  std::vector<int>& band_start = b->band_start;
+  band_start.resize(static_cast<size_t>(bands) + 1);
+  for (int k = 0; k <= bands; ++k) {
+    const int row = index.rows * k / bands;
+    band_start[k] = static_cast<int>(std::partition_point(edges.pixels.begin(), edges.pixels.end(),
+                                                          [&](const EdgePixel& p) { return p.y < row; }) -
+                                     edges.pixels.begin());
+  }
+  const auto join_band = [&](int k) {
+    for (int i = band_start[k]; i < band_start[k + 1]; ++i) join_earlier(i, band_start[k]);
+  };
+  if (bands > 1) pool->run(bands, join_band);
+  else join_band(0);
+  for (int k = 1; k < bands; ++k) {
+    const int first_row = index.rows * k / bands;
+    for (int i = band_start[k]; i < band_start[k + 1] && edges.pixels[i].y == first_row; ++i) join_earlier(i, 0);
   }
   // Every parent precedes its child, so one pass in order leaves each pixel pointing at
   // its root, the component's first pixel.

@@ -102,5 +102,22 @@ TEST(EdgeSegments, SegmentsShorterThanTheMinimumAreDropped) {
   EXPECT_EQ(groupEdgeSegments(stages.edges, 1.5).size(), stages.segments.size());
 }
 
+TEST(EdgeSegments, BandsOfRowsOnSeveralThreadsGiveTheSameSegments) {
+  // Board edges cross the bands' borders (rows 55 and 36, 73 for two and three bands).
+  const DetectorStages stages(drawnBoard().image);
+  DetectorThreadPool pool;
+  for (const int threads : {2, 3, 7}) {
+    EdgeSegmentBuffers buffers;
+    std::vector<EdgeSegment> segments;
+    groupEdgeSegments(stages.edges, stages.options.min_segment_length_px, &buffers, &segments, &pool, threads);
+    ASSERT_EQ(segments.size(), stages.segments.size()) << threads << " threads";
+    for (size_t k = 0; k < segments.size(); ++k) {
+      EXPECT_EQ(segments[k].pixels, stages.segments[k].pixels) << threads << " threads, segment " << k;
+      EXPECT_EQ(segments[k].start_px, stages.segments[k].start_px) << threads << " threads, segment " << k;
+      EXPECT_EQ(segments[k].end_px, stages.segments[k].end_px) << threads << " threads, segment " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace oneshot_calib::core::test

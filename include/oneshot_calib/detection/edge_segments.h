@@ -31,13 +31,15 @@ std::vector<EdgeSegment> groupEdgeSegments(const EdgePixels& edges, double min_l
 /// their pixel lists' memory, so that a call on a similar image allocates nothing.
 struct EdgeSegmentBuffers {
   std::vector<int> parent, size_of_root, segment_of_root;
+  std::vector<int> band_start;  ///< the first pixel of each band of rows the threads join in
   std::vector<std::vector<int>> core_pixels;  ///< one per thread
   std::vector<EdgeSegment> groups;
   std::vector<EdgeSegment> spare;
 };
 /// The same into *segments (replacing its contents; its elements' memory is reused),
-/// in the given buffers. With a pool and threads > 1, the groups' line fits are split
-/// among that many threads (each group's fit is its own: the same output).
+/// in the given buffers. With a pool and threads > 1, the pixels are joined in that many
+/// bands of rows (then across the bands' borders) and the groups' line fits are split
+/// among that many threads (the same output).
 void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmentBuffers* buffers,
                        std::vector<EdgeSegment>* segments, DetectorThreadPool* pool = nullptr, int threads = 1);
 
