@@ -207,12 +207,9 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
       board.corners_px.push_back(refined[index].position_px);
       board.covariances_px2.push_back(refined[index].covariance_px2);
     }
+    if (options_.repair_grid_outliers) repairGridOutliers(&board, options_.grid_consistency);
     boards.push_back(std::move(board));
   }
-  // Each board's grid consistency is its own: one board at a time per thread.
-  if (options_.repair_grid_outliers)
-    ws.pool.runEach(threadCount(options_.detector_threads, boards.size()), boards.size(),
-                    [&](size_t i, int) { repairGridOutliers(&boards[i], options_.grid_consistency); });
   std::sort(boards.begin(), boards.end(), [](const Board& a, const Board& b) { return a.centroid().x < b.centroid().x; });
   for (size_t i = 0; i < boards.size(); ++i) boards[i].id = static_cast<int>(i);
   stage.lap(&t.boards_ms, &t.boards_faults);
