@@ -3,59 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "oneshot_calib/detection/norm_bounds.h"
+#include "oneshot_calib/detection/point_buckets.h"
 #include "oneshot_calib/detection/short_side_corners.h"
 
 namespace oneshot_calib::core {
 namespace {
-
-/// Buckets points on a coarse grid for neighbourhood queries: add() every point, then
-/// finish(), then forEachNear(). The grid is dense (cells in one array, each cell's
-/// points contiguous, in the order they were added) and covers the points' bounding box.
-class PointBuckets {
- public:
-  /// `expected`: about how many points will be added (their list is sized once).
-  PointBuckets(double cell_px, size_t expected) : cell_(cell_px) { points_.reserve(expected); }
-  void add(const cv::Point2d& p, int id) { points_.push_back({cellOf(p.x), cellOf(p.y), id}); }
-  void finish() {
-    if (points_.empty()) return;
-    x0_ = x1_ = points_[0].x;
-    y0_ = y1_ = points_[0].y;
-    for (const Entry& e : points_) {
-      x0_ = std::min(x0_, e.x), x1_ = std::max(x1_, e.x);
-      y0_ = std::min(y0_, e.y), y1_ = std::max(y1_, e.y);
-    }
-    width_ = x1_ - x0_ + 1;
-    first_.assign(static_cast<size_t>(width_) * (y1_ - y0_ + 1) + 1, 0);
-    for (const Entry& e : points_) ++first_[cell(e.x, e.y) + 1];
-    for (size_t c = 1; c < first_.size(); ++c) first_[c] += first_[c - 1];
-    ids_.resize(points_.size());
-    std::vector<int> fill(first_.begin(), first_.end() - 1);
-    for (const Entry& e : points_) ids_[fill[cell(e.x, e.y)]++] = e.id;
-  }
-  template <typename F>
-  void forEachNear(const cv::Point2d& p, double radius, F f) const {
-    if (ids_.empty()) return;
-    const int r = static_cast<int>(std::ceil(radius / cell_));
-    const int cx = cellOf(p.x), cy = cellOf(p.y);
-    for (int y = std::max(cy - r, y0_); y <= std::min(cy + r, y1_); ++y)
-      for (int x = std::max(cx - r, x0_); x <= std::min(cx + r, x1_); ++x) {
-        const size_t c = cell(x, y);
-        for (int k = first_[c]; k < first_[c + 1]; ++k) f(ids_[k]);
-      }
-  }
-
- private:
-  struct Entry {
-    int x, y, id;
-  };
-  int cellOf(double v) const { return static_cast<int>(std::floor(v / cell_)); }
-  size_t cell(int x, int y) const { return static_cast<size_t>(y - y0_) * width_ + (x - x0_); }
-  double cell_;
-  std::vector<Entry> points_;
-  int x0_ = 0, x1_ = -1, y0_ = 0, y1_ = -1, width_ = 0;
-  std::vector<int> first_;  ///< cell c's points are ids_[first_[c], first_[c + 1])
-  std::vector<int> ids_;
-};
 
 double cross(const cv::Point2d& a, const cv::Point2d& b) { return a.x * b.y - a.y * b.x; }
 
@@ -89,8 +42,8 @@ std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool h
       const double min_len = std::min(a.length_px, b.length_px);
       if (std::max(a.length_px, b.length_px) > o.max_segment_length_ratio * min_len) return;
       const cv::Point2d gap = b.start_px - a.end_px;
+      if (normExceeds(gap, o.max_end_gap_px + o.max_end_gap_ratio * min_len)) return;
       const double gap_px = std::hypot(gap.x, gap.y);
-      if (gap_px > o.max_end_gap_px + o.max_end_gap_ratio * min_len) return;
       if (a.direction.dot(b.direction) < cos_max) return;
       if (gap.dot(a.direction) < -1.5) return;  // overlapping, not meeting end to start
       const double lateral = std::max(std::fabs(cross(a.direction, b.start_px - a.centroid_px)),
@@ -157,11 +110,13 @@ void addThreeSegmentCorners(const std::vector<EdgeSegment>& segs, const std::vec
       const double lambda = cross(seg.centroid_px - j.point_px, seg.direction) / denom;
       const cv::Point2d p = j.point_px + lambda * j.direction;
       const cv::Point2d tip = at_high_end ? seg.end_px : seg.start_px;
-      const double d_j = std::hypot(p.x - j.point_px.x, p.y - j.point_px.y);
-      const double d_s = std::hypot(p.x - tip.x, p.y - tip.y);
-      if (d_j > 1.5 + 0.35 * std::min(j.min_length_px, seg.length_px) || d_s > o.max_end_gap_px + o.max_end_gap_ratio * seg.length_px) return;
+      const cv::Point2d to_j(p.x - j.point_px.x, p.y - j.point_px.y), to_tip(p.x - tip.x, p.y - tip.y);
+      if (normExceeds(to_j, 1.5 + 0.35 * std::min(j.min_length_px, seg.length_px)) ||
+          normExceeds(to_tip, o.max_end_gap_px + o.max_end_gap_ratio * seg.length_px))
+        return;
       // The segment must point away from the corner.
       if ((at_high_end ? -1.0 : 1.0) * (seg.centroid_px - p).dot(seg.direction) <= 0.0) return;
+      const double d_j = std::hypot(to_j.x, to_j.y), d_s = std::hypot(to_tip.x, to_tip.y);
       if (d_j + d_s >= best) return;
       best = d_j + d_s;
       CornerCandidate c;
@@ -214,11 +169,10 @@ std::vector<CornerCandidate> findCornerCandidates(const std::vector<EdgeSegment>
       if (std::fabs(denom) < 0.5) return;  // not a crossing of two distinct directions
       const double lambda = cross(jv.point_px - jh.point_px, jv.direction) / denom;
       const cv::Point2d p = jh.point_px + lambda * jh.direction;
-      const double d_h = std::hypot(p.x - jh.point_px.x, p.y - jh.point_px.y);
-      const double d_v = std::hypot(p.x - jv.point_px.x, p.y - jv.point_px.y);
+      const cv::Point2d to_h(p.x - jh.point_px.x, p.y - jh.point_px.y), to_v(p.x - jv.point_px.x, p.y - jv.point_px.y);
       const double limit = 1.5 + 0.35 * std::min(jh.min_length_px, jv.min_length_px);
-      if (d_h > limit || d_v > limit) return;
-      matches.push_back({d_h + d_v, static_cast<int>(ih), iv, p});
+      if (normExceeds(to_h, limit) || normExceeds(to_v, limit)) return;
+      matches.push_back({std::hypot(to_h.x, to_h.y) + std::hypot(to_v.x, to_v.y), static_cast<int>(ih), iv, p});
     });
   }
   std::sort(matches.begin(), matches.end(), [](const Match& l, const Match& r) { return l.distance < r.distance; });

@@ -68,16 +68,17 @@ void extractEdgePixelRows(const ImageGradients& gradients, double min_gradient, 
     };
     // Four pixels at a time, the same comparisons as consider() in vectors: only the
     // pixels that pass the threshold and their maximum test go through consider().
+    // Most pixels lie below the threshold: four that all do need no other load.
     int x = 1;
     for (; x + 4 <= mag.cols - 1; x += 4) {
       const cv::v_float32x4 m0 = cv::v_load(m + x);
+      const cv::v_float32x4 strong = m0 >= threshold4;
+      if (cv::v_signmask(strong) == 0) continue;
       const cv::v_float32x4 along_v = cv::v_abs(cv::v_load(gy + x)) >= cv::v_abs(cv::v_load(gx + x));
       const cv::v_float32x4 max_v = (m0 >= cv::v_load(m_prev + x)) & (m0 > cv::v_load(m_next + x));
       const cv::v_float32x4 max_u = (m0 >= cv::v_load(m + x - 1)) & (m0 > cv::v_load(m + x + 1));
-      const int passing = cv::v_signmask((m0 >= threshold4) & cv::v_select(along_v, max_v, max_u));
-      if (passing == 0) continue;
-      for (int k = 0; k < 4; ++k)
-        if ((passing >> k) & 1) consider(x + k);
+      for (int passing = cv::v_signmask(strong & cv::v_select(along_v, max_v, max_u)); passing != 0; passing &= passing - 1)
+        consider(x + __builtin_ctz(static_cast<unsigned>(passing)));
     }
     for (; x < mag.cols - 1; ++x) consider(x);
   }

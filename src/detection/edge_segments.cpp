@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "oneshot_calib/detection/norm_bounds.h"
+
 namespace oneshot_calib::core {
 namespace {
 
@@ -39,17 +41,6 @@ void principalAxis(const EdgePixels& edges, const std::vector<int>& pixels, cv::
   const double angle = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
   *mean = m;
   *dir = {std::cos(angle), std::sin(angle)};
-}
-
-/// Whether c / std::hypot(g.x, g.y) >= bound (c >= 0), decided as that quotient
-/// decides it but without the hypot where the squares settle it: c^2 against bound^2
-/// |g|^2, each within a few rounding errors (1e-15) of its exact value, decides
-/// whenever they differ by more than 1e-9 relative; only the rest is computed exactly.
-bool ratioToNormAtLeast(double c, const cv::Point2d& g, double bound) {
-  const double c2 = c * c, limit2 = bound * bound * (g.x * g.x + g.y * g.y);
-  if (c2 > limit2 * (1.0 + 1e-9)) return true;
-  if (c2 < limit2 * (1.0 - 1e-9)) return false;
-  return c / std::hypot(g.x, g.y) >= bound;  // also a zero gradient: 0 / 0 is not >= bound
 }
 
 /// Fits the segment's line. Pixels near a corner, where the perpendicular edge bends
@@ -105,19 +96,26 @@ void groupEdgeSegments(const EdgePixels& edges, double min_length_px, EdgeSegmen
   parent.resize(static_cast<size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
   const cv::Mat& index = edges.index;
-  // The four neighbours that come earlier in row order: left, and the three above.
+  // The four neighbours that come earlier in row order: left, and the three above. A
+  // neighbour already in the tree of an earlier one of them is skipped: the left one was
+  // joined with its own upper neighbours (above[-1], above[0]) and above[0] with its left
+  // and right ones (above[-1], above[1]), so the components, and with them their roots
+  // (each the component's first pixel), are the same.
   for (int i = 0; i < n; ++i) {
     const EdgePixel& p = edges.pixels[i];
-    const auto join = [&](int j) {
-      if (j >= 0 && edges.pixels[j].edge_class == p.edge_class) unite(parent, i, j);
-    };
-    const bool left = p.x > 0, right = p.x + 1 < index.cols;
-    if (left) join(index.ptr<int>(p.y)[p.x - 1]);
+    const auto same = [&](int j) { return j >= 0 && edges.pixels[j].edge_class == p.edge_class; };
+    const bool has_left = p.x > 0, has_right = p.x + 1 < index.cols;
+    const int left = has_left ? index.ptr<int>(p.y)[p.x - 1] : -1;
+    const bool left_same = same(left);
+    if (left_same) unite(parent, i, left);
     if (p.y > 0) {
       const int* above = index.ptr<int>(p.y - 1) + p.x;
-      if (left) join(above[-1]);
-      join(above[0]);
-      if (right) join(above[1]);
+      if (same(above[0])) {
+        unite(parent, i, above[0]);
+        continue;
+      }
+      if (has_left && !left_same && same(above[-1])) unite(parent, i, above[-1]);
+      if (has_right && same(above[1])) unite(parent, i, above[1]);
     }
   }
   // Every parent precedes its child, so one pass in order leaves each pixel pointing at

@@ -4,11 +4,15 @@
 #include <cmath>
 #include <numeric>
 
+#include "oneshot_calib/detection/point_buckets.h"
+
 namespace oneshot_calib::core {
 namespace {
 
 /// Neighbours across a short side are at least this far apart [px].
 constexpr double kMinShortSidePx = 2.0;
+/// Cell of the junctions' buckets [px].
+constexpr double kBucketCellPx = 16.0;
 
 /// The nearest junction on either side of each junction, across its edge.
 struct Across {
@@ -17,14 +21,21 @@ struct Across {
 };
 
 /// For the junctions of one direction (`vertical`: V junctions, neighbours along u).
+/// Each junction's neighbours are those within `reach` of it along the image axis
+/// across its edge (the strip its across coordinate allows), found in a grid of buckets
+/// rather than by walking the whole strip: of equally near ones the first in the order
+/// of the across coordinate wins.
 std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::vector<Junction>& junctions,
                                bool vertical, const DetectorOptions& o) {
   const auto across_coordinate = [&](int j) { return vertical ? junctions[j].point_px.x : junctions[j].point_px.y; };
   std::vector<int> order(junctions.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return across_coordinate(a) < across_coordinate(b); });
-  std::vector<double> sorted(order.size());
-  for (size_t k = 0; k < order.size(); ++k) sorted[k] = across_coordinate(order[k]);
+  std::vector<int> rank(junctions.size());
+  for (size_t k = 0; k < order.size(); ++k) rank[order[k]] = static_cast<int>(k);
+  PointBuckets points(kBucketCellPx, junctions.size());
+  for (size_t j = 0; j < junctions.size(); ++j) points.add(junctions[j].point_px, static_cast<int>(j));
+  points.finish();
   const double cos_max = std::cos(o.max_collinear_angle_deg * CV_PI / 180.0);
   // The long side of a junction's squares: its segments' mean length plus its gap.
   std::vector<double> long_side(junctions.size());
@@ -40,24 +51,31 @@ std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::
     const cv::Point2d n = vertical ? cv::Point2d(a.direction.y, -a.direction.x) : cv::Point2d(-a.direction.y, a.direction.x);
     const double reach = o.max_short_side_ratio * long_side[j];
     const double c = across_coordinate(static_cast<int>(j));
-    for (auto it = std::lower_bound(sorted.begin(), sorted.end(), c - reach); it != sorted.end() && *it <= c + reach; ++it) {
-      const int k = order[it - sorted.begin()];
+    // A neighbour lies within reach across the edge (and along the image axis across it)
+    // and 1.5 + 0.35 min_length_px along it: within the box below (1 px to spare).
+    const double along = 1.5 + 0.35 * a.min_length_px;
+    const double half_along_axis = along * std::fabs(vertical ? a.direction.y : a.direction.x) +
+                                   reach * std::fabs(vertical ? a.direction.x : a.direction.y) + 1.0;
+    const double half_u = vertical ? reach + 1.0 : half_along_axis, half_v = vertical ? half_along_axis : reach + 1.0;
+    points.forEachInBox(a.point_px, half_u, half_v, [&](int k) {
+      const double ck = across_coordinate(k);
+      if (!(ck >= c - reach && ck <= c + reach)) return;
       const Junction& b = junctions[k];
-      if (isPositive(segs[b.first].edge_class) == positive || std::fabs(a.direction.dot(b.direction)) < cos_max) continue;
+      if (isPositive(segs[b.first].edge_class) == positive || std::fabs(a.direction.dot(b.direction)) < cos_max) return;
       const double min_length = std::min(a.min_length_px, b.min_length_px);
       const cv::Point2d q = b.point_px - a.point_px;
       const double distance = std::fabs(q.dot(n));
       if (distance < kMinShortSidePx || distance > o.max_short_side_ratio * std::min(long_side[j], long_side[k]) ||
           std::fabs(q.dot(a.direction)) > 1.5 + 0.35 * min_length)
-        continue;
+        return;
       const bool after = q.dot(n) > 0.0;
       int& best = after ? across[j].after : across[j].before;
       double& best_px = after ? across[j].after_px : across[j].before_px;
-      if (best < 0 || distance < best_px) {
+      if (best < 0 || distance < best_px || (distance == best_px && rank[k] < rank[best])) {
         best = k;
         best_px = distance;
       }
-    }
+    });
   }
   return across;
 }
