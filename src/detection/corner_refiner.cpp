@@ -206,14 +206,6 @@ bool leastSquares(const Points& points, const EdgeModel& model, bool with_varian
   return true;
 }
 
-double evaluate(const ModelFit& fit, const EdgeModel& model, double s) {
-  double row[4];
-  model.basis(s, row);
-  double v = 0;
-  for (int j = 0; j < model.terms(); ++j) v += fit.coeffs(j) * row[j];
-  return v;
-}
-
 /// The float image's value at q, bilinear: what cv::getRectSubPix gives for a 1x1 patch,
 /// the same arithmetic in the same order where the four pixels lie inside the image
 /// (its own test), OpenCV's border handling elsewhere (in *patch).
@@ -228,6 +220,14 @@ float sampleBilinear(const cv::Mat& image, const cv::Point2f& q, cv::Mat* patch)
   const float* top = image.ptr<float>(y) + x;
   const float* bottom = image.ptr<float>(y + 1) + x;
   return top[0] * a11 + top[1] * a12 + bottom[0] * a21 + bottom[1] * a22;
+}
+
+/// std::hypot(g.x, g.y) of a float gradient without the call: glibc's hypotf is the square
+/// root of the sum of the squares in double, rounded to float (the same on 2e8 random finite
+/// pairs); std::hypot itself for infinite or NaN components.
+float gradientNorm(const cv::Point2f& g) {
+  if (!std::isfinite(g.x) || !std::isfinite(g.y)) return std::hypot(g.x, g.y);
+  return static_cast<float>(std::sqrt(static_cast<double>(g.x) * g.x + static_cast<double>(g.y) * g.y));
 }
 
 /// The (s, d) points of one RANSAC trial.
@@ -263,7 +263,7 @@ void CornerRefiner::collectSamples(int segment, bool before, const cv::Point2d& 
   // itself and from the segment's far end (the next corner).
   const auto centrality = [&](double s) { return before ? std::min(-s, s - far) : std::min(s, far - s); };
   const auto sample = [&](const EdgePixel& p, const cv::Point2d& q, double s) {
-    const double g = std::hypot(p.gradient.x, p.gradient.y);
+    const double g = gradientNorm(p.gradient);
     return Sample{s, q.dot(n), cv::Point2d(p.gradient.x / g, p.gradient.y / g)};
   };
   for (int i : seg.pixels) {
@@ -355,9 +355,13 @@ bool CornerRefiner::findInliers(const cv::Point2d& t, const cv::Point2d& n, cv::
     char* const inliers = ws->trial_inliers.data();
     size_t count = 0;
     size_t k = 0;
+    // The minimal model a + b s [+ e sign(s)], summed term by term from 0 as a fit's basis
+    // orders them.
+    const double a = trial.coeffs(0), b = trial.coeffs(1), e = minimal.step ? trial.coeffs(2) : 0.0;
+    const auto predicted = [&](double s) { return minimal.step ? (0.0 + a + b * s) + e * (s < 0 ? -1.0 : 1.0) : 0.0 + a + b * s; };
     // Stops as soon as the trial cannot beat the best one any more.
     for (; k < all.size() && count + (all.size() - k) > best_count; ++k) {
-      const double r = std::fabs(all[k].d - evaluate(trial, minimal, all[k].s));
+      const double r = std::fabs(all[k].d - predicted(all[k].s));
       const double alignment = std::fabs(all[k].gradient_dir.dot(normal)) / norm;
       inliers[k] = r < options_.ransac_inlier_px && alignment >= cos_max;
       count += inliers[k];
