@@ -18,6 +18,7 @@ constexpr double kBucketCellPx = 16.0;
 struct Across {
   int before = -1, after = -1;  ///< left / up neighbour, right / down neighbour
   double before_px = 0.0, after_px = 0.0;
+  int rank = 0;  ///< the junction's place in the order of the across coordinate
 };
 
 /// For the junctions of one direction (`vertical`: V junctions, neighbours along u).
@@ -31,8 +32,6 @@ std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::
   std::vector<int> order(junctions.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return across_coordinate(a) < across_coordinate(b); });
-  std::vector<int> rank(junctions.size());
-  for (size_t k = 0; k < order.size(); ++k) rank[order[k]] = static_cast<int>(k);
   PointBuckets points(kBucketCellPx, junctions.size());
   for (size_t j = 0; j < junctions.size(); ++j) points.add(junctions[j].point_px, static_cast<int>(j));
   points.finish();
@@ -44,6 +43,7 @@ std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::
     long_side[j] = 0.5 * (a.length_px + b.length_px) + cv::norm(b.start_px - a.end_px);
   }
   std::vector<Across> across(junctions.size());
+  for (size_t k = 0; k < order.size(); ++k) across[order[k]].rank = static_cast<int>(k);
   for (size_t j = 0; j < junctions.size(); ++j) {
     const Junction& a = junctions[j];
     const bool positive = isPositive(segs[a.first].edge_class);
@@ -71,7 +71,7 @@ std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::
       const bool after = q.dot(n) > 0.0;
       int& best = after ? across[j].after : across[j].before;
       double& best_px = after ? across[j].after_px : across[j].before_px;
-      if (best < 0 || distance < best_px || (distance == best_px && rank[k] < rank[best])) {
+      if (best < 0 || distance < best_px || (distance == best_px && across[k].rank < across[best].rank)) {
         best = k;
         best_px = distance;
       }

@@ -31,8 +31,11 @@ class PointBuckets {
     for (const Entry& e : points_) ++first_[cell(e.x, e.y) + 1];
     for (size_t c = 1; c < first_.size(); ++c) first_[c] += first_[c - 1];
     ids_.resize(points_.size());
-    std::vector<int> fill(first_.begin(), first_.end() - 1);
-    for (const Entry& e : points_) ids_[fill[cell(e.x, e.y)]++] = e.id;
+    // Placing a point moves its cell's start one on: afterwards first_[c] is cell c + 1's
+    // start, so the starts move back one place.
+    for (const Entry& e : points_) ids_[first_[cell(e.x, e.y)]++] = e.id;
+    for (size_t c = first_.size() - 1; c > 0; --c) first_[c] = first_[c - 1];
+    first_[0] = 0;
   }
   /// Calls f(id) for every point in the cells within `radius` of p (a superset of the
   /// points within that distance), cell row by cell row, each cell's in order.
