@@ -47,28 +47,32 @@ void extractEdgePixelRows(const ImageGradients& gradients, double min_gradient, 
     const float* gx = gradients.gx.ptr<float>(y);
     const float* gy = gradients.gy.ptr<float>(y);
     int* index = index_image->ptr<int>(y);
-    const auto consider = [&](int x) {
-      const float m0 = m[x];
-      if (m0 < threshold) return;
+    // An edge pixel at x whose tests passed: the maximum along v (an H edge) or along u.
+    const auto add = [&](int x, bool h_edge) {
       EdgePixel p;
       p.x = x;
       p.y = y;
       p.gradient = {gx[x], gy[x]};
-      if (std::fabs(gy[x]) >= std::fabs(gx[x])) {
-        if (!(m0 >= m_prev[x] && m0 > m_next[x])) return;
-        p.point_px = {static_cast<float>(x), y + logParabolaPeak(m_prev[x], m0, m_next[x])};
+      if (h_edge) {
+        p.point_px = {static_cast<float>(x), y + logParabolaPeak(m_prev[x], m[x], m_next[x])};
         p.edge_class = gy[x] > 0.0f ? EdgeClass::HPos : EdgeClass::HNeg;
       } else {
-        if (!(m0 >= m[x - 1] && m0 > m[x + 1])) return;
-        p.point_px = {x + logParabolaPeak(m[x - 1], m0, m[x + 1]), static_cast<float>(y)};
+        p.point_px = {x + logParabolaPeak(m[x - 1], m[x], m[x + 1]), static_cast<float>(y)};
         p.edge_class = gx[x] > 0.0f ? EdgeClass::VPos : EdgeClass::VNeg;
       }
       index[x] = static_cast<int>(out.size());
       out.push_back(p);
     };
+    // The tests: the threshold, then a maximum along the axis nearest to the gradient.
+    const auto consider = [&](int x) {
+      const float m0 = m[x];
+      if (m0 < threshold) return;
+      const bool h_edge = std::fabs(gy[x]) >= std::fabs(gx[x]);
+      if (h_edge ? m0 >= m_prev[x] && m0 > m_next[x] : m0 >= m[x - 1] && m0 > m[x + 1]) add(x, h_edge);
+    };
     // Four pixels at a time, the same comparisons as consider() in vectors: only the
-    // pixels that pass the threshold and their maximum test go through consider().
-    // Most pixels lie below the threshold: four that all do need no other load.
+    // pixels that pass them go to add(). Most pixels lie below the threshold: four that
+    // all do need no other load.
     int x = 1;
     for (; x + 4 <= mag.cols - 1; x += 4) {
       const cv::v_float32x4 m0 = cv::v_load(m + x);
@@ -77,8 +81,11 @@ void extractEdgePixelRows(const ImageGradients& gradients, double min_gradient, 
       const cv::v_float32x4 along_v = cv::v_abs(cv::v_load(gy + x)) >= cv::v_abs(cv::v_load(gx + x));
       const cv::v_float32x4 max_v = (m0 >= cv::v_load(m_prev + x)) & (m0 > cv::v_load(m_next + x));
       const cv::v_float32x4 max_u = (m0 >= cv::v_load(m + x - 1)) & (m0 > cv::v_load(m + x + 1));
-      for (int passing = cv::v_signmask(strong & cv::v_select(along_v, max_v, max_u)); passing != 0; passing &= passing - 1)
-        consider(x + __builtin_ctz(static_cast<unsigned>(passing)));
+      const int h_edges = cv::v_signmask(along_v);
+      for (int passing = cv::v_signmask(strong & cv::v_select(along_v, max_v, max_u)); passing != 0; passing &= passing - 1) {
+        const int k = __builtin_ctz(static_cast<unsigned>(passing));
+        add(x + k, ((h_edges >> k) & 1) != 0);
+      }
     }
     for (; x < mag.cols - 1; ++x) consider(x);
   }
