@@ -17,14 +17,14 @@ constexpr double kBucketCell = 16.0;
 }  // namespace
 
 std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool horizontal, const DetectorOptions& o) {
-  PointBuckets starts(kBucketCell, segs.size());
-  double max_length = 0.0;
+  // The starts of each sign apart: a segment meets only starts of the other sign (in the
+  // same order as from one grid of both).
+  PointBuckets positive_starts(kBucketCell, segs.size()), negative_starts(kBucketCell, segs.size());
   for (size_t i = 0; i < segs.size(); ++i)
-    if (isHorizontal(segs[i].edge_class) == horizontal) {
-      starts.add(segs[i].start_px, static_cast<int>(i));
-      max_length = std::max(max_length, segs[i].length_px);
-    }
-  starts.finish();
+    if (isHorizontal(segs[i].edge_class) == horizontal)
+      (isPositive(segs[i].edge_class) ? positive_starts : negative_starts).add(segs[i].start_px, static_cast<int>(i));
+  positive_starts.finish();
+  negative_starts.finish();
   const double cos_max = std::cos(o.max_collinear_angle_deg * CV_PI / 180.0);
   struct Pair {
     double score;
@@ -36,9 +36,8 @@ std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool h
     const EdgeSegment& a = segs[ia];
     if (isHorizontal(a.edge_class) != horizontal) continue;
     const double search = o.max_end_gap_px + o.max_end_gap_ratio * a.length_px;
-    starts.forEachNear(a.end_px, search, [&](int ib) {
+    (isPositive(a.edge_class) ? negative_starts : positive_starts).forEachNear(a.end_px, search, [&](int ib) {
       const EdgeSegment& b = segs[ib];
-      if (isPositive(b.edge_class) == isPositive(a.edge_class)) return;
       const double min_len = std::min(a.length_px, b.length_px);
       if (std::max(a.length_px, b.length_px) > o.max_segment_length_ratio * min_len) return;
       const cv::Point2d gap = b.start_px - a.end_px;
@@ -53,12 +52,12 @@ std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool h
     });
   }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& l, const Pair& r) { return l.score < r.score; });
-  std::vector<bool> end_used(segs.size(), false), start_used(segs.size(), false);
+  std::vector<char> used(2 * segs.size(), 0);  // 2 i: segment i's end taken, 2 i + 1: its start
   std::vector<Junction> junctions;
   junctions.reserve(pairs.size());
   for (const Pair& p : pairs) {
-    if (end_used[p.a] || start_used[p.b]) continue;
-    end_used[p.a] = start_used[p.b] = true;
+    if (used[2 * p.a] || used[2 * p.b + 1]) continue;
+    used[2 * p.a] = used[2 * p.b + 1] = 1;
     Junction j;
     j.first = p.a;
     j.second = p.b;
@@ -79,10 +78,10 @@ namespace {
 void addThreeSegmentCorners(const std::vector<EdgeSegment>& segs, const std::vector<Junction>& junctions,
                             const std::vector<bool>& junction_used, bool vertical, const DetectorOptions& o,
                             std::vector<CornerCandidate>* corners) {
-  std::vector<bool> low_end_used(segs.size(), false), high_end_used(segs.size(), false);
+  std::vector<char> end_used(2 * segs.size(), 0);  // 2 s: segment s's low end in a corner, 2 s + 1: its high end
   for (const CornerCandidate& c : *corners) {
-    for (int s : {c.left, c.up}) if (s >= 0) high_end_used[s] = true;
-    for (int s : {c.right, c.down}) if (s >= 0) low_end_used[s] = true;
+    for (int s : {c.left, c.up}) if (s >= 0) end_used[2 * s + 1] = 1;
+    for (int s : {c.right, c.down}) if (s >= 0) end_used[2 * s] = 1;
   }
   PointBuckets ends(kBucketCell, 2 * segs.size());
   for (size_t i = 0; i < segs.size(); ++i)
@@ -100,7 +99,7 @@ void addThreeSegmentCorners(const std::vector<EdgeSegment>& segs, const std::vec
     ends.forEachNear(j.point_px, o.max_end_gap_px + 0.5 * j.min_length_px, [&](int id) {
       const int is = id / 2;
       const bool at_high_end = (id & 1) != 0;  // the segment ends at the corner: it is the left / up one
-      if (at_high_end ? high_end_used[is] : low_end_used[is]) return;
+      if (end_used[2 * is + at_high_end]) return;
       const EdgeSegment& seg = segs[is];
       // Sign rule of a checkerboard corner: sign(left) = sign(up) != sign(right) = sign(down).
       if ((isPositive(seg.edge_class) == positive) != at_high_end) return;
@@ -131,8 +130,8 @@ void addThreeSegmentCorners(const std::vector<EdgeSegment>& segs, const std::vec
       best_corner = c;
     });
     if (best > 1e8) continue;
-    for (int s : {best_corner.left, best_corner.up}) if (s >= 0) high_end_used[s] = true;
-    for (int s : {best_corner.right, best_corner.down}) if (s >= 0) low_end_used[s] = true;
+    for (int s : {best_corner.left, best_corner.up}) if (s >= 0) end_used[2 * s + 1] = 1;
+    for (int s : {best_corner.right, best_corner.down}) if (s >= 0) end_used[2 * s] = 1;
     corners->push_back(best_corner);
   }
 }

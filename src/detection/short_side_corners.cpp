@@ -19,6 +19,7 @@ struct Across {
   int before = -1, after = -1;  ///< left / up neighbour, right / down neighbour
   double before_px = 0.0, after_px = 0.0;
   int rank = 0;  ///< the junction's place in the order of the across coordinate
+  double long_side_px = 0.0;  ///< the long side of its squares: its segments' mean length plus its gap
 };
 
 /// For the junctions of one direction (`vertical`: V junctions, neighbours along u).
@@ -36,20 +37,18 @@ std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::
   for (size_t j = 0; j < junctions.size(); ++j) points.add(junctions[j].point_px, static_cast<int>(j));
   points.finish();
   const double cos_max = std::cos(o.max_collinear_angle_deg * CV_PI / 180.0);
-  // The long side of a junction's squares: its segments' mean length plus its gap.
-  std::vector<double> long_side(junctions.size());
-  for (size_t j = 0; j < junctions.size(); ++j) {
-    const EdgeSegment &a = segs[junctions[j].first], &b = segs[junctions[j].second];
-    long_side[j] = 0.5 * (a.length_px + b.length_px) + cv::norm(b.start_px - a.end_px);
-  }
   std::vector<Across> across(junctions.size());
   for (size_t k = 0; k < order.size(); ++k) across[order[k]].rank = static_cast<int>(k);
+  for (size_t j = 0; j < junctions.size(); ++j) {
+    const EdgeSegment &a = segs[junctions[j].first], &b = segs[junctions[j].second];
+    across[j].long_side_px = 0.5 * (a.length_px + b.length_px) + cv::norm(b.start_px - a.end_px);
+  }
   for (size_t j = 0; j < junctions.size(); ++j) {
     const Junction& a = junctions[j];
     const bool positive = isPositive(segs[a.first].edge_class);
     // Normal of the edge pointing to +u (V junctions) or +v (H junctions).
     const cv::Point2d n = vertical ? cv::Point2d(a.direction.y, -a.direction.x) : cv::Point2d(-a.direction.y, a.direction.x);
-    const double reach = o.max_short_side_ratio * long_side[j];
+    const double reach = o.max_short_side_ratio * across[j].long_side_px;
     const double c = across_coordinate(static_cast<int>(j));
     // A neighbour lies within reach across the edge (and along the image axis across it)
     // and 1.5 + 0.35 min_length_px along it: within the box below (1 px to spare).
@@ -65,7 +64,7 @@ std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::
       const double min_length = std::min(a.min_length_px, b.min_length_px);
       const cv::Point2d q = b.point_px - a.point_px;
       const double distance = std::fabs(q.dot(n));
-      if (distance < kMinShortSidePx || distance > o.max_short_side_ratio * std::min(long_side[j], long_side[k]) ||
+      if (distance < kMinShortSidePx || distance > o.max_short_side_ratio * std::min(across[j].long_side_px, across[k].long_side_px) ||
           std::fabs(q.dot(a.direction)) > 1.5 + 0.35 * min_length)
         return;
       const bool after = q.dot(n) > 0.0;
@@ -87,18 +86,18 @@ void addAlong(const std::vector<EdgeSegment>& segs, const std::vector<Junction>&
   std::vector<int> junction_of_first(segs.size(), -1);
   for (size_t j = 0; j < junctions.size(); ++j) junction_of_first[junctions[j].first] = static_cast<int>(j);
   std::vector<int> corner_of(junctions.size(), -1);
-  std::vector<bool> low_end_used(segs.size(), false), high_end_used(segs.size(), false);
+  std::vector<char> end_used(2 * segs.size(), 0);  // 2 s: segment s's low end in a corner, 2 s + 1: its high end
   for (size_t i = 0; i < corners->size(); ++i) {
     const CornerCandidate& c = (*corners)[i];
-    for (int s : {c.left, c.up}) if (s >= 0) high_end_used[s] = true;
-    for (int s : {c.right, c.down}) if (s >= 0) low_end_used[s] = true;
+    for (int s : {c.left, c.up}) if (s >= 0) end_used[2 * s + 1] = 1;
+    for (int s : {c.right, c.down}) if (s >= 0) end_used[2 * s] = 1;
     const int first = vertical ? c.up : c.left, second = vertical ? c.down : c.right;
     if (first < 0 || second < 0 || junction_of_first[first] < 0) continue;
     if (junctions[junction_of_first[first]].second == second) corner_of[junction_of_first[first]] = static_cast<int>(i);
   }
   for (size_t j = 0; j < junctions.size(); ++j) {
     const Junction& jn = junctions[j];
-    if (corner_of[j] >= 0 || high_end_used[jn.first] || low_end_used[jn.second]) continue;
+    if (corner_of[j] >= 0 || end_used[2 * jn.first + 1] || end_used[2 * jn.second]) continue;
     if (across[j].before < 0 && across[j].after < 0) continue;  // in no grid across the short side
     CornerCandidate c;
     c.position_px = jn.point_px;
