@@ -11,9 +11,10 @@ constexpr double kFitHalfWidthPx = 1.0;  ///< half-width of the line fit around 
 constexpr int kMaxIterations = 4;        ///< re-centrings of the fit
 constexpr double kConvergedPx = 1e-3;
 
-/// Bilinear interpolation of a CV_32FC1 image at (u, v); NaN outside.
+/// Bilinear interpolation of a CV_32FC1 image at (u, v); NaN outside. cvFloor is
+/// std::floor for coordinates within int's range and outside the image beyond it.
 double bilinear(const cv::Mat& image, const cv::Point2d& p) {
-  const int x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(p.y));
+  const int x = cvFloor(p.x), y = cvFloor(p.y);
   if (x < 0 || y < 0 || x + 1 >= image.cols || y + 1 >= image.rows) return std::numeric_limits<double>::quiet_NaN();
   const double fx = p.x - x, fy = p.y - y;
   const float* r0 = image.ptr<float>(y) + x;
