@@ -104,6 +104,7 @@ CalibrationTarget makeTarget(const CombinedFrame& combined, int frame, const Kep
   target.rows = reference.rows;
   target.cols = reference.cols;
   target.square_m = l >= 0 ? left.squares_m[l] : right.squares_m[r];
+  target.square_guessed = l >= 0 ? left.sub_grid[l] : right.sub_grid[r];
   if (l >= 0) target.left = left.boards[l];
   if (r >= 0) target.right = right.boards[r];
   return target;

@@ -24,12 +24,15 @@ std::vector<int> fittingTurns(const Board& sub, int rows, int cols) {
   return turns;
 }
 
-/// Could target s be a sub-grid of target f's board?
+/// Could target s be a sub-grid of target f's board, or (same size, squares not
+/// guessed) the same board the matcher left unpaired?
 bool candidate(const CalibrationTarget& s, const CalibrationTarget& f) {
   if (!single(s) || !single(f) || soleCamera(s) == soleCamera(f) || s.frame != f.frame || s.square_m != f.square_m)
     return false;
   const Board& sub = s.observation(soleCamera(s));
-  return sub.rows * sub.cols < f.rows * f.cols && !fittingTurns(sub, f.rows, f.cols).empty();
+  const bool smaller = sub.rows * sub.cols < f.rows * f.cols;
+  const bool same_size = sub.rows * sub.cols == f.rows * f.cols && !s.square_guessed && !f.square_guessed;
+  return (smaller || same_size) && !fittingTurns(sub, f.rows, f.cols).empty();
 }
 
 struct Placement {

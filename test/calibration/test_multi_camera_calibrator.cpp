@@ -8,24 +8,32 @@
 #include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/simulation/synthetic_stereo_scene.h"
+#include "support/sub_grid_cut.h"
 
 using namespace oneshot_calib;
 using namespace oneshot_calib::core;
 
 namespace {
 
+/// A four-camera problem and, per camera, the index of each layout board among that
+/// camera's boards (-1 where the camera does not see it).
+struct FourCameraScene {
+  MultiCameraProblem problem;
+  std::vector<std::vector<int>> of_board;
+};
+
 /// KITTI's four cameras looking at the KITTI-like layout (placed for the grey pair),
 /// corners with seeded noise; the boards of each camera as synthetic_stereo_scene
 /// projects them (a board leaving camera 2 or 3 is not seen by it). Camera 0's corners
 /// are those of the pair (00, 01) scene; each other camera's noise has its own seed.
-MultiCameraProblem fourCameraProblem(const MultiCameraRig& rig, unsigned seed, double noise_px) {
+FourCameraScene fourCameraScene(const MultiCameraRig& rig, unsigned seed, double noise_px) {
   synthetic::SyntheticSceneOptions options;
   options.seed = seed;
   options.noise_px = noise_px;
   const std::vector<synthetic::SyntheticBoard> boards =
       synthetic::placeBoards(rig.pair(1), synthetic::kittiLikeLayout(), options);
-  MultiCameraProblem problem;
-  problem.options.square_m = options.square_m;
+  FourCameraScene four;
+  four.problem.options.square_m = options.square_m;
   MultiCameraFrame frame;
   for (int k = 1; k < rig.size(); ++k) {
     synthetic::SyntheticSceneOptions pair_options = options;
@@ -34,12 +42,18 @@ MultiCameraProblem fourCameraProblem(const MultiCameraRig& rig, unsigned seed, d
     if (k == 1) {
       frame.sizes_px.push_back(scene.frame.left_size_px);
       frame.boards.push_back(scene.frame.left);
+      four.of_board.push_back(scene.left_of_board);
     }
     frame.sizes_px.push_back(scene.frame.right_size_px);
     frame.boards.push_back(scene.frame.right);
+    four.of_board.push_back(scene.right_of_board);
   }
-  problem.frames.push_back(frame);
-  return problem;
+  four.problem.frames.push_back(frame);
+  return four;
+}
+
+MultiCameraProblem fourCameraProblem(const MultiCameraRig& rig, unsigned seed, double noise_px) {
+  return fourCameraScene(rig, seed, noise_px).problem;
 }
 
 /// Estimate - truth of a named parameter of pair k's result.
@@ -162,6 +176,88 @@ TEST(MultiCameraCalibrator, RecoversFourCamerasFromNoisyCorners) {
     // Camera 0 is the same camera in every pair.
     for (int k = 2; k < 4; ++k)
       EXPECT_DOUBLE_EQ(result.pairs[k - 1].parameter("left.fx").value, result.pairs[0].parameter("left.fx").value);
+  }
+}
+
+/// One camera's view of a layout board cut to a sub-grid (test_sub_grid_pairer's cuts).
+struct Cut {
+  int board;   ///< index in kittiLikeLayout()
+  int camera;  ///< 0-3
+  int r0, c0, rows, cols;
+  int turns;
+};
+
+const BoardResidual* residualOf(const CalibrationResult& pair, CameraId camera, int id) {
+  for (const BoardResidual& b : pair.boards)
+    if (b.camera == camera && b.board_id == id) return &b;
+  return nullptr;
+}
+
+/// Boards that one camera sees cut to sub-grids (camera 0's own, a grey and a colour
+/// camera's, one turned): each pair (00, 0k) with a cut view pairs it with the other
+/// camera's fuller view at the cut's index offset, into the one placement of that
+/// board, and the solve keeps its accuracy. A sub-grid left unpaired, paired with a
+/// neighbour or at a wrong offset fails the offsets, the placement count or the RMS.
+TEST(MultiCameraCalibrator, PairsSubGridsWithFullerViewsAtTheirOffset) {
+  const MultiCameraRig truth = MultiCameraRig::kitti_2011_09_26();
+  FourCameraScene scene = fourCameraScene(truth, 6, 0.03);
+  scene.problem.options.board_sigmas = false;
+  const MultiCameraResult uncut = MultiCameraCalibrator().calibrate(scene.problem);
+  const std::vector<Cut> cuts = {
+      {11, 3, 3, 0, 12, 5, 0},  // camera 03: 15x5 -> 12x5, three rows off the top
+      {2, 0, 0, 1, 7, 4, 0},    // camera 00: 7x5 -> 7x4, one column off (every pair pairs it)
+      {8, 2, 1, 0, 6, 5, 1},    // camera 02: 7x5 -> 6x5, a quarter turn
+      {0, 1, 1, 2, 5, 9, 2},    // camera 01: 7x11 -> 5x9, started at the other corner
+  };
+  std::vector<Board>& boards_00 = scene.problem.frames.front().boards[0];
+  for (const Cut& cut : cuts) {
+    const int index = scene.of_board[cut.camera][cut.board];
+    ASSERT_GE(index, 0) << "camera " << cut.camera << " does not see board " << cut.board;
+    ASSERT_GE(scene.of_board[0][cut.board], 0) << "camera 00 does not see board " << cut.board;
+    Board& view = scene.problem.frames.front().boards[cut.camera][index];
+    view = rotateGrid(test::cropBoard(view, cut.r0, cut.c0, cut.rows, cut.cols), cut.turns);
+  }
+  const MultiCameraResult result = MultiCameraCalibrator().calibrate(scene.problem);
+  EXPECT_EQ(result.num_targets, uncut.num_targets);
+  for (const Cut& cut : cuts) {
+    const int id_00 = boards_00[scene.of_board[0][cut.board]].id;
+    for (int k = 1; k < 4; ++k) {
+      if (cut.camera != 0 && cut.camera != k) continue;
+      const int index_k = scene.of_board[k][cut.board];
+      if (index_k < 0) continue;
+      const int id_k = scene.problem.frames.front().boards[k][index_k].id;
+      const CalibrationResult& pair = result.pairs[k - 1];
+      const auto pose = std::find_if(pair.board_poses.begin(), pair.board_poses.end(), [&](const BoardPoseEstimate& p) {
+        return p.left_id == id_00 && p.right_id == id_k;
+      });
+      ASSERT_NE(pose, pair.board_poses.end()) << "board " << cut.board << " unpaired in pair 00-0" << k;
+      const CameraId side = cut.camera == 0 ? CameraId::kLeft : CameraId::kRight;
+      const BoardResidual* view = residualOf(pair, side, cut.camera == 0 ? id_00 : id_k);
+      ASSERT_NE(view, nullptr);
+      EXPECT_EQ(view->row_offset, cut.r0) << "board " << cut.board << " pair 00-0" << k;
+      EXPECT_EQ(view->col_offset, cut.c0) << "board " << cut.board << " pair 00-0" << k;
+      EXPECT_EQ(pose->rows * pose->cols, synthetic::kittiLikeLayout()[cut.board].rows *
+                                             synthetic::kittiLikeLayout()[cut.board].cols);
+      EXPECT_LT(view->rms_px, 0.1) << "board " << cut.board << " pair 00-0" << k;
+    }
+  }
+  // Every other board camera 0 and camera k both see is paired too.
+  for (int k = 1; k < 4; ++k) {
+    const CalibrationResult& pair = result.pairs[k - 1];
+    for (size_t b = 0; b < scene.of_board[0].size(); ++b) {
+      if (scene.of_board[0][b] < 0 || scene.of_board[k][b] < 0) continue;
+      const int id_00 = boards_00[scene.of_board[0][b]].id;
+      const int id_k = scene.problem.frames.front().boards[k][scene.of_board[k][b]].id;
+      EXPECT_TRUE(std::any_of(pair.board_poses.begin(), pair.board_poses.end(), [&](const BoardPoseEstimate& p) {
+        return p.left_id == id_00 && p.right_id == id_k;
+      })) << "board " << b << " unpaired in pair 00-0" << k;
+    }
+  }
+  for (double rms : result.rms_px) EXPECT_NEAR(rms, 0.03 * std::sqrt(2.0), 0.015);
+  for (int k = 1; k < 4; ++k) {
+    for (const char* name : {"left.fx", "left.cx", "left.cy", "right.fx", "right.fy", "right.cx", "right.cy"})
+      EXPECT_LT(std::abs(error(result, truth, k, name)), 4.5) << "camera " << k << " " << name;
+    EXPECT_NEAR(result.rig.t_cam_cam0_m[k].norm(), truth.t_cam_cam0_m[k].norm(), 0.001) << "camera " << k;
   }
 }
 

@@ -5,26 +5,12 @@
 #include "oneshot_calib/calibration/board_matcher.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "oneshot_calib/simulation/synthetic_stereo_scene.h"
+#include "support/sub_grid_cut.h"
 
 using namespace oneshot_calib;
 using namespace oneshot_calib::core;
 
 namespace {
-
-/// rows x cols corners of `board` from (r0, c0), covariances with them.
-Board crop(const Board& board, int r0, int c0, int rows, int cols) {
-  Board out = board;
-  out.rows = rows;
-  out.cols = cols;
-  out.corners_px.clear();
-  out.covariances_px2.clear();
-  for (int r = r0; r < r0 + rows; ++r)
-    for (int c = c0; c < c0 + cols; ++c) {
-      out.corners_px.push_back(board.corner(r, c));
-      if (!board.covariances_px2.empty()) out.covariances_px2.push_back(board.covariances_px2[r * board.cols + c]);
-    }
-  return out;
-}
 
 /// One camera's view of a layout board cut to a sub-grid, then re-indexed by turns.
 struct Cut {
@@ -38,7 +24,7 @@ void applyCut(synthetic::SyntheticScene* scene, const Cut& cut) {
   std::vector<Board>& boards = cut.camera == CameraId::kLeft ? scene->frame.left : scene->frame.right;
   const int index = (cut.camera == CameraId::kLeft ? scene->left_of_board : scene->right_of_board)[cut.board];
   ASSERT_GE(index, 0);
-  boards[index] = rotateGrid(crop(boards[index], cut.r0, cut.c0, cut.rows, cut.cols), cut.turns);
+  boards[index] = rotateGrid(test::cropBoard(boards[index], cut.r0, cut.c0, cut.rows, cut.cols), cut.turns);
 }
 
 /// Drops one camera's view of a layout board (ids of the others stay).
@@ -136,6 +122,55 @@ TEST(SubGridPairer, ASubGridOfACatalogueEntryGetsItsSquareAndIsPaired) {
   EXPECT_DOUBLE_EQ(cut->square_m, 0.08);
   EXPECT_EQ(cut->row_offset, 2);
   EXPECT_NE(poseWith(result, scene.frame.left[scene.left_of_board[11]].id, right_id), nullptr);
+}
+
+/// The matching of a scene's boards by their layout index, but for the boards `left_out`.
+BoardMatching trueMatchingWithout(const synthetic::SyntheticScene& scene, const std::vector<int>& left_out) {
+  BoardMatching matching;
+  for (size_t b = 0; b < scene.boards.size(); ++b) {
+    if (std::find(left_out.begin(), left_out.end(), static_cast<int>(b)) != left_out.end()) continue;
+    if (scene.left_of_board[b] >= 0 && scene.right_of_board[b] >= 0)
+      matching.pairs.push_back({scene.left_of_board[b], scene.right_of_board[b], 0});
+  }
+  return matching;
+}
+
+TEST(SubGridPairer, PairsSameSizeViewsTheMatcherLeftUnpaired) {
+  // The matching misses boards 4 and 5 (7x5 twins side by side at one depth) and board
+  // 0 (7x11): each is paired with its own other view by the solved rig's prediction.
+  synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(3, 0.03);
+  CalibrationProblem problem = synthetic::makeProblem(scene);
+  const std::vector<int> missed = {0, 4, 5};
+  problem.frames.front().matching = trueMatchingWithout(scene, missed);
+  const CalibrationResult result = StereoCalibrator().calibrate(problem);
+  for (int b : missed) {
+    const int left_id = scene.frame.left[scene.left_of_board[b]].id;
+    const int right_id = scene.frame.right[scene.right_of_board[b]].id;
+    EXPECT_NE(poseWith(result, left_id, right_id), nullptr) << "board " << b << " is not paired";
+  }
+  int both = 0;
+  for (size_t b = 0; b < scene.boards.size(); ++b) both += scene.left_of_board[b] >= 0 && scene.right_of_board[b] >= 0;
+  EXPECT_EQ(result.board_poses.size(), scene.frame.left.size() + scene.frame.right.size() - both);
+  EXPECT_LT(result.rms_total_px, 0.05);
+}
+
+TEST(SubGridPairer, LeavesSameSizeViewsOfAGuessedSquareUnpaired) {
+  // Board 11 (15x5, 0.08 m) cut to 12x5 in both cameras: a grid of no entry, its square
+  // a guess from the entry it fits inside; unmatched, it is not paired at the same size.
+  synthetic::SyntheticSceneOptions options;
+  options.seed = 5;
+  synthetic::SyntheticScene scene = synthetic::makeMixedSquareScene(options);
+  applyCut(&scene, {11, CameraId::kLeft, 2, 0, 12, 5, 0});
+  applyCut(&scene, {11, CameraId::kRight, 2, 0, 12, 5, 0});
+  CalibrationProblem problem = synthetic::makeProblem(scene);
+  problem.boards = synthetic::mixedSquareCatalogue();
+  problem.frames.front().matching = trueMatchingWithout(scene, {11});
+  const CalibrationResult result = StereoCalibrator().calibrate(problem);
+  const int left_id = scene.frame.left[scene.left_of_board[11]].id;
+  const int right_id = scene.frame.right[scene.right_of_board[11]].id;
+  EXPECT_EQ(poseWith(result, left_id, right_id), nullptr);
+  EXPECT_NE(poseWith(result, left_id, -1), nullptr);
+  EXPECT_NE(poseWith(result, -1, right_id), nullptr);
 }
 
 int main(int argc, char** argv) {

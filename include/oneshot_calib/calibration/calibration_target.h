@@ -26,6 +26,7 @@ struct CalibrationTarget {
   int rows = 0;  ///< the board's grid: that of its fullest observation
   int cols = 0;
   double square_m = 0.0;  ///< its square: the catalogue's, or CalibrationOptions::square_m
+  bool square_guessed = false;  ///< square_m from the entries its grid fits inside (a sub-grid's)
   int left_index = -1;   ///< index into the frame's left boards; -1 if unseen
   int right_index = -1;  ///< index into the frame's right boards; -1 if unseen
   Board left;   ///< left observation (no corners when unseen)
