@@ -13,6 +13,7 @@
 #include "oneshot_calib/calibration/multi_camera_calibrator.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "oneshot_calib/ros/board_conversions.h"
+#include "oneshot_calib/ros/calibration_markers.h"
 #include "oneshot_calib/ros/camera_info_conversions.h"
 #include "oneshot_calib/ros/node_options_schema.h"
 #include "oneshot_calib/ros/option_parameters.h"
@@ -24,29 +25,6 @@ namespace oneshot_calib {
 namespace {
 
 constexpr double kWarnPeriodS = 5.0;
-
-geometry_msgs::Quaternion toQuaternion(const Eigen::Matrix3d& R) {
-  const Eigen::Quaterniond q(R);
-  geometry_msgs::Quaternion msg;
-  msg.x = q.x();
-  msg.y = q.y();
-  msg.z = q.z();
-  msg.w = q.w();
-  return msg;
-}
-
-visualization_msgs::Marker marker(const std::string& frame_id, const ros::Time& stamp, const std::string& ns, int id,
-                                  int type) {
-  visualization_msgs::Marker m;
-  m.header.frame_id = frame_id;
-  m.header.stamp = stamp;
-  m.ns = ns;
-  m.id = id;
-  m.type = type;
-  m.action = visualization_msgs::Marker::ADD;
-  m.color.a = 1.0;
-  return m;
-}
 
 /// The core boards of one camera's detections; throws InvalidInputError for a malformed board.
 std::vector<core::Board> boardsFromMsg(const BoardDetections& msg) {
@@ -81,44 +59,6 @@ std::string writtenText(const Write& write) {
 std::string sizeText(const cv::Size& size) { return std::to_string(size.width) + "x" + std::to_string(size.height); }
 
 }  // namespace
-
-visualization_msgs::MarkerArray boardMarkers(const core::CalibrationResult& result, const std::string& frame_id,
-                                             const ros::Time& stamp) {
-  visualization_msgs::MarkerArray array;
-  visualization_msgs::Marker clear = marker(frame_id, stamp, "", 0, visualization_msgs::Marker::CUBE);
-  clear.action = visualization_msgs::Marker::DELETEALL;
-  array.markers.push_back(clear);
-  for (const core::BoardPoseEstimate& pose : result.board_poses) {
-    const double square = pose.square_m;
-    const Eigen::Vector3d centre_b(0.5 * (pose.cols - 1) * square, 0.5 * (pose.rows - 1) * square, 0.0);
-    const Eigen::Vector3d centre_0 = pose.R_0b * centre_b + pose.t_0b_m;
-    visualization_msgs::Marker board = marker(frame_id, stamp, "boards", pose.target, visualization_msgs::Marker::CUBE);
-    board.pose.position.x = centre_0.x();
-    board.pose.position.y = centre_0.y();
-    board.pose.position.z = centre_0.z();
-    board.pose.orientation = toQuaternion(pose.R_0b);
-    board.scale.x = (pose.cols + 1) * square;
-    board.scale.y = (pose.rows + 1) * square;
-    board.scale.z = 0.01;
-    board.color.r = 0.9;
-    board.color.g = 0.9;
-    board.color.b = 0.9;
-    board.color.a = 0.8;
-    array.markers.push_back(board);
-
-    visualization_msgs::Marker label =
-        marker(frame_id, stamp, "labels", pose.target, visualization_msgs::Marker::TEXT_VIEW_FACING);
-    label.pose.position = board.pose.position;
-    label.pose.position.y -= 0.5 * board.scale.y + 0.1;
-    label.pose.orientation.w = 1.0;
-    label.scale.z = 0.15;
-    label.color.g = 1.0;
-    label.text = "board " + std::to_string(pose.target) + " (" + std::to_string(pose.rows) + "x" +
-                 std::to_string(pose.cols) + ")";
-    array.markers.push_back(label);
-  }
-  return array;
-}
 
 void StereoCalibratorNode::readParameters() {
   readOptionParameters(pnh_, &options_);
@@ -278,8 +218,7 @@ void StereoCalibratorNode::solve(const std::vector<core::MultiCameraFrame>& fram
   std::string outcome;
   visualization_msgs::MarkerArray markers;
   std::vector<sensor_msgs::CameraInfo> infos;
-  std::vector<Eigen::Matrix3d> R_cam_cam0;
-  std::vector<Eigen::Vector3d> t_cam_cam0_m;
+  core::MultiCameraRig rig;  // of the cameras calibrated (00 alone with ~mono)
   try {
     if (cameras_.size() > 2) {
       core::MultiCameraProblem problem;
@@ -288,9 +227,8 @@ void StereoCalibratorNode::solve(const std::vector<core::MultiCameraFrame>& fram
       problem.boards = boards_;
       const core::MultiCameraResult result = core::MultiCameraCalibrator().calibrate(problem);
       infos = multiCameraInfos(result, &outcome);
-      R_cam_cam0 = result.rig.R_cam_cam0;
-      t_cam_cam0_m = result.rig.t_cam_cam0_m;
-      markers = boardMarkers(result.pairs.front(), frame_ids_.front(), stamp);
+      rig = result.rig;
+      markers = calibrationMarkers(markedBoards(result), rig, cameras_, frame_ids_, stamp);
     } else {
       core::CalibrationProblem problem;
       problem.stereo = cameras_.size() == 2;
@@ -299,9 +237,11 @@ void StereoCalibratorNode::solve(const std::vector<core::MultiCameraFrame>& fram
       problem.boards = boards_;
       const core::CalibrationResult result = core::StereoCalibrator().calibrate(problem);
       infos = stereoInfos(result, &outcome);
-      R_cam_cam0 = {Eigen::Matrix3d::Identity(), result.rig.R_right_left};
-      t_cam_cam0_m = {Eigen::Vector3d::Zero(), result.rig.t_right_left_m};
-      markers = boardMarkers(result, frame_ids_.front(), stamp);
+      rig = core::MultiCameraRig::fromStereo(result.rig);
+      rig.cameras.resize(cameras_.size());
+      rig.R_cam_cam0.resize(cameras_.size());
+      rig.t_cam_cam0_m.resize(cameras_.size());
+      markers = calibrationMarkers(markedBoards(result), rig, cameras_, frame_ids_, stamp);
     }
   } catch (const core::Error& e) {
     outcome = std::string("calibration of ") + std::to_string(frames.size()) + " frame(s) failed: " + e.what();
@@ -319,7 +259,7 @@ void StereoCalibratorNode::solve(const std::vector<core::MultiCameraFrame>& fram
     infos[k].header.frame_id = frame_ids_[k];
     infos[k].header.stamp = stamp;
   }
-  publish(infos, markers, R_cam_cam0, t_cam_cam0_m, stamp);
+  publish(infos, markers, rig.R_cam_cam0, rig.t_cam_cam0_m, stamp);
   if (node_options_.commit_to_driver)
     for (size_t k = 0; k < infos.size(); ++k) commitToDriver(cameras_[k], infos[k]);
 }

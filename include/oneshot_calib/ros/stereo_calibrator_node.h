@@ -14,7 +14,10 @@
 ///                                         camera rectified to camera 00's plane, as
 ///                                         KITTI's P_rect_0k)
 ///             board_markers               (visualization_msgs/MarkerArray, latched: each
-///                                         board's estimated pose, in the left frame)
+///                                         board's estimated pose, in the left frame (camera
+///                                         00's); each camera's frustum, name and lines of
+///                                         sight to its boards, in its own frame, namespace
+///                                         left, right or cam_NN: calibration_markers.h)
 ///             /tf_static                  the right camera frame (each camera's frame,
 ///                                         ~num_cameras >= 3) in the left camera frame
 /// Services    ~calibrate                  (std_srvs/Trigger) starts a solve with every
@@ -85,11 +88,6 @@
 #include "oneshot_calib/ros/camera_synchronizer.h"
 
 namespace oneshot_calib {
-
-/// The markers of a result's board poses: a flat cube per board (its outer size
-/// including one square of margin each side) and its label, in frame_id.
-visualization_msgs::MarkerArray boardMarkers(const core::CalibrationResult& result, const std::string& frame_id,
-                                             const ros::Time& stamp);
 
 class StereoCalibratorNode {
  public:
