@@ -2,7 +2,8 @@
 // ~num_cameras 4, nodelets in one manager): a rendered four-camera KITTI scene (grey
 // 00, 01; colour 02, 03 as bgr8) published once on kitti2bag's topics gives a latched
 // camera_info per camera close to the true rig, every camera rectified to camera 00's
-// plane, the static tf from camera 00 to each camera and calibrate --camera's files. A
+// plane, the static tf from camera 00 to each camera, markers for every camera in its
+// own frame and calibrate --camera's files. A
 // three-camera calibrator (namespace errors) fed by hand reports a camera without boards
 // and a changed image size as errors and keeps serving.
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <filesystem>
 #include <string>
@@ -47,6 +49,9 @@ TEST(FourCameraCalibrator, CalibratesARenderedFourCameraSceneFromFourBoardTopics
   render.supersampling = 4;
 
   std::vector<sensor_msgs::CameraInfoConstPtr> infos(kCameras);
+  visualization_msgs::MarkerArrayConstPtr markers;
+  const ros::Subscriber markers_sub = nh.subscribe<visualization_msgs::MarkerArray>(
+      "board_markers", 1, [&](const visualization_msgs::MarkerArrayConstPtr& msg) { markers = msg; });
   std::vector<ros::Subscriber> info_subs;
   std::vector<ros::Publisher> image_pubs;
   for (int k = 0; k < kCameras; ++k) {
@@ -105,6 +110,18 @@ TEST(FourCameraCalibrator, CalibratesARenderedFourCameraSceneFromFourBoardTopics
     EXPECT_NEAR(pose.transform.translation.x, centre_m.x(), 0.01) << "camera " << k;
     EXPECT_NEAR(pose.transform.translation.y, centre_m.y(), 0.02) << "camera " << k;
     EXPECT_NEAR(pose.transform.translation.z, centre_m.z(), 0.02) << "camera " << k;
+  }
+  // The markers: every camera's frustum, name and lines of sight in its own frame.
+  ASSERT_TRUE(spinUntil([&] { return markers != nullptr; }, 10.0)) << "no board_markers";
+  for (int k = 0; k < kCameras; ++k) {
+    const std::string ns = "cam_0" + std::to_string(k);
+    int found = 0;
+    for (const visualization_msgs::Marker& m : markers->markers) {
+      if (m.ns != ns) continue;
+      ++found;
+      EXPECT_EQ(m.header.frame_id, kFrames[k]) << ns << " marker " << m.id;
+    }
+    EXPECT_EQ(found, 3) << ns << ": frustum, name, lines of sight";
   }
   for (const char* name : {"calib_cam_to_cam.txt", "camera_00.yaml", "camera_01.yaml", "camera_02.yaml",
                            "camera_03.yaml", "report_01.yaml", "report_02.yaml", "report_03.yaml"}) {
