@@ -11,7 +11,10 @@
      from camera 00's frame to each camera's; with output_dir set it writes
      calib_cam_to_cam.txt (00-03), camera_00.yaml ... camera_03.yaml and report_01.yaml ...
      report_03.yaml there, as calibrate with camera 00=... 03=... does.
-     The detectors and the calibrator run as nodelets in one manager. -->
+     The detectors and the calibrator run as nodelets in one manager.
+     bag:=FILE plays a bag in a loop (synth_scene's with cameras 4 and bag holds all four
+     cameras on these topics); rviz:=true shows rviz/kitti_four_cameras.rviz (board poses,
+     each camera's frustum and lines of sight, the four annotated images). -->
 <launch>
   <!-- Image topics (kitti2bag's names). -->
   <arg name="image_00" default="/kitti/camera_gray_left/image_raw"/>
@@ -35,6 +38,13 @@
   <!-- Detector parameters of the four detectors. -->
   <arg name="detector_config" default="$(find oneshot_calib)/config/detector.yaml"/>
   <arg name="manager" default="oneshot_calib_four_cameras_manager"/>
+  <!-- A bag to play in a loop; empty plays none. -->
+  <arg name="bag" default=""/>
+  <!-- Start rviz with rviz/kitti_four_cameras.rviz. -->
+  <arg name="rviz" default="false"/>
+
+  <node unless="$(eval bag == '')" pkg="rosbag" type="play" name="bag_player" args="--loop $(arg bag)"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find oneshot_calib)/rviz/kitti_four_cameras.rviz"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
   <include file="$(find oneshot_calib)/launch/board_detector.launch">

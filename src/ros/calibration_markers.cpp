@@ -95,7 +95,7 @@ void addCamera(const MarkedBoards& boards, const core::MultiCameraRig& rig, int 
   array->markers.push_back(frustum);
 
   visualization_msgs::Marker label = marker(frame_id, stamp, name, 1, visualization_msgs::Marker::TEXT_VIEW_FACING);
-  label.pose.position.y = -0.15;
+  label.pose.position.y = -0.15 - 0.12 * k;  // above the camera, one line a camera: 00 and 02 are 6 cm apart
   label.scale.z = 0.12;
   label.color = cameraColour(k);
   label.text = name;

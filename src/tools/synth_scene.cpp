@@ -8,6 +8,7 @@
 // DIR/true_calib_cam_to_cam.txt and, with --bag, DIR/scene.bag: the pair as a static
 // sequence of --bag-frames frames at 10 Hz (docs/synthetic_scenes.md). --cameras 3 or 4:
 // KITTI's colour cameras too, DIR/camera_02.png (BGR), DIR/ground_truth_02.yaml, ...
+// (in the bag as bgr8 on kitti2bag's colour topics).
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -67,7 +68,7 @@ tools::ToolUsage usage() {
       .option("bag-frames", "N", "frames in the bag, 0.1 s apart", std::to_string(defaults.bag_frames))
       .option("cameras", "N",
               "cameras of KITTI's rig (2-4): 3 and 4 add the colour cameras 02, 03 (DIR/camera_02.png, "
-              "DIR/ground_truth_02.yaml, ...; the bag holds 00 and 01)",
+              "DIR/ground_truth_02.yaml, ...; in the bag on kitti2bag's colour topics, bgr8)",
               std::to_string(defaults.cameras));
   return usage;
 }
@@ -113,7 +114,7 @@ int run(const tools::CommandLine& command_line) {
   const core::GroundTruth& truth = files.truth;
   if (args.bag) {
     tools::writeStereoBag((dir / "scene.bag").string(), files.left, files.right, ros::Time(tools::kSyntheticFirstStampSec, 0),
-                          args.bag_frames, kBagPeriodS);
+                          args.bag_frames, kBagPeriodS, files.colour);
   }
 
   int corners = 0;

@@ -62,7 +62,9 @@ StereoBagWriter::StereoBagWriter(const std::string& path, const std::optional<co
 
 StereoBagWriter::~StereoBagWriter() = default;
 
-void StereoBagWriter::write(const cv::Mat& left, const cv::Mat& right, const ros::Time& stamp) {
+void StereoBagWriter::write(const cv::Mat& left, const cv::Mat& right, const ros::Time& stamp,
+                            const std::vector<cv::Mat>& colour) {
+  if (colour.size() > std::size(kColourImageTopics)) throw std::runtime_error("a stereo bag holds two colour cameras");
   try {
     const sensor_msgs::ImagePtr left_image = monoMessage(left, kLeftFrameId, stamp);
     const sensor_msgs::ImagePtr right_image = monoMessage(right, kRightFrameId, stamp);
@@ -74,6 +76,14 @@ void StereoBagWriter::write(const cv::Mat& left, const cv::Mat& right, const ros
     }
     bag_->bag.write(kLeftImageTopic, stamp, left_image);
     bag_->bag.write(kRightImageTopic, stamp, right_image);
+    for (size_t c = 0; c < colour.size(); ++c) {
+      if (colour[c].type() != CV_8UC3) throw std::runtime_error("stereo bag colour images must be CV_8UC3");
+      std_msgs::Header header;
+      header.stamp = stamp;
+      header.frame_id = kColourFrameIds[c];
+      bag_->bag.write(kColourImageTopics[c], stamp,
+                      cv_bridge::CvImage(header, sensor_msgs::image_encodings::BGR8, colour[c]).toImageMsg());
+    }
   } catch (const rosbag::BagException& e) {
     throw core::IoError("cannot write bag " + path_ + ": " + e.what());
   }
@@ -88,9 +98,9 @@ void StereoBagWriter::close() {
 }
 
 void writeStereoBag(const std::string& path, const cv::Mat& left, const cv::Mat& right,
-                    const ros::Time& first_stamp, int frames, double period_s) {
+                    const ros::Time& first_stamp, int frames, double period_s, const std::vector<cv::Mat>& colour) {
   StereoBagWriter writer(path);
-  for (int k = 0; k < frames; ++k) writer.write(left, right, first_stamp + ros::Duration(k * period_s));
+  for (int k = 0; k < frames; ++k) writer.write(left, right, first_stamp + ros::Duration(k * period_s), colour);
   writer.close();
 }
 

@@ -20,6 +20,9 @@ constexpr const char* kLeftCameraInfoTopic = "/kitti/camera_gray_left/camera_inf
 constexpr const char* kRightCameraInfoTopic = "/kitti/camera_gray_right/camera_info";
 constexpr const char* kLeftFrameId = "camera_gray_left";
 constexpr const char* kRightFrameId = "camera_gray_right";
+/// KITTI's colour cameras 02, 03 (kitti2bag's topics and frames).
+constexpr const char* kColourImageTopics[] = {"/kitti/camera_color_left/image_raw", "/kitti/camera_color_right/image_raw"};
+constexpr const char* kColourFrameIds[] = {"camera_color_left", "camera_color_right"};
 /// Header stamp and bag time of the first frame of the synthetic bags (synth_scene,
 /// synth_drive): 2011-09-26 00:00:00 UTC, KITTI's recording day, fixed so that the same
 /// seed gives the same bag.
@@ -36,8 +39,10 @@ class StereoBagWriter {
                            const std::optional<core::StereoCalibration>& calibration = std::nullopt);
   ~StereoBagWriter();
   /// left and right (CV_8UC1) as mono8 images with header stamp and bag time `stamp`,
-  /// and their camera_info when the writer has a calibration.
-  void write(const cv::Mat& left, const cv::Mat& right, const ros::Time& stamp);
+  /// and their camera_info when the writer has a calibration; colour (CV_8UC3, at most
+  /// two: cameras 02, 03) as bgr8 on kColourImageTopics.
+  void write(const cv::Mat& left, const cv::Mat& right, const ros::Time& stamp,
+             const std::vector<cv::Mat>& colour = {});
   /// Flushes and closes the bag; throws core::IoError on failure.
   void close();
 
@@ -50,9 +55,11 @@ class StereoBagWriter {
 /// Writes left and right (CV_8UC1) as sensor_msgs/Image mono8, frame ids
 /// camera_gray_left / camera_gray_right, `frames` times (a static scene), frame k
 /// with header stamp and bag time first_stamp + k * period_s, the same in both
-/// images. Throws core::IoError naming the file on failure.
+/// images; colour (CV_8UC3, at most two: cameras 02, 03) beside them as bgr8 on
+/// kColourImageTopics. Throws core::IoError naming the file on failure.
 void writeStereoBag(const std::string& path, const cv::Mat& left, const cv::Mat& right,
-                    const ros::Time& first_stamp, int frames = 1, double period_s = 0.1);
+                    const ros::Time& first_stamp, int frames = 1, double period_s = 0.1,
+                    const std::vector<cv::Mat>& colour = {});
 
 /// Grey images of a bag's left topic and, if right_topic is not empty, right topic;
 /// pairs are messages with the same header stamp, in stamp order.

@@ -46,6 +46,7 @@ SceneFiles writeMultiCameraSceneFiles(const std::string& dir, const core::MultiC
     files.render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string number = core::kittiCameraNumber(k);
     writeImageFile((folder / ("camera_" + number + ".png")).string(), image);
+    files.colour.push_back(image);
     core::writeGroundTruth((folder / ("ground_truth_" + number + ".yaml")).string(),
                            core::makeGroundTruth(scene.pairScene(k), render));
   }

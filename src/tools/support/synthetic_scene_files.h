@@ -18,6 +18,7 @@ void writeTrueCalibration(const std::string& path, const core::MultiCameraRig& r
 /// The scene's views and truth, written into dir (created if missing).
 struct SceneFiles {
   cv::Mat left, right;       ///< the rendered views
+  std::vector<cv::Mat> colour;  ///< cameras 02, 03 (BGR) of a scene of more cameras
   core::GroundTruth truth;
   double render_s = 0.0;     ///< time spent rendering both views [s]
 };
@@ -29,8 +30,8 @@ SceneFiles writeSceneFiles(const std::string& dir, const core::Scene& scene, con
 /// (left.png, right.png, ground_truth.yaml), for each further camera k camera_0k.png
 /// (renderCamera: colour cameras as BGR) and ground_truth_0k.yaml (the truth of the
 /// stereo scene of cameras 00 and 0k, camera 0k its right camera), and
-/// true_calib_cam_to_cam.txt with every camera. Returns cameras 00 and 01's files
-/// (render_s: all views).
+/// true_calib_cam_to_cam.txt with every camera. Returns cameras 00 and 01's files, the
+/// further cameras' images in `colour` (render_s: all views).
 SceneFiles writeMultiCameraSceneFiles(const std::string& dir, const core::MultiCameraScene& scene,
                                       const core::RenderOptions& render);
 
