@@ -80,8 +80,8 @@ void addCamera(const MarkedBoards& boards, const core::MultiCameraRig& rig, int 
   visualization_msgs::Marker frustum = marker(frame_id, stamp, name, 0, visualization_msgs::Marker::LINE_LIST);
   frustum.scale.x = 0.01;
   frustum.color = cameraColour(k);
-  const double corners_px[4][2] = {
-      {0.0, 0.0}, {1.0 * camera.width_px, 0.0}, {1.0 * camera.width_px, 1.0 * camera.height_px}, {0.0, 1.0 * camera.height_px}};
+  const double w = camera.width_px, h = camera.height_px;
+  const double corners_px[4][2] = {{0.0, 0.0}, {w, 0.0}, {w, h}, {0.0, h}};
   std::vector<Eigen::Vector3d> far;
   for (const auto& uv : corners_px)
     far.emplace_back(kFrustumDepthM * (uv[0] - camera.cx) / camera.fx, kFrustumDepthM * (uv[1] - camera.cy) / camera.fy,
@@ -140,7 +140,8 @@ MarkedBoards markedBoards(const core::MultiCameraResult& result) {
   MarkedBoards boards = markedBoards(result.pairs.front());
   std::map<std::pair<int, int>, int> of_camera0_board;  // (frame, camera 00's board id) -> placement
   for (size_t i = 0; i < boards.poses.size(); ++i)
-    if (boards.poses[i].left_id >= 0) of_camera0_board[{boards.poses[i].frame, boards.poses[i].left_id}] = static_cast<int>(i);
+    if (boards.poses[i].left_id >= 0)
+      of_camera0_board[{boards.poses[i].frame, boards.poses[i].left_id}] = static_cast<int>(i);
   for (size_t k = 2; k <= result.pairs.size(); ++k) {
     std::vector<int>& seen = boards.seen_by.emplace_back();
     for (const core::BoardPoseEstimate& pose : result.pairs[k - 1].board_poses) {

@@ -41,9 +41,9 @@ MarkedBoards markedBoards(const core::MultiCameraResult& result);
 /// outer size including one square of margin each side; namespace "boards", id i) and
 /// its label ("labels", id i); per camera k, in frame_ids[k], namespace names[k]: id 0
 /// its frustum (LINE_LIST: the centre to the image corners' pinhole rays at
-/// kFrustumDepthM and the rectangle there), id 1 its name (TEXT_VIEW_FACING, above it, camera k one line higher than k - 1), id 2 its
-/// lines of sight to the centres of the boards it sees (LINE_LIST, absent when it sees
-/// none). rig.cameras[k] gives the frustum, rig's poses the boards in camera k's frame.
+/// kFrustumDepthM and the rectangle there), id 1 its name (TEXT_VIEW_FACING, above it,
+/// camera k one line higher than k - 1), id 2 its lines of sight to the centres of the
+/// boards it sees (LINE_LIST, absent when it sees none). rig.cameras[k] gives the frustum, rig's poses the boards in camera k's frame.
 /// names, frame_ids: one per camera of the rig.
 visualization_msgs::MarkerArray calibrationMarkers(const MarkedBoards& boards, const core::MultiCameraRig& rig,
                                                    const std::vector<std::string>& names,

@@ -21,7 +21,8 @@ constexpr const char* kRightCameraInfoTopic = "/kitti/camera_gray_right/camera_i
 constexpr const char* kLeftFrameId = "camera_gray_left";
 constexpr const char* kRightFrameId = "camera_gray_right";
 /// KITTI's colour cameras 02, 03 (kitti2bag's topics and frames).
-constexpr const char* kColourImageTopics[] = {"/kitti/camera_color_left/image_raw", "/kitti/camera_color_right/image_raw"};
+constexpr const char* kColourImageTopics[] = {"/kitti/camera_color_left/image_raw",
+                                              "/kitti/camera_color_right/image_raw"};
 constexpr const char* kColourFrameIds[] = {"camera_color_left", "camera_color_right"};
 /// Header stamp and bag time of the first frame of the synthetic bags (synth_scene,
 /// synth_drive): 2011-09-26 00:00:00 UTC, KITTI's recording day, fixed so that the same
