@@ -9,6 +9,13 @@ namespace {
 
 /// Neighbours across a short side are at least this far apart [px].
 constexpr double kMinShortSidePx = 2.0;
+/// Neighbours across a short side are at most this times the long side apart along
+/// the edge: a board yawed and rolled shears its grid, so that the row through two
+/// neighbours across the short side slants against the long edges (by tan(roll) over
+/// the foreshortening, up to 35 deg at 10 deg roll and 4 px over 18 px squares). The
+/// neighbouring edge's junctions alternate in sign every long side, so the one of
+/// opposite sign within half a long side is the neighbour.
+constexpr double kMaxAlongRatio = 0.5;
 
 /// The nearest junction on either side of each junction, across its edge.
 struct Across {
@@ -48,7 +55,7 @@ std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::
       const cv::Point2d q = b.point_px - a.point_px;
       const double distance = std::fabs(q.dot(n));
       if (distance < kMinShortSidePx || distance > o.max_short_side_ratio * std::min(long_side[j], long_side[k]) ||
-          std::fabs(q.dot(a.direction)) > 1.5 + 0.35 * min_length)
+          std::fabs(q.dot(a.direction)) > std::max(1.5 + 0.35 * min_length, kMaxAlongRatio * std::min(long_side[j], long_side[k])))
         continue;
       const bool after = q.dot(n) > 0.0;
       int& best = after ? across[j].after : across[j].before;

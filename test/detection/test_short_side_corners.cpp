@@ -20,20 +20,27 @@
 namespace oneshot_calib::core::test {
 namespace {
 
-/// A 7x9 board 3 m in front of the camera, turned about the camera's y axis by yaw_deg:
-/// squares of 14.4 px along v, 14.4 cos(yaw) px along u.
-BoardTarget yawedBoard(double yaw_deg) {
+/// A board turned in its own plane by roll_deg, then about the camera's y axis by
+/// yaw_deg, 3 m in front of the camera: the foreshortening along u shears the grid,
+/// the rows slanting by atan(tan(roll) / cos(yaw)) against the near-vertical long edges.
+BoardTarget shearedBoard(int rows, int cols, double square_m, double yaw_deg, double roll_deg) {
   BoardTarget b;
-  b.rows = 7;
-  b.cols = 9;
-  b.square_m = 0.06;
+  b.rows = rows;
+  b.cols = cols;
+  b.square_m = square_m;
   b.margin_squares = 1.0;
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(roll_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()))
+                                .toRotationMatrix();
   const Eigen::Vector3d centre_board(0.5 * (b.cols - 1) * b.square_m, 0.5 * (b.rows - 1) * b.square_m, 0.0);
   b.T_cam0_board.linear() = R;
   b.T_cam0_board.translation() = Eigen::Vector3d(0.011, -0.006, 3.0) - R * centre_board;
   return b;
 }
+
+/// A 7x9 board 3 m in front of the camera, turned about the camera's y axis by yaw_deg:
+/// squares of 14.4 px along v, 14.4 cos(yaw) px along u.
+BoardTarget yawedBoard(double yaw_deg) { return shearedBoard(7, 9, 0.06, yaw_deg, 0.0); }
 
 /// Mean distance between neighbouring corners along the board's columns (u) [px].
 double meanColumnStepPx(const Board& b) {
@@ -70,6 +77,30 @@ TEST(ShortSideCorners, ForeshortenedBoardWithFourToFivePixelSquaresFoundComplete
     // Without short-side corners the board is not found complete: the path is what finds it.
     const DetectionEvaluation without = detectForeshortened(yaw_deg, false, &short_px);
     EXPECT_TRUE(without.matches.empty());
+  }
+}
+
+// A sheared grid's neighbours across the short side lie up to half a long side apart
+// along the edge (2.6-3.3 px here, beyond the junctions' own 1.5 + 0.35 x segment length):
+// before they were accepted that far, the board was not found complete with either seed
+// (measured with integ's detector); now it is, with accurate corners.
+TEST(ShortSideCorners, ShearedForeshortenedBoardFoundComplete) {
+  Scene scene;
+  scene.rig = smallPinholeRig(300, 240);
+  scene.boards = {shearedBoard(11, 7, 0.045, 66.0, 16.0)};
+  for (const unsigned seed : {41u, 42u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const RenderedView view = renderLeft(scene, kittiRender(seed, 8));
+    const double short_px = meanColumnStepPx(view.truth.at(0));
+    const DetectionEvaluation e = evaluateDetections(view.truth, BoardDetector().detect(view.image));
+    std::printf("[ measured ] seed %u, squares %.2f px along u: %zu complete, corner RMS %.4f px, max %.4f px, %zu false\n",
+                seed, short_px, e.matches.size(), e.corners.rms_px, e.corners.max_px, e.false_boards.size());
+    ASSERT_GE(short_px, 5.0);
+    ASSERT_LT(short_px, 5.5);
+    ASSERT_EQ(e.matches.size(), 1u);
+    EXPECT_TRUE(e.false_boards.empty());
+    EXPECT_LT(e.corners.rms_px, 0.06);
+    EXPECT_LT(e.corners.max_px, 0.2);
   }
 }
 
