@@ -37,7 +37,7 @@ edge_model_error_px: 0.012
 # max_short_side_ratio [-] times the long side, segments plus junction gap, apart),
 # located along the long edge by the intensity's point symmetry [-].
 short_side_corners: true
-max_short_side_ratio: 1.0
+max_short_side_ratio: 1.2
 # Replace corners that disagree with their row and column neighbours by the grid's
 # prediction, and fuse imprecise corners with it (grid_consistency.h) [-].
 repair_grid_outliers: true

@@ -13,6 +13,9 @@ namespace {
 
 constexpr double kMinResidualSigmaPx = 0.005;  ///< floor of an edge fit's residual sigma [px]
 constexpr double kPriorEdgeSigmaPx = 0.05;     ///< edge point noise assumed for fits without redundancy [px]
+/// Long over short side of the most foreshortened squares located along their long edge
+/// (boards yawed up to about 80 deg).
+constexpr double kMaxSquareAspect = 6.0;
 
 /// Terms of the edge model d(s).
 struct EdgeModel {
@@ -496,8 +499,13 @@ bool CornerRefiner::quadrantsAlternate(const CornerCandidate& c, const cv::Point
 
 bool CornerRefiner::refineAlongLongEdge(const CornerCandidate& c, RefinedCorner* out, Workspace* ws) const {
   if (!options_.short_side_corners || c.short_side_px <= 0.0) return false;
+  // An edge whose segments are far longer than a square's long side can be for this
+  // short side is no side of its squares: a stray edge's junction (a board's rim, the
+  // background) the candidate was matched with.
+  const double max_long_px = kMaxSquareAspect * c.short_side_px;
   const auto mean_length = [&](int a, int b) {
-    return a >= 0 && b >= 0 ? 0.5 * (segments_[a].length_px + segments_[b].length_px) : 0.0;
+    const double length = a >= 0 && b >= 0 ? 0.5 * (segments_[a].length_px + segments_[b].length_px) : 0.0;
+    return length <= max_long_px ? length : 0.0;
   };
   const double h_length = mean_length(c.left, c.right), v_length = mean_length(c.up, c.down);
   if (h_length == 0.0 && v_length == 0.0) return false;

@@ -14,6 +14,8 @@
 
 #include "oneshot_calib/detection/board_detector.h"
 #include "oneshot_calib/evaluation/detection_evaluation.h"
+#include "oneshot_calib/evaluation/ground_truth.h"
+#include "oneshot_calib/simulation/scene_layout.h"
 #include "support/detector_fixtures.h"
 #include "support/textured_images.h"
 
@@ -100,6 +102,47 @@ TEST(ShortSideCorners, ShearedForeshortenedBoardFoundComplete) {
     ASSERT_EQ(e.matches.size(), 1u);
     EXPECT_TRUE(e.false_boards.empty());
     EXPECT_LT(e.corners.rms_px, 0.06);
+    EXPECT_LT(e.corners.max_px, 0.2);
+  }
+}
+
+/// Boards of the benchmark's KITTI-like scenes (benchmark_board_loss, nominal imaging,
+/// tuning seeds) each of which integ's detector found incomplete, for a different cause:
+/// seed 1, left, an 11x7 board of 4.5 x 7.7 px squares (found 9x7: a sheared grid, its
+/// neighbours across the short side too far apart along the edge); seed 6, left, a 7x5
+/// board of 5.3 x 6.1 px squares (found 7x4: near-square squares, the neighbours across
+/// more than one long side apart, three-segment corners whose fits fail had no
+/// fallback); seed 9, right, a 7x5 board of 5.0 x 8.0 px squares (found 4x5: a corner
+/// matched with a stray edge's junction, its fallback fitting the stray edge).
+struct SceneBoard {
+  std::uint64_t seed;
+  CameraId camera;
+  double centroid_u_px;
+};
+
+TEST(ShortSideCorners, BoardsOfTheKittiLikeScenesFoundComplete) {
+  for (const SceneBoard& c : {SceneBoard{1, CameraId::kLeft, 1200.0}, SceneBoard{6, CameraId::kLeft, 1297.0},
+                              SceneBoard{9, CameraId::kRight, 94.0}}) {
+    SCOPED_TRACE("seed " + std::to_string(c.seed));
+    LayoutOptions layout;
+    layout.seed = c.seed;
+    layout.max_yaw_deg = 60.0;
+    layout.min_square_px = 4.0;
+    layout.max_roll_deg = 10.0;
+    RenderOptions render = kittiRender(c.seed, 8);
+    const Scene scene = makeKittiLikeScene(layout);
+    const cv::Mat image = renderView(scene, c.camera, render);
+    std::vector<Board> truth;
+    for (const Board& b : trueBoardsInImage(makeGroundTruth(scene, render), c.camera))
+      if (std::fabs(b.centroid().x - c.centroid_u_px) < 2.0) truth.push_back(b);
+    ASSERT_EQ(truth.size(), 1u);
+    const DetectionEvaluation e = evaluateDetections(truth, BoardDetector().detect(image));
+    std::printf("[ measured ] seed %lu: %dx%d board at u %.0f: %zu complete, corner RMS %.4f px, max %.4f px\n",
+                static_cast<unsigned long>(c.seed), truth[0].rows, truth[0].cols, c.centroid_u_px, e.matches.size(),
+                e.corners.rms_px, e.corners.max_px);
+    EXPECT_EQ(e.matches.size(), 1u);
+    if (e.matches.empty()) continue;
+    EXPECT_LT(e.corners.rms_px, 0.07);
     EXPECT_LT(e.corners.max_px, 0.2);
   }
 }

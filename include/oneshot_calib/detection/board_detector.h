@@ -70,7 +70,7 @@ struct DetectorOptions {
   /// their long edge by the intensity's point symmetry (symmetric_corner_locator.h),
   /// as are corners whose short edge's fit fails.
   bool short_side_corners = true;
-  double max_short_side_ratio = 1.0;
+  double max_short_side_ratio = 1.2;
   /// Replace corners that disagree with their row and column neighbours by the
   /// grid's prediction (grid_consistency.h).
   bool repair_grid_outliers = true;

@@ -94,7 +94,8 @@ class CornerRefiner {
   bool refitInliers(const Workspace& ws, EdgeFit* fit) const;
   static bool intersect(const EdgeFit& h, const EdgeFit& v, const cv::Point2d& start, RefinedCorner* out);
   /// A short-side corner (short_side_corners.h), or one whose short edge's fit failed:
-  /// its long edge (the longer of the two with both segments) fitted as any edge, the
+  /// its long edge (the longer of the two with both segments, of those whose segments
+  /// are at most 6 times the short side long: not a stray edge's) fitted as any edge, the
   /// corner along it by the intensity's point symmetry (symmetric_corner_locator.h).
   bool refineAlongLongEdge(const CornerCandidate& c, RefinedCorner* out, Workspace* ws) const;
   cv::Point2d direction(int segment) const;
