@@ -9,7 +9,8 @@
 /// benchmark_board_loss [--seeds N] [--first-seed N] [--conditions LIST] [--max-yaw DEG] [--min-square PX]
 ///                      [--NAME VALUE: detector options]
 /// Prints (Markdown) the completeness per condition and short-axis square size, the
-/// corner RMS of the complete boards per size, the losing stage of the incomplete boards, and the list of them. Figures:
+/// corner RMS of the complete boards per size, the losing stage of the incomplete boards, and the list of them, and
+/// the list of the complete boards of 4-7 px short sides with their corner errors (to compare two detectors). Figures:
 /// docs/benchmarks.md ("Foreshortened boards").
 #include <algorithm>
 #include <cmath>
@@ -176,6 +177,7 @@ struct ConditionTally {
   BoardLoss corners;                                    ///< corner counts summed over them
   int false_boards = 0;
   std::vector<std::string> incomplete;
+  std::vector<std::string> complete_small;  ///< complete boards of 4-7 px short sides, with their errors
 };
 
 int run(const tools::CommandLine& args) {
@@ -217,6 +219,14 @@ int run(const tools::CommandLine& args) {
           if (complete)
             tally.corner_errors_px[bin].insert(tally.corner_errors_px[bin].end(), match->corner_errors_px.begin(),
                                                match->corner_errors_px.end());
+          if (complete && bin >= 0 && bin + 1 < static_cast<int>(kBinEdges.size())) {
+            const core::ErrorStats stats = core::errorStats(match->corner_errors_px);
+            char line[160];
+            std::snprintf(line, sizeof(line), "%d/%s: %dx%d, squares %.1f x %.1f px, u %.0f: RMS %.4f px, max %.4f px", seed,
+                          frame.camera == core::CameraId::kLeft ? "L" : "R", truth.rows, truth.cols, short_px, long_px,
+                          truth.centroid().x, stats.rms_px, stats.max_px);
+            tally.complete_small.push_back(line);
+          }
           std::pair<int, int>& counts = tally.complete_present[bin];
           counts.first += complete;
           ++counts.second;
@@ -286,6 +296,11 @@ int run(const tools::CommandLine& args) {
     std::printf("\nIncomplete, %s (seed/camera: size, squares short x long, centroid u, losses; found as):\n",
                 condition.name.c_str());
     for (const std::string& line : tallies[condition.name].incomplete) std::printf("- %s\n", line.c_str());
+  }
+  for (const tools::ImagingCondition& condition : conditions) {
+    std::printf("\nComplete with short sides of 4-7 px, %s (seed/camera: size, squares short x long, centroid u; "
+                "corner errors):\n", condition.name.c_str());
+    for (const std::string& line : tallies[condition.name].complete_small) std::printf("- %s\n", line.c_str());
   }
   return tools::kExitSuccess;
 }
