@@ -13,6 +13,13 @@ namespace {
 constexpr double kMinShortSidePx = 2.0;
 /// Cell of the junctions' buckets [px].
 constexpr double kBucketCellPx = 16.0;
+/// Neighbours across a short side are at most this times the long side apart along
+/// the edge: a board yawed and rolled shears its grid, so that the row through two
+/// neighbours across the short side slants against the long edges (by tan(roll) over
+/// the foreshortening, up to 35 deg at 10 deg roll and 4 px over 18 px squares). The
+/// neighbouring edge's junctions alternate in sign every long side, so the one of
+/// opposite sign within half a long side is the neighbour.
+constexpr double kMaxAlongRatio = 0.5;
 
 }  // namespace
 
@@ -48,8 +55,8 @@ std::vector<ShortSideNeighbours> findShortSideNeighbours(const std::vector<EdgeS
     const double reach = o.max_short_side_ratio * long_side[j];
     const double c = across_coordinate(static_cast<int>(j));
     // A neighbour lies within reach across the edge (and along the image axis across it)
-    // and 1.5 + 0.35 min_length_px along it: within the box below (1 px to spare).
-    const double along = 1.5 + 0.35 * a.min_length_px;
+    // and at most `along` along it (the test below): within the box below (1 px to spare).
+    const double along = std::max(1.5 + 0.35 * a.min_length_px, kMaxAlongRatio * long_side[j]);
     const double half_along_axis = along * std::fabs(vertical ? a.direction.y : a.direction.x) +
                                    reach * std::fabs(vertical ? a.direction.x : a.direction.y) + 1.0;
     const double half_u = vertical ? reach + 1.0 : half_along_axis, half_v = vertical ? half_along_axis : reach + 1.0;
@@ -62,7 +69,7 @@ std::vector<ShortSideNeighbours> findShortSideNeighbours(const std::vector<EdgeS
       const cv::Point2d q = b.point_px - a.point_px;
       const double distance = std::fabs(q.dot(n));
       if (distance < kMinShortSidePx || distance > o.max_short_side_ratio * std::min(long_side[j], long_side[k]) ||
-          std::fabs(q.dot(a.direction)) > 1.5 + 0.35 * min_length)
+          std::fabs(q.dot(a.direction)) > std::max(1.5 + 0.35 * min_length, kMaxAlongRatio * std::min(long_side[j], long_side[k])))
         return;
       const bool after = q.dot(n) > 0.0;
       int& best = after ? across[j].after : across[j].before;
