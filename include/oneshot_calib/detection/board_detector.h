@@ -98,7 +98,7 @@ struct DetectorTimings {
   double segments_ms = 0.0;    ///< stage 3
   double candidates_ms = 0.0;  ///< stage 4: corner candidates
   double refine_ms = 0.0;      ///< stage 6
-  double boards_ms = 0.0;      ///< linking, stage 5 and stage 7
+  double boards_ms = 0.0;      ///< linking, stages 5, 7 and 8
   long gradients_faults = 0, edge_pixels_faults = 0, segments_faults = 0, candidates_faults = 0, refine_faults = 0,
        boards_faults = 0;
 };
