@@ -52,7 +52,7 @@ detector_threads: 0
 # junction_max_window_px [px] (8 at most); a fit moving
 # the corner more than junction_max_shift_px [px] is not used; junction_model_error_px
 # [px] is added to its sigma per axis.
-junction_max_square_px: 9.0
+junction_max_square_px: 0.0
 junction_window_ratio: 0.7
 junction_max_window_px: 8.0
 junction_max_shift_px: 0.5

@@ -71,8 +71,8 @@ RenderOptions noiseFree() {
 TEST(BoardDetectorBias, NoiseFreeCornersCarryLittleWholeBoardWarp) {
   const ViewErrors e = measure("noise-free, default detector", noiseFree(), DetectorOptions());
   EXPECT_GE(e.boards, 11);
-  // Measured: warp 0.0060 px, 0.89x the variance white noise of the corners' RMS
-  // (0.0217 px) would give (0.0072 px, 1.41x before the junction model).
+  // Measured: warp 0.0072 px, 1.41x the variance white noise of the corners' RMS
+  // (0.0207 px) would give; grid consistency smooths part of the rest.
   EXPECT_LT(std::sqrt(e.split.warp_ms_px2), 0.012);
   EXPECT_LT(e.split.warpRatio(), 2.0);
 }
@@ -82,8 +82,7 @@ TEST(BoardDetectorBias, TheRefinersOwnErrorsAreNearlyWhite) {
   options.repair_grid_outliers = false;
   const ViewErrors e = measure("noise-free, no grid consistency", noiseFree(), options);
   EXPECT_GE(e.boards, 11);
-  // Measured: warp 0.0060 px, ratio 0.89 (no corner of this scene is replaced or fused
-  // since the junction model; 0.0070 px, 1.27 before it).
+  // Measured: warp 0.0070 px, ratio 1.27.
   EXPECT_LT(std::sqrt(e.split.warp_ms_px2), 0.012);
   EXPECT_LT(e.split.warpRatio(), 1.6);
 }
@@ -94,7 +93,9 @@ TEST(BoardDetectorBias, TheJunctionModelRemovesTheBlurredCornersWarp) {
   DetectorOptions lines;
   lines.junction_model.junction_max_square_px = 0.0;
   const ViewErrors without = measure("blurred, noise-free, line intersections only", render, lines);
-  const ViewErrors with = measure("blurred, noise-free, default (junction model)", render, DetectorOptions());
+  DetectorOptions model;  // the junction model is off by default (docs/benchmarks.md, session 6)
+  model.junction_model.junction_max_square_px = 9.0;
+  const ViewErrors with = measure("blurred, noise-free, junction model under 9 px", render, model);
   EXPECT_GE(with.boards, without.boards);
   // Measured: RMS 0.0199 against 0.0199 px, warp 0.0054 against 0.0072 px, ratio 0.83
   // against 1.56.

@@ -34,7 +34,7 @@ namespace oneshot_calib::core {
 struct JunctionModelOptions {
   /// Corners whose local square side (the smaller of the mean distances to the row
   /// and to the column neighbours) is below this get the model; 0: the stage is off [px].
-  double junction_max_square_px = 9.0;
+  double junction_max_square_px = 0.0;
   /// Radius of the fit's window as a share of the local square side, at most
   /// junction_max_window_px (itself at most 8 px).
   double junction_window_ratio = 0.7;
