@@ -82,10 +82,11 @@ TEST(ShortSideCorners, ForeshortenedBoardWithFourToFivePixelSquaresFoundComplete
   }
 }
 
-// A sheared grid's neighbours across the short side lie up to half a long side apart
-// along the edge (2.6-3.3 px here, beyond the junctions' own 1.5 + 0.35 x segment length):
-// before they were accepted that far, the board was not found complete with either seed
-// (measured with integ's detector); now it is, with accurate corners.
+// A sheared grid (rows slanting by about 35 deg against the long edges here, the
+// neighbours across the short side about 3 px apart along the edge): before neighbours
+// across were accepted up to half a long side apart along the edge, integ's detector did
+// not find this board complete with either seed (the only change between the two runs);
+// now it is, with accurate corners.
 TEST(ShortSideCorners, ShearedForeshortenedBoardFoundComplete) {
   Scene scene;
   scene.rig = smallPinholeRig(300, 240);
@@ -129,7 +130,7 @@ TEST(ShortSideCorners, BoardsOfTheKittiLikeScenesFoundComplete) {
     layout.max_yaw_deg = 60.0;
     layout.min_square_px = 4.0;
     layout.max_roll_deg = 10.0;
-    RenderOptions render = kittiRender(c.seed, 8);
+    const RenderOptions render = kittiRender(c.seed, 8);
     const Scene scene = makeKittiLikeScene(layout);
     const cv::Mat image = renderView(scene, c.camera, render);
     std::vector<Board> truth;
