@@ -19,7 +19,10 @@ constexpr double kBucketCell = 16.0;
 std::vector<Junction> findJunctions(const std::vector<EdgeSegment>& segs, bool horizontal, const DetectorOptions& o) {
   // The starts of each sign apart: a segment meets only starts of the other sign (in the
   // same order as from one grid of both).
-  PointBuckets positive_starts(kBucketCell, segs.size()), negative_starts(kBucketCell, segs.size());
+  size_t positives = 0, negatives = 0;
+  for (const EdgeSegment& s : segs)
+    if (isHorizontal(s.edge_class) == horizontal) ++(isPositive(s.edge_class) ? positives : negatives);
+  PointBuckets positive_starts(kBucketCell, positives), negative_starts(kBucketCell, negatives);
   for (size_t i = 0; i < segs.size(); ++i)
     if (isHorizontal(segs[i].edge_class) == horizontal)
       (isPositive(segs[i].edge_class) ? positive_starts : negative_starts).add(segs[i].start_px, static_cast<int>(i));
