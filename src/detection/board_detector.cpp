@@ -1,12 +1,12 @@
 #include "oneshot_calib/detection/board_detector.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdlib>
 #include <new>
 #include <utility>
 
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <chrono>
 #include <mutex>
 #include <thread>
@@ -90,13 +90,30 @@ BoardDetector::BoardDetector(const DetectorOptions& options)
 
 namespace {
 
-/// Milliseconds since *start; resets *start to now.
-double lapMs(std::chrono::steady_clock::time_point* start) {
-  const auto now = std::chrono::steady_clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(now - *start).count();
-  *start = now;
-  return ms;
-}
+/// Where a stage began: the clock and the process's page faults.
+struct StageStart {
+  std::chrono::steady_clock::time_point time = std::chrono::steady_clock::now();
+  long faults = pageFaults();
+
+  static long pageFaults() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_minflt + usage.ru_majflt;
+  }
+  /// Milliseconds and page faults since the start into *ms, *faults; the next stage starts now.
+  void lap(double* ms, long* stage_faults) {
+    const StageStart now;
+    *ms = std::chrono::duration<double, std::milli>(now.time - time).count();
+    *stage_faults = now.faults - faults;
+    *this = now;
+  }
+};
+
+/// The share of an image's pixels its edge pixels' lists are sized for at first: a KITTI
+/// frame has 0.067 (47,398 of 712,704 on the garage frame).
+constexpr double kEdgePixelShare = 0.125;
+/// Stage 2's bands of rows per thread (with more than one thread).
+constexpr int kEdgeBandsPerThread = 4;
 
 int threadCount(int requested, size_t jobs) {
   const int cores = std::max(1u, std::thread::hardware_concurrency());
@@ -109,7 +126,7 @@ int threadCount(int requested, size_t jobs) {
 std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* timings) const {
   DetectorTimings local;
   DetectorTimings& t = timings != nullptr ? *timings : local;
-  auto clock = std::chrono::steady_clock::now();
+  StageStart stage;
   std::unique_lock<std::mutex> kept(workspace_->in_use, std::try_to_lock);
   DetectorWorkspace own;
   DetectorWorkspace& ws = kept.owns_lock() ? *workspace_ : own;
@@ -126,29 +143,40 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   const ImageGradients& gradients = ws.gradients;
   for (const GradientStep step : {GradientStep::Convert, GradientStep::Smooth, GradientStep::Differentiate})
     ws.pool.run(workers, [&](int k) { computeImageGradientRows(grey, options_.gaussian_sigma_px, step, band(k), &ws.gradients); });
-  t.gradients_ms = lapMs(&clock);
+  stage.lap(&t.gradients_ms, &t.gradients_faults);
+  // Stage 2 in more bands than threads, each thread taking the next band in turn: the
+  // bands' edge pixels differ in number (the boards are not spread evenly over the rows).
   const EdgePixels& edges = ws.edges;
-  ws.edge_bands.resize(static_cast<size_t>(workers));
-  const auto band_pixels = [&](int k) { return k == 0 ? &ws.edges.pixels : &ws.edge_bands[k]; };
-  ws.pool.run(workers, [&](int k) {
-    extractEdgePixelRows(gradients, options_.min_gradient, band(k), band_pixels(k), &ws.edges.index);
+  const int edge_bands = workers == 1 ? 1 : std::min(grey.rows, kEdgeBandsPerThread * workers);
+  const auto edge_band = [&](size_t b) {
+    return cv::Range(grey.rows * static_cast<int>(b) / edge_bands, grey.rows * static_cast<int>(b + 1) / edge_bands);
+  };
+  ws.edge_bands.resize(static_cast<size_t>(edge_bands));
+  const auto band_pixels = [&](size_t b) { return b == 0 ? &ws.edges.pixels : &ws.edge_bands[b]; };
+  // Each list sized once for kEdgePixelShare of its pixels, so that a first call's lists
+  // do not move to fresh memory each time they grow (only the pages written are touched).
+  ws.edges.pixels.reserve(static_cast<size_t>(grey.total() * kEdgePixelShare));
+  for (size_t b = 1; b < ws.edge_bands.size(); ++b)
+    ws.edge_bands[b].reserve(static_cast<size_t>(edge_band(b).size() * grey.cols * kEdgePixelShare));
+  ws.pool.runEach(workers, ws.edge_bands.size(), [&](size_t b, int) {
+    extractEdgePixelRows(gradients, options_.min_gradient, edge_band(b), band_pixels(b), &ws.edges.index);
   });
-  ws.band_offsets.resize(static_cast<size_t>(workers));
+  ws.band_offsets.resize(ws.edge_bands.size());
   size_t edge_count = 0;
-  for (int k = 0; k < workers; ++k) {
-    ws.band_offsets[k] = edge_count;
-    edge_count += band_pixels(k)->size();
+  for (size_t b = 0; b < ws.edge_bands.size(); ++b) {
+    ws.band_offsets[b] = edge_count;
+    edge_count += band_pixels(b)->size();
   }
   ws.edges.pixels.resize(edge_count);
-  ws.pool.run(workers, [&](int k) {
-    if (k > 0) placeEdgePixelRows(ws.edge_bands[k], ws.band_offsets[k], &ws.edges);
+  ws.pool.runEach(workers, ws.edge_bands.size() - 1, [&](size_t b, int) {
+    placeEdgePixelRows(ws.edge_bands[b + 1], ws.band_offsets[b + 1], &ws.edges);
   });
-  t.edge_pixels_ms = lapMs(&clock);
+  stage.lap(&t.edge_pixels_ms, &t.edge_pixels_faults);
   groupEdgeSegments(edges, options_.min_segment_length_px, &ws.segment_buffers, &ws.segments, &ws.pool, workers);
   const std::vector<EdgeSegment>& segments = ws.segments;
-  t.segments_ms = lapMs(&clock);
+  stage.lap(&t.segments_ms, &t.segments_faults);
   std::vector<CornerCandidate> candidates = findCornerCandidates(segments, options_, &ws.pool, workers);
-  t.candidates_ms = lapMs(&clock);
+  stage.lap(&t.candidates_ms, &t.candidates_faults);
 
   // Each candidate refines on its own: the threads take the next one in turn and the
   // result does not depend on which thread refined it.
@@ -157,15 +185,12 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   std::vector<char>& dropped = ws.dropped;
   refined.resize(candidates.size());
   dropped.assign(candidates.size(), 0);
-  std::atomic<size_t> next{0};
   const int threads = threadCount(options_.detector_threads, candidates.size());
   if (ws.refiners.size() < static_cast<size_t>(threads)) ws.refiners.resize(threads);
-  const auto work = [&](CornerRefiner::Workspace* workspace) {
-    for (size_t i = next++; i < candidates.size(); i = next++)
-      dropped[i] = !refiner.refine(candidates[i], &refined[i], workspace);
-  };
-  ws.pool.run(threads, [&](int k) { work(&ws.refiners[k]); });
-  t.refine_ms = lapMs(&clock);
+  ws.pool.runEach(threads, candidates.size(), [&](size_t i, int k) {
+    dropped[i] = !refiner.refine(candidates[i], &refined[i], &ws.refiners[k]);
+  });
+  stage.lap(&t.refine_ms, &t.refine_faults);
   ws.dropped_flags.assign(dropped.begin(), dropped.end());
   linkCornerCandidates(&candidates, ws.dropped_flags, segments.size());
 
@@ -187,7 +212,7 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   }
   std::sort(boards.begin(), boards.end(), [](const Board& a, const Board& b) { return a.centroid().x < b.centroid().x; });
   for (size_t i = 0; i < boards.size(); ++i) boards[i].id = static_cast<int>(i);
-  t.boards_ms = lapMs(&clock);
+  stage.lap(&t.boards_ms, &t.boards_faults);
   return boards;
 }
 

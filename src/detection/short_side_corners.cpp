@@ -14,21 +14,15 @@ constexpr double kMinShortSidePx = 2.0;
 /// Cell of the junctions' buckets [px].
 constexpr double kBucketCellPx = 16.0;
 
-/// The nearest junction on either side of each junction, across its edge.
-struct Across {
-  int before = -1, after = -1;  ///< left / up neighbour, right / down neighbour
-  double before_px = 0.0, after_px = 0.0;
-  int rank = 0;  ///< the junction's place in the order of the across coordinate
-  double long_side_px = 0.0;  ///< the long side of its squares: its segments' mean length plus its gap
-};
+}  // namespace
 
-/// For the junctions of one direction (`vertical`: V junctions, neighbours along u).
-/// Each junction's neighbours are those within `reach` of it along the image axis
-/// across its edge (the strip its across coordinate allows), found in a grid of buckets
-/// rather than by walking the whole strip: of equally near ones the first in the order
-/// of the across coordinate wins.
-std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::vector<Junction>& junctions,
-                               bool vertical, const DetectorOptions& o) {
+// Each junction's neighbours are those within `reach` of it along the image axis across
+// its edge (the strip its across coordinate allows), found in a grid of buckets rather
+// than by walking the whole strip: of equally near ones the first in the order of the
+// across coordinate wins.
+std::vector<ShortSideNeighbours> findShortSideNeighbours(const std::vector<EdgeSegment>& segs,
+                                                         const std::vector<Junction>& junctions, bool vertical,
+                                                         const DetectorOptions& o) {
   const auto across_coordinate = [&](int j) { return vertical ? junctions[j].point_px.x : junctions[j].point_px.y; };
   std::vector<int> order(junctions.size());
   std::iota(order.begin(), order.end(), 0);
@@ -37,18 +31,21 @@ std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::
   for (size_t j = 0; j < junctions.size(); ++j) points.add(junctions[j].point_px, static_cast<int>(j));
   points.finish();
   const double cos_max = std::cos(o.max_collinear_angle_deg * CV_PI / 180.0);
-  std::vector<Across> across(junctions.size());
-  for (size_t k = 0; k < order.size(); ++k) across[order[k]].rank = static_cast<int>(k);
+  std::vector<ShortSideNeighbours> across(junctions.size());
+  std::vector<int> rank(junctions.size());  // a junction's place in the order of the across coordinate
+  for (size_t k = 0; k < order.size(); ++k) rank[order[k]] = static_cast<int>(k);
+  // The long side of a junction's squares: its segments' mean length plus its gap.
+  std::vector<double> long_side(junctions.size());
   for (size_t j = 0; j < junctions.size(); ++j) {
     const EdgeSegment &a = segs[junctions[j].first], &b = segs[junctions[j].second];
-    across[j].long_side_px = 0.5 * (a.length_px + b.length_px) + cv::norm(b.start_px - a.end_px);
+    long_side[j] = 0.5 * (a.length_px + b.length_px) + cv::norm(b.start_px - a.end_px);
   }
   for (size_t j = 0; j < junctions.size(); ++j) {
     const Junction& a = junctions[j];
     const bool positive = isPositive(segs[a.first].edge_class);
     // Normal of the edge pointing to +u (V junctions) or +v (H junctions).
     const cv::Point2d n = vertical ? cv::Point2d(a.direction.y, -a.direction.x) : cv::Point2d(-a.direction.y, a.direction.x);
-    const double reach = o.max_short_side_ratio * across[j].long_side_px;
+    const double reach = o.max_short_side_ratio * long_side[j];
     const double c = across_coordinate(static_cast<int>(j));
     // A neighbour lies within reach across the edge (and along the image axis across it)
     // and 1.5 + 0.35 min_length_px along it: within the box below (1 px to spare).
@@ -64,13 +61,13 @@ std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::
       const double min_length = std::min(a.min_length_px, b.min_length_px);
       const cv::Point2d q = b.point_px - a.point_px;
       const double distance = std::fabs(q.dot(n));
-      if (distance < kMinShortSidePx || distance > o.max_short_side_ratio * std::min(across[j].long_side_px, across[k].long_side_px) ||
+      if (distance < kMinShortSidePx || distance > o.max_short_side_ratio * std::min(long_side[j], long_side[k]) ||
           std::fabs(q.dot(a.direction)) > 1.5 + 0.35 * min_length)
         return;
       const bool after = q.dot(n) > 0.0;
       int& best = after ? across[j].after : across[j].before;
       double& best_px = after ? across[j].after_px : across[j].before_px;
-      if (best < 0 || distance < best_px || (distance == best_px && across[k].rank < across[best].rank)) {
+      if (best < 0 || distance < best_px || (distance == best_px && rank[k] < rank[best])) {
         best = k;
         best_px = distance;
       }
@@ -79,9 +76,10 @@ std::vector<Across> findAcross(const std::vector<EdgeSegment>& segs, const std::
   return across;
 }
 
-void addAlong(const std::vector<EdgeSegment>& segs, const std::vector<Junction>& junctions, bool vertical,
-              const DetectorOptions& o, std::vector<CornerCandidate>* corners) {
-  const std::vector<Across> across = findAcross(segs, junctions, vertical, o);
+namespace {
+
+void addAlong(const std::vector<EdgeSegment>& segs, const std::vector<Junction>& junctions,
+              const std::vector<ShortSideNeighbours>& across, bool vertical, std::vector<CornerCandidate>* corners) {
   // The corner holding each junction: an existing one with both its segments, or a new one.
   std::vector<int> junction_of_first(segs.size(), -1);
   for (size_t j = 0; j < junctions.size(); ++j) junction_of_first[junctions[j].first] = static_cast<int>(j);
@@ -110,7 +108,7 @@ void addAlong(const std::vector<EdgeSegment>& segs, const std::vector<Junction>&
   for (size_t j = 0; j < junctions.size(); ++j) {
     if (corner_of[j] < 0) continue;
     CornerCandidate& c = (*corners)[corner_of[j]];
-    const Across& a = across[j];
+    const ShortSideNeighbours& a = across[j];
     if (a.after >= 0) (vertical ? c.across_right : c.across_down) = corner_of[a.after];
     for (const auto& [k, distance] : {std::make_pair(a.before, a.before_px), std::make_pair(a.after, a.after_px)})
       if (k >= 0 && corner_of[k] >= 0 && (c.short_side_px == 0.0 || distance < c.short_side_px)) c.short_side_px = distance;
@@ -120,10 +118,10 @@ void addAlong(const std::vector<EdgeSegment>& segs, const std::vector<Junction>&
 }  // namespace
 
 void addShortSideCorners(const std::vector<EdgeSegment>& segments, const std::vector<Junction>& h,
-                         const std::vector<Junction>& v, const DetectorOptions& options,
-                         std::vector<CornerCandidate>* corners) {
-  addAlong(segments, v, true, options, corners);
-  addAlong(segments, h, false, options, corners);
+                         const std::vector<Junction>& v, const std::vector<ShortSideNeighbours>& across_h,
+                         const std::vector<ShortSideNeighbours>& across_v, std::vector<CornerCandidate>* corners) {
+  addAlong(segments, v, across_v, true, corners);
+  addAlong(segments, h, across_h, false, corners);
 }
 
 }  // namespace oneshot_calib::core
