@@ -69,10 +69,11 @@ constexpr int kMeasuredWindows = 3;
 /// thread, 221 with two): OpenCV's Gaussian and Sobel filters (about 50 per band of
 /// rows, one band per thread), the edge pixels' setTo (one per band of stage 2: four per
 /// thread with two threads or more), the corner candidates' search (its lists sized
-/// once), the short-side corners' lists (16), the returned boards (three per board). The
+/// once), the short-side corners' lists, the returned boards (three per board). The
 /// helper threads are kept between calls. Before the buffers were kept it was about
 /// 8,000 (a std::map per graph component, a vector per segment), before the candidates'
-/// lists were sized once 261 and 263, before the short-side corners 149 and 199.
+/// lists were sized once 261 and 263, then 149 and 199, and 165 and 215 before stage 2
+/// ran in four bands per thread.
 constexpr long kMaxAllocationsPerCall = 240;
 
 long minorFaults() {
