@@ -290,7 +290,9 @@ long pageFaults() {
 
 /// CPU time of the calling thread so far [ms]: with two detector threads, the calling
 /// thread does its share of every split step and all the serial work, so on an idle
-/// machine the call's wall time is about this (plus any wait for the helper).
+/// machine the call's wall time is about this (plus any wait for the helper). Under load
+/// it is no such bound: while the helper waits for a core, the calling thread takes more
+/// of the items that the threads take in turn.
 double threadCpuMs() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
@@ -455,7 +457,8 @@ std::vector<SpeedRow> printSpeed(const std::vector<SpeedImage>& images) {
                 r.threads, r.pass_ms, r.first.wall_ms, r.first.faults, r.warm_ms, r.warm_faults, r.ratio(),
                 r.coldOverWarm(), stage_ms(r.stages).c_str());
   std::printf("\nCPU time (medians of the same warm calls; the first call's own), robust to other processes' load; "
-              "\"calling thread\": its CPU time alone, about the wall time of a call on an idle machine:\n\n"
+              "\"calling thread\": its CPU time alone, about the wall time of a call on an idle machine (not under "
+              "load: the calling thread then takes more of the items taken in turn):\n\n"
               "| image | threads | gradient pass CPU | warm CPU | warm CPU / pass CPU | calling thread | calling thread / "
               "pass CPU | first call CPU | first CPU / warm CPU |\n"
               "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
