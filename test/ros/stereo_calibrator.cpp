@@ -134,9 +134,13 @@ TEST(StereoCalibratorNode, CalibratesARenderedSceneFromTheDetectorsBoards) {
   std_srvs::Trigger trigger;
   ASSERT_TRUE(calibrate.call(trigger));
   EXPECT_TRUE(trigger.response.success) << trigger.response.message;
-  // Answered at once: the solve is started, the message has the last solve's outcome.
-  EXPECT_NE(trigger.response.message.find("solve of 1 frame(s) started"), std::string::npos)
-      << trigger.response.message;
+  // Answered at once: the solve is started, or queued when the automatic solve's worker
+  // has not yet returned from committing to the drivers (the test sees the commits
+  // before the worker is free); the message has the last solve's outcome.
+  const std::string& answer = trigger.response.message;
+  EXPECT_TRUE(answer.find("solve of 1 frame(s) started") != std::string::npos ||
+              answer.find("solve of 1 frame(s) queued behind the running one") != std::string::npos)
+      << answer;
   EXPECT_NE(trigger.response.message.find("rms"), std::string::npos) << trigger.response.message;
   fs::remove_all(output_dir);
 }
