@@ -108,7 +108,7 @@ IfOptionsOf<Options, DetectorOptions> forEachOption(Options& options, Visitor&& 
         options.repair_grid_outliers);
   visit(OptionSpec{"min_rows", "inner corners", "smallest board returned: rows ...", 2.0, 1000.0}, options.min_rows);
   visit(OptionSpec{"min_cols", "inner corners", "... and columns", 2.0, 1000.0}, options.min_cols);
-  visit(OptionSpec{"detector_threads", "", "threads of the detector (stages 1-4 and 6 split among them, "
+  visit(OptionSpec{"detector_threads", "", "threads of the detector (stages 1-4, 6 and 7 split among them, "
                    "docs/detector.md), 0: one per core (same output for any number)", 0.0, 64.0},
         options.detector_threads);
   forEachOption(options.junction_model, visit);
