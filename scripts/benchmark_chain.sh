@@ -3,19 +3,23 @@
 # (detector + solver) -> compare_calibration against the truth -> vertical disparity
 # of the true corners after rectification with the estimate. Figures: docs/benchmarks.md.
 # Usage: scripts/benchmark_chain.sh [SEEDS (default "1 2 3 4 5")] [OUT_DIR]
+# Environment: SYNTH_ARGS (extra synth_scene options, e.g. "--blur 1.3 --noise 3"),
+# CALIBRATE_ARGS (extra calibrate options, e.g. "--junction_max_square_px 9").
 set -euo pipefail
 export PATH=/usr/bin:$PATH
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SEEDS="${1:-1 2 3 4 5}"
 OUT="${2:-$ROOT/out/benchmark_chain}"
+read -r -a SYNTH_EXTRA <<< "${SYNTH_ARGS:-}"
+read -r -a CALIBRATE_EXTRA <<< "${CALIBRATE_ARGS:-}"
 set +u; source "$ROOT/build_ws/devel/setup.bash"; set -u
 printf '| seed | RMS [px] | fx0 err | cx0 err | cy0 err | fx1 err | cx1 err | cy1 err [px] | baseline err [mm] | max abs(err/sigma) | vertical disparity RMS [px] | calibrate tool, wall [s] |\n'
 printf '| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n'
 for seed in $SEEDS; do
   dir="$OUT/seed$seed"
-  rosrun oneshot_calib synth_scene --out "$dir" --seed "$seed" > /dev/null
+  rosrun oneshot_calib synth_scene --out "$dir" --seed "$seed" "${SYNTH_EXTRA[@]}" > /dev/null
   start=$(date +%s.%N)
-  rosrun oneshot_calib calibrate --left "$dir/left.png" --right "$dir/right.png" --square 0.06 --out "$dir/cal" > "$dir/calibrate.txt"
+  rosrun oneshot_calib calibrate --left "$dir/left.png" --right "$dir/right.png" --square 0.06 --out "$dir/cal" "${CALIBRATE_EXTRA[@]}" > "$dir/calibrate.txt"
   end=$(date +%s.%N)
   rosrun oneshot_calib compare_calibration --truth "$dir/ground_truth.yaml" --report "$dir/cal/report.yaml" > "$dir/compare.txt"
   disparity=$(rosrun oneshot_calib rectification_error --truth "$dir/ground_truth.yaml" --calib "$dir/cal/calib_cam_to_cam.txt" | sed -n 's/.*RMS \([0-9.e+-]*\) px.*/\1/p')
