@@ -11,6 +11,7 @@
 #include "oneshot_calib/calibration/calibration_target.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/calibration/homography_initializer.h"
+#include "oneshot_calib/calibration/mono_consistency_check.h"
 #include "oneshot_calib/calibration/parameter_uncertainty.h"
 #include "oneshot_calib/calibration/sub_grid_pairer.h"
 
@@ -187,7 +188,9 @@ CalibrationStart startCalibration(const CalibrationProblem& problem) {
 CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem) const {
   const auto start = std::chrono::steady_clock::now();
   const CalibrationStart one_shot = startCalibration(problem);
-  return solveFrom(one_shot.targets, problem, one_shot.parameters, one_shot.left_out, start);
+  CalibrationResult result = solveFrom(one_shot.targets, problem, one_shot.parameters, one_shot.left_out, start);
+  if (problem.stereo) checkAgainstMonoSolves(problem, &result);
+  return result;
 }
 
 CalibrationResult StereoCalibrator::calibrateFrom(const CalibrationProblem& problem,

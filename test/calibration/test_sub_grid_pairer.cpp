@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "oneshot_calib/calibration/board_matcher.h"
+#include "oneshot_calib/calibration/mono_consistency_check.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "oneshot_calib/simulation/synthetic_stereo_scene.h"
 #include "support/sub_grid_cut.h"
@@ -176,4 +177,27 @@ TEST(SubGridPairer, LeavesSameSizeViewsOfAGuessedSquareUnpaired) {
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
+}
+
+static bool hasMispairingWarning(const CalibrationResult& result) {
+  return std::any_of(result.warnings.begin(), result.warnings.end(),
+                     [](const std::string& w) { return w.find("paired with the wrong corners") != std::string::npos; });
+}
+
+TEST(SubGridPairer, SameSizeViewsOfDifferentPartsOfABoardAreFlagged) {
+  // Board 8 (7x5) found as 6x5 in both cameras, rows 0-5 on the left and rows 1-6 on
+  // the right (as blurred seed 29 gives, docs/benchmarks.md): the matcher pairs the two
+  // 6x5 views, every corner of the pair with its neighbour. The stereo solve then fits
+  // far worse than each camera alone, and the result says so.
+  synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(3, 0.03);
+  const CalibrationResult clean = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  EXPECT_FALSE(hasMispairingWarning(clean));
+  applyCut(&scene, {8, CameraId::kLeft, 0, 0, 6, 5, 0});
+  applyCut(&scene, {8, CameraId::kRight, 1, 0, 6, 5, 0});
+  const CalibrationResult mispaired = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  const int left_id = scene.frame.left[scene.left_of_board[8]].id;
+  const int right_id = scene.frame.right[scene.right_of_board[8]].id;
+  ASSERT_NE(poseWith(mispaired, left_id, right_id), nullptr) << "the two 6x5 views were not paired: no test";
+  EXPECT_GT(mispaired.rms_total_px, kStereoOverMonoRmsRatio * clean.rms_total_px);
+  EXPECT_TRUE(hasMispairingWarning(mispaired)) << "stereo RMS " << mispaired.rms_total_px;
 }
