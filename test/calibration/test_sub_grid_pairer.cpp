@@ -179,25 +179,36 @@ int main(int argc, char** argv) {
   return RUN_ALL_TESTS();
 }
 
-static bool hasMispairingWarning(const CalibrationResult& result) {
+static bool hasWarning(const CalibrationResult& result, const std::string& text) {
   return std::any_of(result.warnings.begin(), result.warnings.end(),
-                     [](const std::string& w) { return w.find("paired with the wrong corners") != std::string::npos; });
+                     [&](const std::string& w) { return w.find(text) != std::string::npos; });
 }
 
-TEST(SubGridPairer, SameSizeViewsOfDifferentPartsOfABoardAreFlagged) {
+TEST(SubGridPairer, SameSizeViewsOfDifferentPartsOfABoardAreSolvedAsTwoBoards) {
   // Board 8 (7x5) found as 6x5 in both cameras, rows 0-5 on the left and rows 1-6 on
   // the right (as blurred seed 29 gives, docs/benchmarks.md): the matcher pairs the two
   // 6x5 views, every corner of the pair with its neighbour. The stereo solve then fits
-  // far worse than each camera alone, and the result says so.
+  // far worse than each camera alone; the calibrator finds the pair, solves its views
+  // as two boards and says so.
   synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(3, 0.03);
   const CalibrationResult clean = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
-  EXPECT_FALSE(hasMispairingWarning(clean));
+  EXPECT_FALSE(hasWarning(clean, "show different corners"));
+  EXPECT_FALSE(hasWarning(clean, "paired with the wrong corners"));
   applyCut(&scene, {8, CameraId::kLeft, 0, 0, 6, 5, 0});
   applyCut(&scene, {8, CameraId::kRight, 1, 0, 6, 5, 0});
-  const CalibrationResult mispaired = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
   const int left_id = scene.frame.left[scene.left_of_board[8]].id;
   const int right_id = scene.frame.right[scene.right_of_board[8]].id;
-  ASSERT_NE(poseWith(mispaired, left_id, right_id), nullptr) << "the two 6x5 views were not paired: no test";
-  EXPECT_GT(mispaired.rms_total_px, kStereoOverMonoRmsRatio * clean.rms_total_px);
-  EXPECT_TRUE(hasMispairingWarning(mispaired)) << "stereo RMS " << mispaired.rms_total_px;
+  const BoardMatching matching = BoardMatcher().match(scene.frame.left, scene.frame.right);
+  ASSERT_TRUE(std::any_of(matching.pairs.begin(), matching.pairs.end(), [&](const BoardPair& p) {
+    return scene.frame.left[p.left].id == left_id && scene.frame.right[p.right].id == right_id;
+  })) << "the matcher did not pair the two 6x5 views: no test";
+  const CalibrationResult repaired = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  EXPECT_TRUE(hasWarning(repaired, "left board " + std::to_string(left_id) + " and right board " +
+                                       std::to_string(right_id)))
+      << (repaired.warnings.empty() ? "no warning" : repaired.warnings.front());
+  EXPECT_EQ(poseWith(repaired, left_id, right_id), nullptr) << "still paired";
+  EXPECT_LT(repaired.rms_total_px, 1.5 * clean.rms_total_px);
+  EXPECT_NEAR(repaired.rig.left.fx, clean.rig.left.fx, 1.0);
+  EXPECT_NEAR(repaired.rig.left.cx, clean.rig.left.cx, 1.0);
+  EXPECT_NEAR(repaired.rig.t_right_left_m.norm(), clean.rig.t_right_left_m.norm(), 5e-4);
 }
