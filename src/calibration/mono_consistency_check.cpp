@@ -33,25 +33,30 @@ CalibrationProblem monoProblem(const CalibrationProblem& stereo, CameraId camera
 
 }  // namespace
 
-double checkAgainstMonoSolves(const CalibrationProblem& problem, CalibrationResult* result) {
+std::optional<double> largerMonoRmsPx(const CalibrationProblem& problem) {
   double mono_rms_px = 0.0;
   for (const CameraId camera : {CameraId::kLeft, CameraId::kRight}) {
     try {
       mono_rms_px = std::max(mono_rms_px, StereoCalibrator().calibrate(monoProblem(problem, camera)).rms_left_px);
     } catch (const Error&) {
-      return 0.0;  // e.g. too few boards for one camera alone: nothing to compare with
+      return std::nullopt;
     }
   }
-  if (result->rms_total_px > kStereoOverMonoRmsRatio * mono_rms_px) {
-    char text[320];
-    std::snprintf(text, sizeof text,
-                  "the stereo solve fits its corners at %.3f px RMS, each camera alone at most %.3f px: some left "
-                  "and right boards are probably paired with the wrong corners (two views of different parts of "
-                  "one board?); the estimates are not to be trusted",
-                  result->rms_total_px, mono_rms_px);
-    result->warnings.push_back(text);
-  }
   return mono_rms_px;
+}
+
+bool fitsLikeMono(double stereo_rms_px, double mono_rms_px) {
+  return stereo_rms_px <= kStereoOverMonoRmsRatio * mono_rms_px;
+}
+
+std::string mispairingWarning(double stereo_rms_px, double mono_rms_px) {
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "the stereo solve fits its corners at %.3f px RMS, each camera alone at most %.3f px: some left "
+                "and right boards are probably paired with the wrong corners (two views of different parts of "
+                "one board?); the estimates are not to be trusted",
+                stereo_rms_px, mono_rms_px);
+  return text;
 }
 
 }  // namespace oneshot_calib::core

@@ -176,7 +176,6 @@ CalibrationResult solveFrom(const std::vector<CalibrationTarget>& targets, const
   return result;
 }
 
-
 /// Target `k` (seen by both cameras) as two boards, one per camera.
 std::vector<CalibrationTarget> splitTarget(std::vector<CalibrationTarget> targets, size_t k) {
   CalibrationTarget right_only = targets[k];
@@ -193,7 +192,8 @@ std::vector<CalibrationTarget> splitTarget(std::vector<CalibrationTarget> target
 
 /// After `flagged` failed the check against the mono solves (mono_consistency_check.h):
 /// each pair in turn solved as two boards, one per camera; the best of these when it
-/// passes the check (with a warning naming the pair), else `flagged` as it is.
+/// passes the check (with a warning naming the pair), else `flagged` with the check's
+/// warning.
 CalibrationResult solveWithoutMispairedTarget(const CalibrationStart& one_shot, const CalibrationProblem& problem,
                                               double mono_rms_px, CalibrationResult flagged,
                                               std::chrono::steady_clock::time_point start) {
@@ -221,17 +221,21 @@ CalibrationResult solveWithoutMispairedTarget(const CalibrationStart& one_shot, 
       continue;  // e.g. too few boards without this pair
     }
   }
-  if (!best_k || best_rms_px > kStereoOverMonoRmsRatio * mono_rms_px) return flagged;
-  std::optional<CalibrationResult> best = solveSplit(problem, *best_k);
+  if (!best_k || !fitsLikeMono(best_rms_px, mono_rms_px)) {
+    flagged.warnings.push_back(mispairingWarning(flagged.rms_total_px, mono_rms_px));
+    return flagged;
+  }
+  CalibrationResult best = solveSplit(problem, *best_k);
   const CalibrationTarget& pair = one_shot.targets[*best_k];
   char text[320];
   std::snprintf(text, sizeof text,
                 "left board %d and right board %d (frame %d) show different corners (stereo RMS %.3f px, each "
                 "camera alone at most %.3f px): solved as two boards, one per camera (RMS %.3f px)",
-                pair.left.id, pair.right.id, pair.frame, flagged.rms_total_px, mono_rms_px, best->rms_total_px);
-  best->warnings.push_back(text);
-  return *best;
+                pair.left.id, pair.right.id, pair.frame, flagged.rms_total_px, mono_rms_px, best.rms_total_px);
+  best.warnings.push_back(text);
+  return best;
 }
+
 }  // namespace
 
 CalibrationStart startCalibration(const CalibrationProblem& problem) {
@@ -248,10 +252,9 @@ CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem)
   const CalibrationStart one_shot = startCalibration(problem);
   CalibrationResult result = solveFrom(one_shot.targets, problem, one_shot.parameters, one_shot.left_out, start);
   if (!problem.stereo) return result;
-  const double mono_rms_px = checkAgainstMonoSolves(problem, &result);
-  if (mono_rms_px > 0.0 && result.rms_total_px > kStereoOverMonoRmsRatio * mono_rms_px)
-    return solveWithoutMispairedTarget(one_shot, problem, mono_rms_px, std::move(result), start);
-  return result;
+  const std::optional<double> mono_rms_px = largerMonoRmsPx(problem);
+  if (!mono_rms_px || fitsLikeMono(result.rms_total_px, *mono_rms_px)) return result;
+  return solveWithoutMispairedTarget(one_shot, problem, *mono_rms_px, std::move(result), start);
 }
 
 CalibrationResult StereoCalibrator::calibrateFrom(const CalibrationProblem& problem,

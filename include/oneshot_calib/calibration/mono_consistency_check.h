@@ -8,8 +8,10 @@
 /// found partially in both images, e.g. under blur). Nothing else in the result shows it:
 /// every board's RMS rises alike, so none is an outlier against the typical board
 /// (docs/benchmarks.md, "Board matcher", session 6).
+#include <optional>
+#include <string>
+
 #include "oneshot_calib/calibration/calibration_problem.h"
-#include "oneshot_calib/calibration/calibration_result.h"
 
 namespace oneshot_calib::core {
 
@@ -17,9 +19,14 @@ namespace oneshot_calib::core {
 constexpr double kStereoOverMonoRmsRatio = 2.0;
 
 /// Solves each camera of the stereo `problem` alone (no board sigmas, no leave-one-out)
-/// and adds a warning to *result when result->rms_total_px exceeds
-/// kStereoOverMonoRmsRatio times the larger of the two mono RMS values. Returns that
-/// larger mono RMS [px], or 0 when a camera cannot be solved alone (then no warning).
-double checkAgainstMonoSolves(const CalibrationProblem& problem, CalibrationResult* result);
+/// and returns the larger of the two RMS values [px]; nullopt when a camera cannot be
+/// solved alone (e.g. too few boards: nothing to compare with).
+std::optional<double> largerMonoRmsPx(const CalibrationProblem& problem);
+
+/// Whether a stereo RMS is within kStereoOverMonoRmsRatio times the mono RMS.
+bool fitsLikeMono(double stereo_rms_px, double mono_rms_px);
+
+/// The warning for a stereo solve that does not.
+std::string mispairingWarning(double stereo_rms_px, double mono_rms_px);
 
 }  // namespace oneshot_calib::core
