@@ -308,7 +308,7 @@ cv::Mat renderView(const Scene& scene, CameraId camera, const RenderOptions& opt
     throw InvalidInputError(std::string("renderView: camera ") + cameraName(camera) + " has no image size");
   return exposeRadiance(renderRadiance(scene, camera, options), options.blur_sigma_px, options.gain,
                         options.noise_sigma,
-                        DeterministicRng::deriveSeed(options.seed, 2 + static_cast<std::uint64_t>(camera)));
+                        DeterministicRng::deriveSeed(options.seed, 2 + static_cast<std::uint64_t>(camera)), options.quantise);
 }
 
 }  // namespace oneshot_calib::core

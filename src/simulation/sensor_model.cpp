@@ -19,20 +19,22 @@ std::vector<Eigen::Vector2d> subSampleOffsets(int n) {
 }
 
 cv::Mat exposeRadiance(cv::Mat1f radiance, double blur_sigma_px, double gain, double noise_sigma,
-                       std::uint64_t noise_seed) {
+                       std::uint64_t noise_seed, bool quantise) {
   if (blur_sigma_px > 0.0) {
     const int half = static_cast<int>(std::ceil(4.0 * blur_sigma_px));
     cv::GaussianBlur(radiance, radiance, cv::Size(2 * half + 1, 2 * half + 1), blur_sigma_px, blur_sigma_px,
                      cv::BORDER_REFLECT);
   }
   DeterministicRng noise(noise_seed);
-  cv::Mat out(radiance.size(), CV_8UC1);
+  cv::Mat out(radiance.size(), quantise ? CV_8UC1 : CV_32FC1);
   for (int v = 0; v < radiance.rows; ++v) {
     const float* in = radiance.ptr<float>(v);
-    unsigned char* row = out.ptr<unsigned char>(v);
     for (int u = 0; u < radiance.cols; ++u) {
-      const double value = gain * in[u] + noise_sigma * noise.normal();
-      row[u] = static_cast<unsigned char>(std::lround(std::clamp(value, 0.0, 255.0)));
+      const double value = std::clamp(gain * in[u] + noise_sigma * noise.normal(), 0.0, 255.0);
+      if (quantise)
+        out.ptr<unsigned char>(v)[u] = static_cast<unsigned char>(std::lround(value));
+      else
+        out.ptr<float>(v)[u] = static_cast<float>(value);
     }
   }
   return out;

@@ -23,14 +23,18 @@ struct RenderOptions {
   double white_level = 200.0;  ///< white squares and margins [grey levels, before gain]
   BackgroundOptions background;
   std::uint64_t seed = 1;      ///< clutter and noise (different noise in each view)
+  /// Round to 8 bits (CV_8UC1); false leaves the clipped grey levels in a CV_32FC1 image
+  /// (the detector's corner-bias diagnostic, without quantisation).
+  bool quantise = true;
 };
 
-/// The view of camera CameraId::kLeft or CameraId::kRight, CV_8UC1 of the camera's size.
+/// The view of camera CameraId::kLeft or CameraId::kRight, CV_8UC1 of the camera's size
+/// (CV_32FC1 without quantise).
 /// Each sub-sample's ray is the exact back-projection of its pixel position
 /// (CameraModel's distortion inverted to about 1e-9 px); it takes the colour of the
 /// nearest board it hits (black or white square, white margin) or the background's.
 /// Pixel values are averages of their sub-samples, then blurred, multiplied by the
-/// gain, noised, clipped to [0, 255] and rounded. Deterministic given the options.
+/// gain, noised, clipped to [0, 255] and rounded (unless not quantise). Deterministic given the options.
 /// Throws InvalidInputError on a bad camera index or options.
 cv::Mat renderView(const Scene& scene, CameraId camera, const RenderOptions& options = RenderOptions());
 

@@ -20,8 +20,9 @@ std::vector<Eigen::Vector2d> subSampleOffsets(int n);
 /// The sensor's response to a radiance image (CV_32FC1, grey levels before gain):
 /// Gaussian blur of blur_sigma_px (kernel +-4 sigma, reflected border; 0 = none), times
 /// gain, plus Gaussian noise of noise_sigma grey levels drawn row-major from
-/// DeterministicRng(noise_seed), clipped to [0, 255] and rounded. CV_8UC1.
+/// DeterministicRng(noise_seed), clipped to [0, 255] and rounded: CV_8UC1; with
+/// quantise false, clipped but not rounded: CV_32FC1.
 cv::Mat exposeRadiance(cv::Mat1f radiance, double blur_sigma_px, double gain, double noise_sigma,
-                       std::uint64_t noise_seed);
+                       std::uint64_t noise_seed, bool quantise = true);
 
 }  // namespace oneshot_calib::core
