@@ -252,13 +252,17 @@ bool uniformPixel(const BoardRaster& b, const PixelUndistorter& undistorter, dou
   return true;
 }
 
-/// The supersampled, noise-free image before blur [grey levels].
-cv::Mat1f renderRadiance(const Scene& scene, CameraId camera, const RenderOptions& o) {
+/// The noise-free image before blur, each pixel the mean of its sub-samples [grey
+/// levels]; the sub-samples of every pixel not decided whole by uniformPixel into *resolved.
+cv::Mat1f renderRadiance(const Scene& scene, CameraId camera, const RenderOptions& o, SubSampledRows* resolved) {
   const CameraModel& model = rigCamera(scene.rig, camera);
   const std::vector<BoardRaster> rasters = rasterBoards(scene, camera);
   const std::vector<Eigen::Vector2d> offsets = subSampleOffsets(o.supersampling);
   cv::Mat1f radiance = renderBackground(scene, camera, o.background,
                                         DeterministicRng::deriveSeed(o.seed, 1));
+  resolved->n = o.supersampling;
+  resolved->u.assign(static_cast<size_t>(model.height_px), {});
+  resolved->samples.assign(static_cast<size_t>(model.height_px), {});
   cv::parallel_for_(cv::Range(0, model.height_px), [&](const cv::Range& rows) {
     PixelUndistorter undistorter(model);
     std::vector<const BoardRaster*> row_boards, candidates;
@@ -283,16 +287,17 @@ cv::Mat1f renderRadiance(const Scene& scene, CameraId camera, const RenderOption
           continue;
         }
         double sum = 0.0;
-        int background_samples = 0;
+        const float background_grey = out[u];
+        resolved->u[static_cast<size_t>(v)].push_back(u);
+        std::vector<float>& samples = resolved->samples[static_cast<size_t>(v)];
         for (const Eigen::Vector2d& offset : offsets) {
           Eigen::Vector2d xy;
-          if (undistorter.undistort(u + offset.x(), v + offset.y(), &xy) &&
-              shadeRay({xy.x(), xy.y(), 1.0}, candidates, o, &grey))
-            sum += grey;
-          else
-            ++background_samples;
+          const bool hit = undistorter.undistort(u + offset.x(), v + offset.y(), &xy) &&
+                           shadeRay({xy.x(), xy.y(), 1.0}, candidates, o, &grey);
+          samples.push_back(hit ? static_cast<float>(grey) : background_grey);
+          sum += hit ? grey : background_grey;
         }
-        out[u] = static_cast<float>((sum + background_samples * out[u]) / offsets.size());
+        out[u] = static_cast<float>(sum / offsets.size());
       }
     }
   });
@@ -306,8 +311,10 @@ cv::Mat renderView(const Scene& scene, CameraId camera, const RenderOptions& opt
   const CameraModel& model = rigCamera(scene.rig, camera);
   if (model.width_px <= 0 || model.height_px <= 0)
     throw InvalidInputError(std::string("renderView: camera ") + cameraName(camera) + " has no image size");
-  return exposeRadiance(renderRadiance(scene, camera, options), options.blur_sigma_px, options.gain,
-                        options.noise_sigma,
+  SubSampledRows resolved;
+  cv::Mat1f radiance = renderRadiance(scene, camera, options, &resolved);
+  if (options.blur_sigma_px > 0.0) radiance = blurBeforePixelIntegration(radiance, resolved, options.blur_sigma_px);
+  return exposeRadiance(radiance, 0.0, options.gain, options.noise_sigma,
                         DeterministicRng::deriveSeed(options.seed, 2 + static_cast<std::uint64_t>(camera)), options.quantise);
 }
 

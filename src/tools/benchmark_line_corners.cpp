@@ -35,6 +35,7 @@ tools::ToolUsage usage() {
                                 "quantisation,border", "all")
       .option("square", "PX", "side of the board's squares in the image", "20")
       .option("phases", "N", "sub-pixel shifts of the board per setting (N x N)", "3")
+      .option("supersampling", "N", "N x N render samples a pixel, except in the supersampling sweep", "8")
       .options("detector options", core::DetectorOptions());
   return usage;
 }
@@ -199,13 +200,15 @@ Result measure(const Setting& s, double square_px, int phases, const core::Detec
   return r;
 }
 
-std::vector<Setting> settings(const std::string& sweep) {
+std::vector<Setting> settings(const std::string& sweep, int supersampling) {
   std::vector<Setting> out;
   const auto want = [&](const char* name) { return sweep == "all" || sweep == name; };
-  const Setting base{"fronto-parallel, roll 0, no distortion, blur 0.7, 8x8, 8 bits"};
+  Setting base{"fronto-parallel, roll 0, no distortion, blur 0.7, " + std::to_string(supersampling) + "x" +
+               std::to_string(supersampling) + ", 8 bits"};
+  base.supersampling = supersampling;
   if (want("base")) out.push_back(base);
   if (want("roll"))
-    for (double roll : {1.0, 3.0, 7.0, 15.0, 25.0}) {
+    for (double roll : {1.0, 3.0, 5.0, 7.0, 10.0, 15.0, 20.0, 25.0}) {
       Setting s = base;
       s.roll_deg = roll;
       s.name = "roll " + std::to_string(roll).substr(0, 4) + " deg";
@@ -285,7 +288,7 @@ int run(const tools::CommandLine& args) {
   std::printf("\n| --- | --- | --- | --- |");
   for (int b = 0; b < kBands; ++b) std::printf(" --- |");
   std::printf("\n");
-  for (const Setting& s : settings(sweep)) {
+  for (const Setting& s : settings(sweep, args.integer("supersampling", 8, 1))) {
     const Result r = measure(s, square_px, phases, options);
     std::printf("| %s | %d of %d | %.4f | %.4f |", s.name.c_str(), r.corners, r.expected, r.corner.rms(), r.line.rms());
     for (const Moments& m : r.edge) std::printf(" %+.4f / %.4f |", m.mean(), m.rms());

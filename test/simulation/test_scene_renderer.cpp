@@ -2,7 +2,9 @@
 // over-exposure, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/simulation/scene_layout.h"
@@ -95,6 +97,83 @@ TEST(SceneRenderer, BlurKeepsEdgesInPlace) {
   const Scene scene = frontoParallelScene(u0, 50.0);
   const cv::Mat image = renderView(scene, CameraId::kLeft, o);
   EXPECT_NEAR(edgeFromProfile(image, true, 44, 55, 66, o), u0, 0.03);
+}
+
+TEST(SceneRenderer, BlurActsBeforePixelIntegration) {
+  // A camera's pixel integrates the optically blurred scene: across a straight edge at
+  // u0 each pixel is lo + (hi - lo) times the integral of Phi((u - u0) / sigma) over the
+  // pixel. The edge lies between two sub-sample columns, where the samples' coverage is
+  // exact. The former renderer blurred the pixel values instead (a sum of five shifted
+  // pixel boxes at 0.7 px): 0.9 grey levels off here, and an edge profile whose shape
+  // changes with the edge's phase (docs/detector.md, "Corner bias").
+  RenderOptions o = exactOptions();
+  o.quantise = false;
+  for (const double sigma : {0.7, 1.3}) {
+    o.blur_sigma_px = sigma;
+    for (const double phase : {-0.5 + 21.0 / 64.0, -0.5 + 45.0 / 64.0}) {
+      SCOPED_TRACE("sigma " + std::to_string(sigma) + ", phase " + std::to_string(phase));
+      const double u0 = 60.0 + phase;
+      const Scene scene = frontoParallelScene(u0, 50.0);
+      const cv::Mat image = renderView(scene, CameraId::kLeft, o);
+      ASSERT_EQ(image.type(), CV_32FC1);
+      const int row = 44;  // the middle of the top outer row of squares
+      const auto psi = [&](double x) {  // the antiderivative of Phi(x / sigma), times 1 / sigma
+        const double t = x / sigma;
+        return sigma * (t * 0.5 * std::erfc(-t / std::sqrt(2.0)) + std::exp(-0.5 * t * t) / std::sqrt(2.0 * M_PI));
+      };
+      double worst = 0.0;
+      for (int u = 55; u <= 65; ++u) {
+        const double fraction = psi(u + 0.5 - u0) - psi(u - 0.5 - u0);
+        const double expected = o.black_level + (o.white_level - o.black_level) * fraction;
+        worst = std::max(worst, std::fabs(image.at<float>(row, u) - expected));
+      }
+      EXPECT_LT(worst, 0.01);
+    }
+  }
+}
+
+TEST(SceneRenderer, SlightlyRolledEdgesSitAtTheirExactPosition) {
+  // The horizontal edge below the top-left outer square, rolled about the inner corner
+  // (u0, v0) by atan(1/8), 3 and 10 deg, at 7 sub-pixel positions: each column's white
+  // coverage across it gives where the edge crosses the column (float image: 8-bit
+  // rounding alone leaves about 0.006 px a column). What biases a fitted line is the
+  // error common to the edge's columns: their mean, per edge. Measured: 0.008 px a
+  // column, 0.0009-0.0015 px of the edges' means. The former sheared 8x8 grid had its
+  // sample rows along slope 1/8: there 0.040 px a column and 0.026 px of the means
+  // (0.017 / 0.0009 px at 3 deg, 0.022 / 0.0020 px at 10 deg).
+  RenderOptions o = exactOptions();
+  o.quantise = false;
+  for (const double roll : {std::atan(1.0 / 8.0), 3.0 * M_PI / 180.0, 10.0 * M_PI / 180.0}) {
+    double column_sum2 = 0.0, edge_sum2 = 0.0;
+    int columns = 0, edges = 0;
+    for (const double fraction : {0.0, 0.13, 0.29, 0.41, 0.58, 0.77, 0.9}) {
+      const double u0 = 60.0 + fraction, v0 = 50.0 + 0.61 * fraction;
+      Scene scene = frontoParallelScene(u0, v0);
+      scene.boards[0].T_cam0_board.linear() = Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const cv::Mat image = renderView(scene, CameraId::kLeft, o);
+      double edge_sum = 0.0;
+      int edge_columns = 0;
+      for (int u = static_cast<int>(std::ceil(u0 - 10.0)); u <= static_cast<int>(std::floor(u0 - 3.0)); ++u) {
+        const double crossing = v0 + (u - u0) * std::tan(roll);
+        const int first = static_cast<int>(std::floor(crossing)) - 5, last = first + 10;
+        double white_px = 0.0;
+        for (int v = first; v <= last; ++v)
+          white_px += (image.at<float>(v, u) - o.black_level) / (o.white_level - o.black_level);
+        const double error = last + 0.5 - white_px - crossing;
+        column_sum2 += error * error;
+        edge_sum += error;
+        ++columns;
+        ++edge_columns;
+      }
+      edge_sum2 += (edge_sum / edge_columns) * (edge_sum / edge_columns);
+      ++edges;
+    }
+    const double column_rms = std::sqrt(column_sum2 / columns), edge_rms = std::sqrt(edge_sum2 / edges);
+    std::printf("[ measured ] roll %.3f deg: %d columns, crossing RMS %.4f px, of the edges' means %.4f px\n",
+                roll * 180.0 / M_PI, columns, column_rms, edge_rms);
+    EXPECT_LT(column_rms, 0.012) << "roll " << roll * 180.0 / M_PI << " deg";
+    EXPECT_LT(edge_rms, 0.005) << "roll " << roll * 180.0 / M_PI << " deg";
+  }
 }
 
 TEST(SceneRenderer, SquaresMarginsAndOverExposureOnAKittiLikeScene) {
