@@ -1,8 +1,9 @@
 #include "oneshot_calib/calibration/board_pose_reseeder.h"
 
+#include <algorithm>
+
 #include <Eigen/Geometry>
 #include <opencv2/calib3d.hpp>
-
 
 namespace oneshot_calib::core {
 namespace {
@@ -72,6 +73,16 @@ bool bestPose(const CalibrationTarget& target, CameraId side, const IntrinsicBlo
   return true;
 }
 
+/// *to = from without moving *to's blocks in memory (a BundleAdjustment points into them).
+void assignInPlace(const CalibrationParameters& from, CalibrationParameters* to) {
+  to->left = from.left;
+  to->right = from.right;
+  to->rotation_right_left = from.rotation_right_left;
+  to->direction_right_left = from.direction_right_left;
+  to->baseline_m = from.baseline_m;
+  std::copy(from.board_poses.begin(), from.board_poses.end(), to->board_poses.begin());
+}
+
 }  // namespace
 
 int reseedBoardPoses(const std::vector<CalibrationTarget>& targets, CalibrationParameters* parameters) {
@@ -95,6 +106,22 @@ int reseedBoardPoses(const std::vector<CalibrationTarget>& targets, CalibrationP
     ++replaced;
   }
   return replaced;
+}
+
+CalibrationSolveSummary solveWithReseededPoses(BundleAdjustment* adjustment,
+                                               const std::vector<CalibrationTarget>& targets,
+                                               CalibrationParameters* parameters) {
+  const CalibrationSolveSummary first = adjustment->solve();
+  const CalibrationParameters solved = *parameters;
+  const double solved_cost = adjustment->sumSquaredResiduals();
+  if (reseedBoardPoses(targets, parameters) == 0) return first;
+  CalibrationSolveSummary second = adjustment->solve();
+  if (adjustment->sumSquaredResiduals() < solved_cost) {
+    second.iterations += first.iterations;
+    return second;
+  }
+  assignInPlace(solved, parameters);
+  return first;
 }
 
 }  // namespace oneshot_calib::core

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "oneshot_calib/calibration/board_jackknife.h"
+#include "oneshot_calib/calibration/board_pose_reseeder.h"
 #include "oneshot_calib/calibration/bundle_adjustment.h"
 #include "oneshot_calib/calibration/calibration_diagnostics.h"
 #include "oneshot_calib/calibration/focal_scaled_matching.h"
@@ -50,7 +51,7 @@ SolvedPair solvedPair(const CalibrationProblem& problem, int k) {
     SolvedPair solved{startCalibration(problem)};
     BundleAdjustment adjustment(solved.start.targets, problem.options, true, solved.start.weighted,
                                 &solved.start.parameters);
-    adjustment.solve();
+    solveWithReseededPoses(&adjustment, solved.start.targets, &solved.start.parameters);
     solved.mean_squared_residual = adjustment.sumSquaredResiduals() / adjustment.numResiduals();
     for (const CalibrationTarget& t : solved.start.targets) solved.paired += t.seenLeft() && t.seenRight();
     return solved;

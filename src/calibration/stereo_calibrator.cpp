@@ -123,8 +123,11 @@ CalibrationParameters initialSolution(std::vector<CalibrationTarget>* targets, c
   solveRadialFirst(*targets, problem, weighted, &parameters);
   reseedBoardPoses(*targets, &parameters);
   if (problem.stereo && hasSubGridCandidates(*targets)) {
-    // Sub-grids are placed on the fuller views predicted through a solved rig.
-    BundleAdjustment(*targets, problem.options, problem.stereo, weighted, &parameters).solve();
+    // Sub-grids are placed on the fuller views predicted through a solved rig, whose
+    // board poses are checked for their mirror images (a sub-grid paired with a mirrored
+    // view inherits its pose).
+    BundleAdjustment adjustment(*targets, problem.options, problem.stereo, weighted, &parameters);
+    solveWithReseededPoses(&adjustment, *targets, &parameters);
     pairSubGrids(targets, &parameters);
   }
   return parameters;
@@ -146,7 +149,7 @@ CalibrationResult solveFrom(const std::vector<CalibrationTarget>& targets, const
     result.warnings.push_back("some boards carry no corner covariances: every corner is weighted alike");
 
   BundleAdjustment adjustment(targets, options, problem.stereo, weighted, &parameters);
-  const BundleAdjustment::SolveSummary summary = adjustment.solve();
+  const BundleAdjustment::SolveSummary summary = solveWithReseededPoses(&adjustment, targets, &parameters);
   result.iterations = summary.iterations;
   if (!summary.converged)
     result.warnings.push_back("the solver stopped at the iteration limit before converging");

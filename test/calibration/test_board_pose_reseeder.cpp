@@ -1,5 +1,6 @@
-/// Board pose reseeding, and the one-shot mono calibration of the real KITTI frame
-/// that depends on it (a board stuck in its mirror pose left 0.16 px RMS).
+/// Board pose reseeding, and the one-shot calibrations that depend on it: the real
+/// KITTI frame (a board stuck in its mirror pose left 0.16 px RMS) and the rostests'
+/// scene with the junction model (a board the solve itself put in its mirror pose).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -13,6 +14,8 @@
 #include "oneshot_calib/calibration/calibration_problem.h"
 #include "oneshot_calib/calibration/homography_initializer.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
+#include "oneshot_calib/io/detection_json.h"
+#include "oneshot_calib/simulation/scene_layout.h"
 
 namespace oneshot_calib::core {
 namespace {
@@ -68,6 +71,47 @@ TEST(BoardPoseReseeder, KittiGarageFrameMonoCalibrationBelowATenthOfAPixel) {
   EXPECT_LE(result.rms_left_px, 0.10);
   EXPECT_NEAR(result.rig.left.k1, -0.37, 0.05);
   EXPECT_FALSE(result.weakly_constrained.empty());  // one shot leaves some parameters weak
+}
+
+/// The rostests' scene (makeKittiLikeScene, seed 1, rendered with 4x4 samples) detected
+/// with the junction model on:
+///   synth_scene --out S --seed 1 --supersampling 4
+///   detect_boards S/left.png --junction_max_square_px 9 --json junction_model_scene_left.json
+///   (the same for right.png)
+/// The left-only 5x7 board (board 11) has two planar poses close in cost. The weighted
+/// solve before the sub-grid pairing put it in its mirror pose (30 % of the cost) and
+/// the final solve ended in a second minimum: left cx 675.1 px against 690, RMS 0.055 px,
+/// board 11 at 0.14 / 0.19 px; the unweighted solve of the same corners gives cx 688.3.
+CalibrationProblem junctionModelScene() {
+  CalibrationProblem problem;
+  problem.options.square_m = 0.06;
+  const ImageDetections left = readDetectionsJson("test/data/junction_model_scene_left.json");
+  const ImageDetections right = readDetectionsJson("test/data/junction_model_scene_right.json");
+  CalibrationFrame frame;
+  frame.left_size_px = cv::Size(left.width_px, left.height_px);
+  frame.right_size_px = cv::Size(right.width_px, right.height_px);
+  frame.left = left.boards;
+  frame.right = right.boards;
+  problem.frames.push_back(frame);
+  return problem;
+}
+
+TEST(BoardPoseReseeder, WeightedSolveOfTheJunctionModelSceneLeavesNoBoardMirrored) {
+  const StereoRig truth = makeKittiLikeScene().rig;
+  CalibrationProblem problem = junctionModelScene();
+  const CalibrationResult weighted = StereoCalibrator().calibrate(problem);
+  problem.options.use_corner_covariances = false;
+  const CalibrationResult unweighted = StereoCalibrator().calibrate(problem);
+  std::printf("[ measured ] left cx %.2f px weighted, %.2f unweighted (truth %.1f); RMS %.4f / %.4f px\n",
+              weighted.rig.left.cx, unweighted.rig.left.cx, truth.left.cx, weighted.rms_total_px,
+              unweighted.rms_total_px);
+  EXPECT_NEAR(weighted.rig.left.cx, truth.left.cx, 3.0);
+  EXPECT_NEAR(weighted.rig.right.cx, truth.right.cx, 3.0);
+  EXPECT_NEAR(weighted.rig.left.fx, truth.left.fx, 2.0);
+  // The weighting moves the estimate within its sigma, not to another minimum.
+  EXPECT_NEAR(weighted.rig.left.cx, unweighted.rig.left.cx, 1.0);
+  EXPECT_LT(weighted.rms_total_px, 0.035);
+  for (const BoardResidual& board : weighted.boards) EXPECT_FALSE(board.outlier) << "board " << board.board_id;
 }
 
 }  // namespace
