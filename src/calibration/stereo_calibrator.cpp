@@ -1,7 +1,6 @@
 #include "oneshot_calib/calibration/stereo_calibrator.h"
 
 #include <chrono>
-#include <cstdio>
 #include <limits>
 #include <optional>
 
@@ -14,6 +13,7 @@
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/calibration/homography_initializer.h"
 #include "oneshot_calib/calibration/mono_consistency_check.h"
+#include "oneshot_calib/calibration/pair_repairer.h"
 #include "oneshot_calib/calibration/parameter_uncertainty.h"
 #include "oneshot_calib/calibration/sub_grid_pairer.h"
 
@@ -176,64 +176,22 @@ CalibrationResult solveFrom(const std::vector<CalibrationTarget>& targets, const
   return result;
 }
 
-/// Target `k` (seen by both cameras) as two boards, one per camera.
-std::vector<CalibrationTarget> splitTarget(std::vector<CalibrationTarget> targets, size_t k) {
-  CalibrationTarget right_only = targets[k];
-  right_only.left_index = -1;
-  right_only.left = Board();
-  right_only.left_offset = GridOffset();
-  CalibrationTarget& left_only = targets[k];
-  left_only.right_index = -1;
-  left_only.right = Board();
-  left_only.right_offset = GridOffset();
-  targets.push_back(std::move(right_only));
-  return targets;
-}
-
 /// After `flagged` failed the check against the mono solves (mono_consistency_check.h):
-/// each pair in turn solved as two boards, one per camera; the best of these when it
-/// passes the check (with a warning naming the pair), else `flagged` with the check's
-/// warning.
-CalibrationResult solveWithoutMispairedTarget(const CalibrationStart& one_shot, const CalibrationProblem& problem,
-                                              double mono_rms_px, CalibrationResult flagged,
-                                              std::chrono::steady_clock::time_point start) {
-  // The trials without board sigmas and leave-one-out; the best one again with them.
-  CalibrationProblem trial = problem;
-  trial.options.board_sigmas = false;
-  trial.options.leave_one_board_out = false;
-  const auto solveSplit = [&](const CalibrationProblem& p, size_t k) {
-    std::vector<CalibrationTarget> targets = splitTarget(one_shot.targets, k);
-    const CalibrationParameters parameters = initialSolution(&targets, p);
-    return solveFrom(targets, p, parameters, one_shot.left_out, start);
-  };
-  std::optional<size_t> best_k;
-  double best_rms_px = 0.0;
-  for (size_t k = 0; k < one_shot.targets.size(); ++k) {
-    const CalibrationTarget& pair = one_shot.targets[k];
-    if (!pair.seenLeft() || !pair.seenRight()) continue;
-    try {
-      const double rms_px = solveSplit(trial, k).rms_total_px;
-      if (!best_k || rms_px < best_rms_px) {
-        best_k = k;
-        best_rms_px = rms_px;
-      }
-    } catch (const Error&) {
-      continue;  // e.g. too few boards without this pair
-    }
-  }
-  if (!best_k || !fitsLikeMono(best_rms_px, mono_rms_px)) {
+/// the pairs that show different corners split and, where their views are placed on
+/// each other, re-paired (pair_repairer.h); the repaired start solved when it passes
+/// the check (with a warning naming each pair), else `flagged` with the check's warning.
+CalibrationResult repairedResult(const CalibrationStart& one_shot, const CalibrationProblem& problem,
+                                 double mono_rms_px, CalibrationResult flagged,
+                                 std::chrono::steady_clock::time_point start) {
+  const std::optional<PairRepair> repair =
+      repairMispairedPairs(one_shot.targets, flagged.rms_total_px, mono_rms_px, problem);
+  if (!repair || !repair->fits) {
     flagged.warnings.push_back(mispairingWarning(flagged.rms_total_px, mono_rms_px));
     return flagged;
   }
-  CalibrationResult best = solveSplit(problem, *best_k);
-  const CalibrationTarget& pair = one_shot.targets[*best_k];
-  char text[320];
-  std::snprintf(text, sizeof text,
-                "left board %d and right board %d (frame %d) show different corners (stereo RMS %.3f px, each "
-                "camera alone at most %.3f px): solved as two boards, one per camera (RMS %.3f px)",
-                pair.left.id, pair.right.id, pair.frame, flagged.rms_total_px, mono_rms_px, best.rms_total_px);
-  best.warnings.push_back(text);
-  return best;
+  CalibrationResult result = solveFrom(repair->targets, problem, repair->parameters, one_shot.left_out, start);
+  for (const RepairStep& step : repair->steps) result.warnings.push_back(repairWarning(step, mono_rms_px));
+  return result;
 }
 
 }  // namespace
@@ -247,6 +205,12 @@ CalibrationStart startCalibration(const CalibrationProblem& problem) {
   return start;
 }
 
+CalibrationParameters solvedStartFrom(std::vector<CalibrationTarget>* targets, const CalibrationProblem& problem) {
+  CalibrationParameters parameters = initialSolution(targets, problem);
+  BundleAdjustment(*targets, problem.options, problem.stereo, isWeighted(*targets, problem), &parameters).solve();
+  return parameters;
+}
+
 CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem) const {
   const auto start = std::chrono::steady_clock::now();
   const CalibrationStart one_shot = startCalibration(problem);
@@ -254,7 +218,7 @@ CalibrationResult StereoCalibrator::calibrate(const CalibrationProblem& problem)
   if (!problem.stereo) return result;
   const std::optional<double> mono_rms_px = largerMonoRmsPx(problem);
   if (!mono_rms_px || fitsLikeMono(result.rms_total_px, *mono_rms_px)) return result;
-  return solveWithoutMispairedTarget(one_shot, problem, *mono_rms_px, std::move(result), start);
+  return repairedResult(one_shot, problem, *mono_rms_px, std::move(result), start);
 }
 
 CalibrationResult StereoCalibrator::calibrateFrom(const CalibrationProblem& problem,

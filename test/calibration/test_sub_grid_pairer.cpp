@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <utility>
 
 #include "oneshot_calib/calibration/board_matcher.h"
 #include "oneshot_calib/calibration/mono_consistency_check.h"
@@ -184,31 +187,76 @@ static bool hasWarning(const CalibrationResult& result, const std::string& text)
                      [&](const std::string& w) { return w.find(text) != std::string::npos; });
 }
 
-TEST(SubGridPairer, SameSizeViewsOfDifferentPartsOfABoardAreSolvedAsTwoBoards) {
-  // Board 8 (7x5) found as 6x5 in both cameras, rows 0-5 on the left and rows 1-6 on
-  // the right (as blurred seed 29 gives, docs/benchmarks.md): the matcher pairs the two
-  // 6x5 views, every corner of the pair with its neighbour. The stereo solve then fits
-  // far worse than each camera alone; the calibrator finds the pair, solves its views
-  // as two boards and says so.
-  synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(3, 0.03);
-  const CalibrationResult clean = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
-  EXPECT_FALSE(hasWarning(clean, "show different corners"));
-  EXPECT_FALSE(hasWarning(clean, "paired with the wrong corners"));
-  applyCut(&scene, {8, CameraId::kLeft, 0, 0, 6, 5, 0});
-  applyCut(&scene, {8, CameraId::kRight, 1, 0, 6, 5, 0});
-  const int left_id = scene.frame.left[scene.left_of_board[8]].id;
-  const int right_id = scene.frame.right[scene.right_of_board[8]].id;
-  const BoardMatching matching = BoardMatcher().match(scene.frame.left, scene.frame.right);
-  ASSERT_TRUE(std::any_of(matching.pairs.begin(), matching.pairs.end(), [&](const BoardPair& p) {
-    return scene.frame.left[p.left].id == left_id && scene.frame.right[p.right].id == right_id;
-  })) << "the matcher did not pair the two 6x5 views: no test";
-  const CalibrationResult repaired = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
-  EXPECT_TRUE(hasWarning(repaired, "left board " + std::to_string(left_id) + " and right board " +
-                                       std::to_string(right_id)))
-      << (repaired.warnings.empty() ? "no warning" : repaired.warnings.front());
-  EXPECT_EQ(poseWith(repaired, left_id, right_id), nullptr) << "still paired";
+/// Cuts layout board `board` to two views of the same size, the left one at (r0, c0)
+/// and the right one at (r0 + dr, c0 + dc) of the true grid; asserts that the matcher
+/// pairs them (at grid offset 0: every corner with its neighbour). Returns the views'
+/// ids (left, right).
+std::pair<int, int> cutApart(synthetic::SyntheticScene* scene, int board, int rows, int cols, int dr, int dc) {
+  applyCut(scene, {board, CameraId::kLeft, 0, 0, rows, cols, 0});
+  applyCut(scene, {board, CameraId::kRight, dr, dc, rows, cols, 0});
+  const int left_id = scene->frame.left[scene->left_of_board[board]].id;
+  const int right_id = scene->frame.right[scene->right_of_board[board]].id;
+  const BoardMatching matching = BoardMatcher().match(scene->frame.left, scene->frame.right);
+  EXPECT_TRUE(std::any_of(matching.pairs.begin(), matching.pairs.end(), [&](const BoardPair& p) {
+    return scene->frame.left[p.left].id == left_id && scene->frame.right[p.right].id == right_id;
+  })) << "the matcher did not pair the two views of board " << board << ": no test";
+  return {left_id, right_id};
+}
+
+/// The pair is one placement again, the right view at (dr, dc) from the left one.
+void expectRePaired(const CalibrationResult& result, std::pair<int, int> ids, int dr, int dc) {
+  EXPECT_TRUE(hasWarning(result, "left board " + std::to_string(ids.first) + " and right board " +
+                                     std::to_string(ids.second)))
+      << (result.warnings.empty() ? "no warning" : result.warnings.front());
+  EXPECT_TRUE(hasWarning(result, "grid offset (rows, columns) of (" + std::to_string(dr) + ", " + std::to_string(dc)));
+  const BoardPoseEstimate* pose = poseWith(result, ids.first, ids.second);
+  ASSERT_NE(pose, nullptr) << "not re-paired";
+  const BoardResidual* left = residualOf(result, CameraId::kLeft, ids.first);
+  const BoardResidual* right = residualOf(result, CameraId::kRight, ids.second);
+  ASSERT_TRUE(left && right);
+  EXPECT_EQ(right->row_offset - left->row_offset, dr);
+  EXPECT_EQ(right->col_offset - left->col_offset, dc);
+  EXPECT_EQ(pose->rows, left->rows + std::abs(dr));
+  EXPECT_EQ(pose->cols, left->cols + std::abs(dc));
+  EXPECT_LT(right->rms_px, 0.1);
+}
+
+void expectLikeClean(const CalibrationResult& repaired, const CalibrationResult& clean) {
   EXPECT_LT(repaired.rms_total_px, 1.5 * clean.rms_total_px);
   EXPECT_NEAR(repaired.rig.left.fx, clean.rig.left.fx, 1.0);
   EXPECT_NEAR(repaired.rig.left.cx, clean.rig.left.cx, 1.0);
   EXPECT_NEAR(repaired.rig.t_right_left_m.norm(), clean.rig.t_right_left_m.norm(), 5e-4);
+}
+
+TEST(SubGridPairer, SameSizeViewsOfDifferentPartsOfABoardAreRePairedAtTheirOffset) {
+  // Board 8 (7x5) found as 6x5 in both cameras, rows 0-5 on the left and rows 1-6 on
+  // the right (as blurred seed 29 gives, docs/benchmarks.md): the matcher pairs the two
+  // 6x5 views, every corner of the pair with its neighbour. The stereo solve then fits
+  // far worse than each camera alone; the calibrator finds the pair, places the right
+  // view on the left one's board through the rig solved without the pair and re-pairs
+  // them one row apart, and says so.
+  synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(3, 0.03);
+  const CalibrationResult clean = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  EXPECT_FALSE(hasWarning(clean, "show different corners"));
+  EXPECT_FALSE(hasWarning(clean, "paired with the wrong corners"));
+  const std::pair<int, int> ids = cutApart(&scene, 8, 6, 5, 1, 0);
+  const CalibrationResult repaired = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  expectRePaired(repaired, ids, 1, 0);
+  EXPECT_EQ(repaired.board_poses.size(), clean.board_poses.size());
+  expectLikeClean(repaired, clean);
+}
+
+TEST(SubGridPairer, TwoMispairedBoardsAreBothRePaired) {
+  // Board 8 as above, and board 9 (7x5) as 7x4 in both cameras, columns 0-3 on the
+  // left and 1-4 on the right: two pairs at offset 0, the greedy repair takes them in
+  // two rounds.
+  synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(3, 0.03);
+  const CalibrationResult clean = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  const std::pair<int, int> rows_apart = cutApart(&scene, 8, 6, 5, 1, 0);
+  const std::pair<int, int> cols_apart = cutApart(&scene, 9, 7, 4, 0, 1);
+  const CalibrationResult repaired = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  expectRePaired(repaired, rows_apart, 1, 0);
+  expectRePaired(repaired, cols_apart, 0, 1);
+  EXPECT_EQ(repaired.board_poses.size(), clean.board_poses.size());
+  expectLikeClean(repaired, clean);
 }

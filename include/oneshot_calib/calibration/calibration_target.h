@@ -23,7 +23,7 @@ struct GridOffset {
 struct CalibrationTarget {
   int frame = 0;        ///< index of the combined frame
   std::vector<int> source_frames;  ///< input frames averaged into it
-  int rows = 0;  ///< the board's grid: that of its fullest observation
+  int rows = 0;  ///< the board's grid: that of its fullest observation, or of both views re-paired at a shift
   int cols = 0;
   double square_m = 0.0;  ///< its square: the catalogue's, or CalibrationOptions::square_m
   bool square_guessed = false;  ///< square_m from the entries its grid fits inside (a sub-grid's)

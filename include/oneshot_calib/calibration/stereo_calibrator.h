@@ -27,6 +27,12 @@ struct CalibrationStart {
 /// Validates the problem and computes its start; throws as StereoCalibrator::calibrate.
 CalibrationStart startCalibration(const CalibrationProblem& problem);
 
+/// The start of `problem` from the given targets instead of the matcher's (pairs split
+/// or re-paired, pair_repairer.h), computed as startCalibration computes it (sub-grids
+/// paired into *targets), then solved (Levenberg-Marquardt, no covariance). Throws
+/// CalibrationError as StereoCalibrator::calibrate.
+CalibrationParameters solvedStartFrom(std::vector<CalibrationTarget>* targets, const CalibrationProblem& problem);
+
 class StereoCalibrator {
  public:
   /// Calibrates; throws InvalidInputError for malformed input (bad options, boards

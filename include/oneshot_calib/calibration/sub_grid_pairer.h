@@ -20,6 +20,12 @@
 /// moves every corner by at least that step. Pairs are taken best first, each view
 /// once; S's corners then get their board coordinates (GridOffset) and the two
 /// targets one pose.
+///
+/// The same test re-pairs two views of one board that the matcher paired with the
+/// wrong corners (pairShiftedView, pair_repairer.h): there S may also lie partly
+/// outside F's grid (two same-size views of different parts of the board).
+#include <limits>
+#include <optional>
 #include <vector>
 
 #include "oneshot_calib/calibration/calibration_parameters.h"
@@ -29,6 +35,19 @@ namespace oneshot_calib::core {
 
 constexpr double kMaxPlacementRmsSquares = 0.3;
 constexpr double kMinOtherPlacementRmsSquares = 0.7;
+/// A view placed partly outside the other view's grid shares at least this many rows
+/// and columns of corners with it.
+constexpr int kMinSharedGridLines = 2;
+
+/// Where a view goes on the other camera's view of its board: turned by `turns`
+/// quarter turns (rotateGrid), its corner (r, c) the board's corner
+/// (r + offset.rows, c + offset.cols) in the other view's board coordinates (negative
+/// when it starts before that grid), and the RMS of the placement in grid steps.
+struct ViewPlacement {
+  int turns = 0;
+  GridOffset offset;
+  double rms_squares = std::numeric_limits<double>::infinity();
+};
 
 /// True when some single-camera target could be a sub-grid (or a same-size view) of a
 /// single-camera target of the other camera (same frame and square, grid inside after
@@ -39,5 +58,16 @@ bool hasSubGridCandidates(const std::vector<CalibrationTarget>& targets);
 /// sub-grid's target and pose are removed from *targets and parameters->board_poses);
 /// returns the number merged.
 int pairSubGrids(std::vector<CalibrationTarget>* targets, CalibrationParameters* parameters);
+
+/// Places the view of single-camera target `view` on the board of the other camera's
+/// single-camera target `board` (same frame and square) as above, at every turn that
+/// fits and every offset sharing kMinSharedGridLines rows and columns with `board`'s
+/// grid, its corners predicted through the solved `parameters`. When the placement
+/// passes the test above, `view` is merged into `board`'s target as pairSubGrids
+/// merges a sub-grid, the grid grown to hold both views (board coordinates shifted,
+/// with the pose, to stay non-negative), and its target and pose removed; returns the
+/// placement. Else nullopt and nothing changed.
+std::optional<ViewPlacement> pairShiftedView(std::vector<CalibrationTarget>* targets, CalibrationParameters* parameters,
+                                             int view, int board);
 
 }  // namespace oneshot_calib::core
