@@ -3,13 +3,17 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "oneshot_calib/calibration/board_jackknife.h"
 #include "oneshot_calib/calibration/bundle_adjustment.h"
 #include "oneshot_calib/calibration/calibration_diagnostics.h"
 #include "oneshot_calib/calibration/focal_scaled_matching.h"
+#include "oneshot_calib/calibration/mono_consistency_check.h"
 #include "oneshot_calib/calibration/multi_camera_adjustment.h"
 #include "oneshot_calib/calibration/multi_camera_board_influence.h"
+#include "oneshot_calib/calibration/pair_repairer.h"
 #include "oneshot_calib/calibration/parameter_uncertainty.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "oneshot_calib/errors.h"
@@ -92,6 +96,26 @@ SolvedPair bestSolvedPair(const CalibrationProblem& problem, int k) {
              : fewer;
 }
 
+/// Pair (0, k)'s solved start, repaired as StereoCalibrator::calibrate repairs a stereo
+/// solve when it fits far worse than each camera alone (a pair of views showing
+/// different corners: mono_consistency_check.h, pair_repairer.h); warnings name the
+/// pairs repaired, or the failed check.
+CalibrationStart repairedStart(const CalibrationProblem& problem, CalibrationStart start, int k,
+                               std::vector<std::string>* warnings) {
+  const double rms_px = cornerRmsPx(start.targets, start.parameters, problem);
+  const std::optional<double> mono_rms_px = largerMonoRmsPx(problem);
+  if (!mono_rms_px || fitsLikeMono(rms_px, *mono_rms_px)) return start;
+  std::optional<PairRepair> repair = repairMispairedPairs(start.targets, rms_px, *mono_rms_px, problem);
+  if (!repair || !repair->fits) {
+    warnings->push_back(pairName(k) + ": " + mispairingWarning(rms_px, *mono_rms_px));
+    return start;
+  }
+  for (const RepairStep& step : repair->steps) warnings->push_back(pairName(k) + ": " + repairWarning(step, *mono_rms_px));
+  start.targets = std::move(repair->targets);
+  start.parameters = std::move(repair->parameters);
+  return start;
+}
+
 /// Pair (0, k)'s stereo result from the joint solution.
 CalibrationResult pairResult(const CalibrationProblem& problem, const CalibrationStart& start,
                              const CalibrationParameters& parameters, const Eigen::MatrixXd& covariance,
@@ -146,9 +170,11 @@ MultiCameraResult MultiCameraCalibrator::calibrate(const MultiCameraProblem& pro
   std::vector<std::vector<CalibrationTarget>> pair_targets;
   std::vector<CalibrationParameters> pair_parameters;
   bool weighted = true;
+  std::vector<std::string> repair_warnings;
   for (int k = 1; k < cameras; ++k) {
     pair_problems.push_back(pairProblem(problem, k));
-    starts.push_back(bestSolvedPair(pair_problems.back(), k).start);
+    starts.push_back(repairedStart(pair_problems.back(), bestSolvedPair(pair_problems.back(), k).start, k,
+                                   &repair_warnings));
     pair_targets.push_back(starts.back().targets);
     pair_parameters.push_back(starts.back().parameters);
     weighted = weighted && starts.back().weighted;
@@ -157,6 +183,7 @@ MultiCameraResult MultiCameraCalibrator::calibrate(const MultiCameraProblem& pro
   MultiCameraParameters parameters = mergePairParameters(pair_parameters, merged);
 
   MultiCameraResult result;
+  result.warnings = std::move(repair_warnings);
   if (problem.options.use_corner_covariances && !weighted)
     result.warnings.push_back("some boards carry no corner covariances: every corner is weighted alike");
   MultiCameraAdjustment adjustment(merged.targets, problem.options, weighted, &parameters);

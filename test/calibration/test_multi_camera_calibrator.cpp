@@ -224,6 +224,48 @@ TEST(MultiCameraCalibrator, PairsSubGridsWithFullerViewsAtTheirOffset) {
   }
 }
 
+/// Board 8 (7x5) found as 6x5 by cameras 00 and 01, rows 0-5 in camera 00 and rows
+/// 1-6 in camera 01 (blurred seed 29's mispairing, docs/benchmarks.md): the matcher
+/// pairs the two views at offset 0 in pair (00, 01); the calibrator re-pairs them one
+/// row apart (pair_repairer.h) and the joint solve keeps the uncut scene's accuracy.
+/// Cameras 02 and 03 see the whole board: camera 00's 6x5 view is a sub-grid there.
+TEST(MultiCameraCalibrator, RePairsViewsOfDifferentPartsOfABoard) {
+  const MultiCameraRig truth = MultiCameraRig::kitti_2011_09_26();
+  FourCameraScene scene = fourCameraScene(truth, 6, 0.03);
+  scene.problem.options.board_sigmas = false;
+  const MultiCameraResult uncut = MultiCameraCalibrator().calibrate(scene.problem);
+  for (const std::string& warning : uncut.warnings)
+    EXPECT_EQ(warning.find("different corners"), std::string::npos) << warning;
+  const std::vector<Cut> cuts = {{8, 0, 0, 0, 6, 5, 0}, {8, 1, 1, 0, 6, 5, 0}};
+  for (const Cut& cut : cuts) {
+    const int index = scene.of_board[cut.camera][cut.board];
+    ASSERT_GE(index, 0) << "camera " << cut.camera << " does not see board " << cut.board;
+    Board& view = scene.problem.frames.front().boards[cut.camera][index];
+    view = test::cropBoard(view, cut.r0, cut.c0, cut.rows, cut.cols);
+  }
+  const MultiCameraResult result = MultiCameraCalibrator().calibrate(scene.problem);
+  const int id_00 = scene.problem.frames.front().boards[0][scene.of_board[0][8]].id;
+  const int id_01 = scene.problem.frames.front().boards[1][scene.of_board[1][8]].id;
+  EXPECT_TRUE(std::any_of(result.warnings.begin(), result.warnings.end(), [&](const std::string& w) {
+    return w.find("cameras 00 and 01: left board " + std::to_string(id_00) + " and right board " +
+                  std::to_string(id_01)) != std::string::npos &&
+           w.find("re-paired") != std::string::npos;
+  })) << (result.warnings.empty() ? "no warning" : result.warnings.front());
+  EXPECT_EQ(result.num_targets, uncut.num_targets);
+  const CalibrationResult& grey = result.pairs[0];
+  const BoardResidual* left = residualOf(grey, CameraId::kLeft, id_00);
+  const BoardResidual* right = residualOf(grey, CameraId::kRight, id_01);
+  ASSERT_TRUE(left && right);
+  EXPECT_EQ(right->row_offset - left->row_offset, 1);
+  EXPECT_LT(right->rms_px, 0.1);
+  for (double rms : result.rms_px) EXPECT_NEAR(rms, 0.03 * std::sqrt(2.0), 0.015);
+  for (int k = 1; k < 4; ++k) {
+    for (const char* name : {"left.fx", "left.cx", "right.fx", "right.cx"})
+      EXPECT_NEAR(error(result, truth, k, name), error(uncut, truth, k, name), 1.0) << "camera " << k << " " << name;
+    EXPECT_NEAR(result.rig.t_cam_cam0_m[k].norm(), uncut.rig.t_cam_cam0_m[k].norm(), 5e-4) << "camera " << k;
+  }
+}
+
 TEST(MultiCameraCalibrator, RefusesWhatItCannotSolve) {
   const MultiCameraRig truth = MultiCameraRig::kitti_2011_09_26();
   MultiCameraProblem problem = fourCameraProblem(truth, 1, 0.03);

@@ -2,7 +2,9 @@
 /// N-camera calibration (KITTI's four cameras) in one solve: each camera its own
 /// intrinsics and pose relative to camera 0, the board poses shared. Every pair (0, k)
 /// is started as the stereo calibrator starts (startCalibration: matching, homography
-/// start, radial-first solve, reseeding, sub-grids) and solved; the pairs' targets are
+/// start, radial-first solve, reseeding, sub-grids) and solved, and repaired as the
+/// stereo calibration repairs a pair of views showing different corners
+/// (pair_repairer.h); the pairs' targets are
 /// merged into one placement per board camera 0 sees (multi_camera_target.h), then
 /// Levenberg-Marquardt on the reprojection error of all cameras
 /// (multi_camera_adjustment.h). With two cameras it is the stereo calibration.
