@@ -194,6 +194,30 @@ CalibrationResult repairedResult(const CalibrationStart& one_shot, const Calibra
   return result;
 }
 
+/// Whether the targets are the placements of `result`, in its order (frame, views, grid).
+bool samePlacements(const std::vector<CalibrationTarget>& targets, const CalibrationResult& result) {
+  if (targets.size() != result.board_poses.size()) return false;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const CalibrationTarget& t = targets[i];
+    const BoardPoseEstimate& p = result.board_poses[i];
+    if (p.frame != t.frame || p.left_id != (t.seenLeft() ? t.left.id : -1) ||
+        p.right_id != (t.seenRight() ? t.right.id : -1) || p.rows != t.rows || p.cols != t.cols)
+      return false;
+  }
+  return true;
+}
+
+/// The repair StereoCalibrator::calibrate makes of the problem's one-shot start;
+/// nullopt when its solve passes the check against the mono solves.
+std::optional<PairRepair> repairOfOneShot(const CalibrationProblem& problem) {
+  CalibrationStart one_shot = startCalibration(problem);
+  BundleAdjustment(one_shot.targets, problem.options, true, one_shot.weighted, &one_shot.parameters).solve();
+  const double rms_px = cornerRmsPx(one_shot.targets, one_shot.parameters, problem);
+  const std::optional<double> mono_rms_px = largerMonoRmsPx(problem);
+  if (!mono_rms_px || fitsLikeMono(rms_px, *mono_rms_px)) return std::nullopt;
+  return repairMispairedPairs(one_shot.targets, rms_px, *mono_rms_px, problem);
+}
+
 }  // namespace
 
 CalibrationStart startCalibration(const CalibrationProblem& problem) {
@@ -229,6 +253,13 @@ CalibrationResult StereoCalibrator::calibrateFrom(const CalibrationProblem& prob
   std::vector<CalibrationTarget> targets = checkedTargets(problem, &left_out);
   // The start's board poses are those of the targets after sub-grid pairing: pair the same.
   if (problem.stereo && hasSubGridCandidates(targets)) initialSolution(&targets, problem);
+  if (problem.stereo && !samePlacements(targets, start_result)) {
+    // A start whose mispaired views were repaired has the repair's placements.
+    const std::optional<PairRepair> repair = repairOfOneShot(problem);
+    if (repair && repair->fits) targets = repair->targets;
+    if (targets.size() == start_result.board_poses.size() && !samePlacements(targets, start_result))
+      throw InvalidInputError("the warm start's board placements are not those of the problem's one-shot solve");
+  }
   return solveFrom(targets, problem, startParameters(start_result, problem, targets.size()), left_out, start);
 }
 

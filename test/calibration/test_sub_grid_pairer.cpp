@@ -244,6 +244,11 @@ TEST(SubGridPairer, SameSizeViewsOfDifferentPartsOfABoardAreRePairedAtTheirOffse
   expectRePaired(repaired, ids, 1, 0);
   EXPECT_EQ(repaired.board_poses.size(), clean.board_poses.size());
   expectLikeClean(repaired, clean);
+  // A warm start from the repaired result (the refinement's) has its placements.
+  const CalibrationResult warm = StereoCalibrator().calibrateFrom(synthetic::makeProblem(scene), repaired);
+  EXPECT_NE(poseWith(warm, ids.first, ids.second), nullptr);
+  EXPECT_NEAR(warm.rig.left.fx, repaired.rig.left.fx, 1e-3);
+  EXPECT_NEAR(warm.rms_total_px, repaired.rms_total_px, 1e-6);
 }
 
 TEST(SubGridPairer, TwoMispairedBoardsAreBothRePaired) {
