@@ -1,12 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <utility>
 
 #include "oneshot_calib/calibration/board_matcher.h"
+#include "oneshot_calib/calibration/bundle_adjustment.h"
 #include "oneshot_calib/calibration/mono_consistency_check.h"
+#include "oneshot_calib/calibration/pair_repairer.h"
 #include "oneshot_calib/calibration/stereo_calibrator.h"
 #include "oneshot_calib/simulation/synthetic_stereo_scene.h"
 #include "support/sub_grid_cut.h"
@@ -264,4 +267,36 @@ TEST(SubGridPairer, TwoMispairedBoardsAreBothRePaired) {
   expectRePaired(repaired, cols_apart, 0, 1);
   EXPECT_EQ(repaired.board_poses.size(), clean.board_poses.size());
   expectLikeClean(repaired, clean);
+}
+
+TEST(SubGridPairer, TheRepairStaysWithinItsBoundOfSolves) {
+  // The two pairs above through the repairer itself: two steps, both re-paired, at
+  // most kMaxRepairedPairs x (pairs + 1) solves; an unflagged start is not touched.
+  synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(3, 0.03);
+  const CalibrationProblem clean_problem = synthetic::makeProblem(scene);
+  cutApart(&scene, 8, 6, 5, 1, 0);
+  cutApart(&scene, 9, 7, 4, 0, 1);
+  for (const bool cut : {false, true}) {
+    const CalibrationProblem problem = cut ? synthetic::makeProblem(scene) : clean_problem;
+    CalibrationStart start = startCalibration(problem);
+    BundleAdjustment(start.targets, problem.options, true, start.weighted, &start.parameters).solve();
+    const double rms_px = cornerRmsPx(start.targets, start.parameters, problem);
+    const std::optional<double> mono_rms_px = largerMonoRmsPx(problem);
+    ASSERT_TRUE(mono_rms_px);
+    const std::optional<PairRepair> repair = repairMispairedPairs(start.targets, rms_px, *mono_rms_px, problem);
+    if (!cut) {
+      EXPECT_FALSE(repair) << "a clean start repaired";
+      continue;
+    }
+    ASSERT_TRUE(repair);
+    int pairs = 0;
+    for (const CalibrationTarget& t : start.targets) pairs += t.seenLeft() && t.seenRight();
+    std::printf("stereo RMS %.3f px, mono %.3f px, repaired %.3f px; %d pairs, %d solves\n", rms_px, *mono_rms_px,
+                repair->rms_px, pairs, repair->solves);
+    EXPECT_TRUE(repair->fits);
+    ASSERT_EQ(repair->steps.size(), 2u);
+    for (const RepairStep& step : repair->steps) EXPECT_TRUE(step.re_paired) << "board " << step.left_id;
+    EXPECT_LE(repair->solves, kMaxRepairedPairs * (pairs + 1));
+    EXPECT_EQ(repair->targets.size(), start.targets.size());
+  }
 }
