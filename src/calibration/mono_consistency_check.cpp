@@ -33,16 +33,19 @@ CalibrationProblem monoProblem(const CalibrationProblem& stereo, CameraId camera
 
 }  // namespace
 
-std::optional<double> largerMonoRmsPx(const CalibrationProblem& problem) {
-  double mono_rms_px = 0.0;
-  for (const CameraId camera : {CameraId::kLeft, CameraId::kRight}) {
-    try {
-      mono_rms_px = std::max(mono_rms_px, StereoCalibrator().calibrate(monoProblem(problem, camera)).rms_left_px);
-    } catch (const Error&) {
-      return std::nullopt;
-    }
+std::optional<double> monoRmsPx(const CalibrationProblem& problem, CameraId camera) {
+  try {
+    return StereoCalibrator().calibrate(monoProblem(problem, camera)).rms_left_px;
+  } catch (const Error&) {
+    return std::nullopt;
   }
-  return mono_rms_px;
+}
+
+std::optional<double> largerMonoRmsPx(const CalibrationProblem& problem) {
+  const std::optional<double> left = monoRmsPx(problem, CameraId::kLeft);
+  const std::optional<double> right = left ? monoRmsPx(problem, CameraId::kRight) : std::nullopt;
+  if (!right) return std::nullopt;
+  return std::max(*left, *right);
 }
 
 bool fitsLikeMono(double stereo_rms_px, double mono_rms_px) {

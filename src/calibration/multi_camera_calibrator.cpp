@@ -1,5 +1,6 @@
 #include "oneshot_calib/calibration/multi_camera_calibrator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <string>
@@ -100,17 +101,21 @@ SolvedPair bestSolvedPair(const CalibrationProblem& problem, int k) {
 /// solve when it fits far worse than each camera alone (a pair of views showing
 /// different corners: mono_consistency_check.h, pair_repairer.h); warnings name the
 /// pairs repaired, or the failed check.
+/// camera0_mono_rms_px: camera 0's mono RMS, the same in every pair (monoRmsPx).
 CalibrationStart repairedStart(const CalibrationProblem& problem, CalibrationStart start, int k,
-                               std::vector<std::string>* warnings) {
+                               std::optional<double> camera0_mono_rms_px, std::vector<std::string>* warnings) {
   const double rms_px = cornerRmsPx(start.targets, start.parameters, problem);
-  const std::optional<double> mono_rms_px = largerMonoRmsPx(problem);
-  if (!mono_rms_px || fitsLikeMono(rms_px, *mono_rms_px)) return start;
-  std::optional<PairRepair> repair = repairMispairedPairs(start.targets, rms_px, *mono_rms_px, problem);
+  const std::optional<double> camera_k_mono_rms_px =
+      camera0_mono_rms_px ? monoRmsPx(problem, CameraId::kRight) : std::nullopt;
+  if (!camera_k_mono_rms_px) return start;
+  const double mono_rms_px = std::max(*camera0_mono_rms_px, *camera_k_mono_rms_px);
+  if (fitsLikeMono(rms_px, mono_rms_px)) return start;
+  std::optional<PairRepair> repair = repairMispairedPairs(start.targets, rms_px, mono_rms_px, problem);
   if (!repair || !repair->fits) {
-    warnings->push_back(pairName(k) + ": " + mispairingWarning(rms_px, *mono_rms_px));
+    warnings->push_back(pairName(k) + ": " + mispairingWarning(rms_px, mono_rms_px));
     return start;
   }
-  for (const RepairStep& step : repair->steps) warnings->push_back(pairName(k) + ": " + repairWarning(step, *mono_rms_px));
+  for (const RepairStep& step : repair->steps) warnings->push_back(pairName(k) + ": " + repairWarning(step, mono_rms_px));
   start.targets = std::move(repair->targets);
   start.parameters = std::move(repair->parameters);
   return start;
@@ -171,10 +176,12 @@ MultiCameraResult MultiCameraCalibrator::calibrate(const MultiCameraProblem& pro
   std::vector<CalibrationParameters> pair_parameters;
   bool weighted = true;
   std::vector<std::string> repair_warnings;
+  std::optional<double> camera0_mono_rms_px;
   for (int k = 1; k < cameras; ++k) {
     pair_problems.push_back(pairProblem(problem, k));
+    if (k == 1) camera0_mono_rms_px = monoRmsPx(pair_problems.back(), CameraId::kLeft);
     starts.push_back(repairedStart(pair_problems.back(), bestSolvedPair(pair_problems.back(), k).start, k,
-                                   &repair_warnings));
+                                   camera0_mono_rms_px, &repair_warnings));
     pair_targets.push_back(starts.back().targets);
     pair_parameters.push_back(starts.back().parameters);
     weighted = weighted && starts.back().weighted;

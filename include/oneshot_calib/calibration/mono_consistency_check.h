@@ -12,11 +12,16 @@
 #include <string>
 
 #include "oneshot_calib/calibration/calibration_problem.h"
+#include "oneshot_calib/geometry/camera_id.h"
 
 namespace oneshot_calib::core {
 
 /// The stereo RMS above this times the larger mono RMS is flagged.
 constexpr double kStereoOverMonoRmsRatio = 2.0;
+
+/// Solves one camera of the stereo `problem` alone (no board sigmas, no leave-one-out)
+/// and returns its RMS [px]; nullopt when it cannot be solved alone.
+std::optional<double> monoRmsPx(const CalibrationProblem& problem, CameraId camera);
 
 /// Solves each camera of the stereo `problem` alone (no board sigmas, no leave-one-out)
 /// and returns the larger of the two RMS values [px]; nullopt when a camera cannot be
