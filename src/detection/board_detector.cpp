@@ -18,6 +18,7 @@
 #include "oneshot_calib/detection/edge_segments.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/detection/grid_assembler.h"
+#include "oneshot_calib/detection/grid_completer.h"
 #include "oneshot_calib/detection/grid_consistency.h"
 #include "oneshot_calib/detection/image_gradients.h"
 #include "oneshot_calib/detection/junction_model_refiner.h"
@@ -227,6 +228,8 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   linkCornerCandidates(&candidates, ws.dropped_flags, segments.size());
 
   assembleGrids(candidates, options_.min_rows, options_.min_cols, &ws.grid_buffers, &ws.grids);
+  if (options_.complete_grids)
+    GridCompleter(segments, refiner).complete(&candidates, &refined, &dropped, &ws.grids, &ws.refiners[0]);
   std::vector<Board> boards;
   boards.reserve(ws.grids.size());
   for (const CornerGrid& grid : ws.grids) {

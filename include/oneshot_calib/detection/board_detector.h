@@ -13,6 +13,7 @@
 ///   short_side_corners -> candidates from the long sides' junctions where the short
 ///                       sides leave no segments, linked across the short side
 ///   grid_assembler   -> integer grid coordinates, consistency checks, full rectangles
+///   grid_completer   -> grids extended by the rows and columns predicted from them
 ///   corner_refiner   -> RANSAC fit of each corner's two lines (local, curvature-aware),
 ///                       intersection and its covariance; short-side corners along
 ///                       their long edge (symmetric_corner_locator)
@@ -74,6 +75,10 @@ struct DetectorOptions {
   /// as are corners whose short edge's fit fails.
   bool short_side_corners = true;
   double max_short_side_ratio = 1.2;
+  /// Extend each grid by whole rows and columns predicted from its corners, each corner
+  /// a kept candidate near the prediction or refined from the segments meeting there
+  /// (grid_completer.h): boards found short of a row or a column.
+  bool complete_grids = true;
   /// Replace corners that disagree with their row and column neighbours by the
   /// grid's prediction (grid_consistency.h).
   bool repair_grid_outliers = true;

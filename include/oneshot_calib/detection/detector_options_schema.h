@@ -102,6 +102,10 @@ IfOptionsOf<Options, DetectorOptions> forEachOption(Options& options, Visitor&& 
                    "(segments plus junction gap) apart",
                    0.0, 10.0},
         options.max_short_side_ratio);
+  visit(OptionSpec{"complete_grids", "",
+                   "extend each grid by the rows and columns predicted from its corners, each corner a kept "
+                   "candidate near the prediction or refined from the segments meeting there"},
+        options.complete_grids);
   visit(OptionSpec{"repair_grid_outliers", "",
                    "replace corners that disagree with their grid neighbours by the grid's prediction; fuse "
                    "imprecise corners with it"},

@@ -1,0 +1,46 @@
+#pragma once
+/// Stage 6 of the detector, second part (after the grids of stage 5): grids extended by
+/// whole rows and columns predicted from their own corners. A board found short of a
+/// row or a column (a corner of it lost before any candidate: the two segments of its
+/// long edge not paired into a junction, most often on foreshortened boards of 4-6 px
+/// squares; or its candidate dropped) is completed where every corner of the next row
+/// (column) is found: a refined candidate of the expected sign near the grid's
+/// prediction (quadratic extrapolation from the three corners before it along the grid
+/// line), else a corner refined from the segments ending and starting at the
+/// prediction (at least one collinear pair along the grid's lines, the grid standing
+/// in for the junction's gap and lateral tests), by the refiner as any candidate
+/// (corner_refiner.h: the long edge and the point symmetry where the short edge has no
+/// segments). A grid that takes a corner of another grid absorbs it (the other is
+/// dropped: two partial views of one board).
+#include <vector>
+
+#include "oneshot_calib/detection/corner_refiner.h"
+#include "oneshot_calib/detection/grid_assembler.h"
+
+namespace oneshot_calib::core {
+
+class GridCompleter {
+ public:
+  GridCompleter(const std::vector<EdgeSegment>& segments, const CornerRefiner& refiner);
+
+  /// Extends every grid of *grids while a side extends, largest grids first. Corners
+  /// refined here are appended to *candidates, *refined and *dropped (as kept).
+  void complete(std::vector<CornerCandidate>* candidates, std::vector<RefinedCorner>* refined,
+                std::vector<char>* dropped, std::vector<CornerGrid>* grids, CornerRefiner::Workspace* ws) const;
+
+ private:
+  struct Context;
+  /// Extends `grid` by one row or column at `side` (0 top, 1 bottom, 2 left, 3 right);
+  /// false (grid unchanged) unless every corner of it is found.
+  bool extend(CornerGrid* grid, int side, Context* context) const;
+  /// A corner of sign `positive` refined from the segments meeting at `p`; `along_c`,
+  /// `along_r` the grid's steps to the next column and row there [px]. False if no
+  /// collinear pair of segments meets there or the refiner rejects it.
+  bool locate(const cv::Point2d& p, bool positive, const cv::Point2d& along_c, const cv::Point2d& along_r,
+              Context* context, RefinedCorner* out, CornerCandidate* candidate) const;
+
+  const std::vector<EdgeSegment>& segments_;
+  const CornerRefiner& refiner_;
+};
+
+}  // namespace oneshot_calib::core

@@ -1,0 +1,220 @@
+#include "oneshot_calib/detection/grid_completer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numeric>
+
+#include "oneshot_calib/detection/point_buckets.h"
+
+namespace oneshot_calib::core {
+namespace {
+
+constexpr double kBucketCellPx = 16.0;
+/// A corner of the new row (column) lies within this times the grid's smaller step of
+/// its prediction.
+constexpr double kMaxPredictionError = 0.3;
+/// A segment meeting the predicted corner: its end within this times the grid's step
+/// along its line of the prediction (at least kMinEndReachPx) ...
+constexpr double kEndReach = 0.5;
+constexpr double kMinEndReachPx = 1.5;
+/// ... and its end and centroid within this times the step across its line of the
+/// predicted line (clamped to [kMinLateralPx, kMaxLateralPx]).
+constexpr double kLateral = 0.25;
+constexpr double kMinLateralPx = 0.75, kMaxLateralPx = 1.5;
+
+double cross(const cv::Point2d& a, const cv::Point2d& b) { return a.x * b.y - a.y * b.x; }
+
+cv::Point2d unit(const cv::Point2d& d) { return d * (1.0 / std::hypot(d.x, d.y)); }
+
+}  // namespace
+
+struct GridCompleter::Context {
+  std::vector<CornerCandidate>* candidates;
+  std::vector<RefinedCorner>* refined;
+  std::vector<char>* dropped;
+  std::vector<int> owner;     ///< per candidate, the grid holding it, -1 if none
+  std::vector<char> removed;  ///< per grid, absorbed by another
+  int grid = -1;              ///< the grid being extended
+  CornerRefiner::Workspace* ws;
+  PointBuckets kept;                   ///< refined positions of the kept candidates
+  std::unique_ptr<PointBuckets> ends;  ///< segment ends (2 s: start, 2 s + 1: end), built when first needed
+  explicit Context(size_t n) : kept(kBucketCellPx, n) {}
+};
+
+GridCompleter::GridCompleter(const std::vector<EdgeSegment>& segments, const CornerRefiner& refiner)
+    : segments_(segments), refiner_(refiner) {}
+
+void GridCompleter::complete(std::vector<CornerCandidate>* candidates, std::vector<RefinedCorner>* refined,
+                             std::vector<char>* dropped, std::vector<CornerGrid>* grids,
+                             CornerRefiner::Workspace* ws) const {
+  if (grids->empty()) return;
+  Context context(candidates->size());
+  context.candidates = candidates;
+  context.refined = refined;
+  context.dropped = dropped;
+  context.ws = ws;
+  context.owner.assign(candidates->size(), -1);
+  context.removed.assign(grids->size(), 0);
+  for (size_t g = 0; g < grids->size(); ++g)
+    for (int i : (*grids)[g].corners) context.owner[i] = static_cast<int>(g);
+  for (size_t i = 0; i < candidates->size(); ++i)
+    if (!(*dropped)[i]) context.kept.add((*refined)[i].position_px, static_cast<int>(i));
+  context.kept.finish();
+  std::vector<int> order(grids->size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return (*grids)[a].corners.size() > (*grids)[b].corners.size(); });
+  for (int g : order) {
+    if (context.removed[g]) continue;
+    context.grid = g;
+    for (bool extended = true; extended;) {
+      extended = false;
+      for (int side = 0; side < 4; ++side) extended = extend(&(*grids)[g], side, &context) || extended;
+    }
+  }
+  size_t kept = 0;
+  for (size_t g = 0; g < grids->size(); ++g)
+    if (!context.removed[g]) {
+      if (kept != g) (*grids)[kept] = std::move((*grids)[g]);
+      ++kept;
+    }
+  grids->resize(kept);
+}
+
+bool GridCompleter::extend(CornerGrid* grid, int side, Context* context) const {
+  const bool rows_side = side < 2;  // a new row (top, bottom) or a new column (left, right)
+  const int depth = rows_side ? grid->rows : grid->cols;
+  if (depth < 2) return false;
+  const int length = rows_side ? grid->cols : grid->rows;
+  const bool low = side == 0 || side == 2;  // the new line comes before row (column) 0
+  // The k-th corner of the grid's line `line` (counted from the side being extended).
+  const auto at = [&](int line, int k) {
+    const int from_side = low ? line : depth - 1 - line;
+    const int index = rows_side ? from_side * grid->cols + k : k * grid->cols + from_side;
+    return (*context->refined)[grid->corners[index]].position_px;
+  };
+  const bool positive0 = (*context->candidates)[grid->corners[0]].positive;
+  // The new line's (row, column) relative to the grid's corner 0.
+  const int new_line = low ? -1 : depth;
+  std::vector<int> found(static_cast<size_t>(length), -1);
+  std::vector<std::pair<CornerCandidate, RefinedCorner>> located;
+  for (int k = 0; k < length; ++k) {
+    const cv::Point2d a = at(0, k), b = at(1, k);
+    const cv::Point2d p = depth >= 3 ? 3.0 * a - 3.0 * b + at(2, k) : 2.0 * a - b;
+    // The grid's steps at the new corner: outwards (a - b) and along the line.
+    const cv::Point2d outward = a - b;
+    const cv::Point2d along = k + 1 < length ? at(0, k + 1) - a : a - at(0, k - 1);
+    // Steps to the next row and the next column.
+    const cv::Point2d along_r = rows_side ? (low ? -outward : outward) : along;
+    const cv::Point2d along_c = rows_side ? along : (low ? -outward : outward);
+    const int row = rows_side ? new_line : k, col = rows_side ? k : new_line;
+    const bool positive = positive0 != (((row + col) & 1) != 0);
+    const double tolerance = kMaxPredictionError * std::min(cv::norm(along_r), cv::norm(along_c));
+    double best = tolerance;
+    context->kept.forEachNear(p, tolerance, [&](int i) {
+      if (context->owner[i] == context->grid || (*context->candidates)[i].positive != positive) return;
+      const double d = cv::norm((*context->refined)[i].position_px - p);
+      if (d < best) {
+        best = d;
+        found[k] = i;
+      }
+    });
+    if (found[k] >= 0) continue;
+    RefinedCorner corner;
+    CornerCandidate candidate;
+    if (!locate(p, positive, along_c, along_r, context, &corner, &candidate) || cv::norm(corner.position_px - p) > tolerance)
+      return false;
+    found[k] = -2 - static_cast<int>(located.size());
+    located.emplace_back(candidate, corner);
+  }
+  // Every corner found: the new line joins the grid.
+  for (int& i : found) {
+    if (i <= -2) {
+      const auto& [candidate, corner] = located[static_cast<size_t>(-2 - i)];
+      i = static_cast<int>(context->candidates->size());
+      context->candidates->push_back(candidate);
+      context->refined->push_back(corner);
+      context->dropped->push_back(0);
+      context->owner.push_back(-1);
+    }
+    const int other = context->owner[i];
+    if (other >= 0 && other != context->grid && !context->removed[other]) context->removed[other] = 1;
+    context->owner[i] = context->grid;
+  }
+  // An absorbed grid's other corners are free for the next lines.
+  for (size_t i = 0; i < context->owner.size(); ++i) {
+    const int o = context->owner[i];
+    if (o >= 0 && o != context->grid && context->removed[o]) context->owner[i] = -1;
+  }
+  std::vector<int> corners;
+  corners.reserve(grid->corners.size() + found.size());
+  if (rows_side) {
+    if (low) corners.insert(corners.end(), found.begin(), found.end());
+    corners.insert(corners.end(), grid->corners.begin(), grid->corners.end());
+    if (!low) corners.insert(corners.end(), found.begin(), found.end());
+    ++grid->rows;
+  } else {
+    for (int r = 0; r < grid->rows; ++r) {
+      if (low) corners.push_back(found[r]);
+      corners.insert(corners.end(), grid->corners.begin() + r * grid->cols, grid->corners.begin() + (r + 1) * grid->cols);
+      if (!low) corners.push_back(found[r]);
+    }
+    ++grid->cols;
+  }
+  grid->corners = std::move(corners);
+  return true;
+}
+
+bool GridCompleter::locate(const cv::Point2d& p, bool positive, const cv::Point2d& along_c,
+                           const cv::Point2d& along_r, Context* context, RefinedCorner* out,
+                           CornerCandidate* candidate) const {
+  if (!context->ends) {
+    context->ends = std::make_unique<PointBuckets>(kBucketCellPx, 2 * segments_.size());
+    for (size_t s = 0; s < segments_.size(); ++s) {
+      context->ends->add(segments_[s].start_px, static_cast<int>(2 * s));
+      context->ends->add(segments_[s].end_px, static_cast<int>(2 * s + 1));
+    }
+    context->ends->finish();
+  }
+  const double step_c = cv::norm(along_c), step_r = cv::norm(along_r);
+  const cv::Point2d t_c = unit(along_c), t_r = unit(along_r);
+  // Slots: left, right (H, along the row), up, down (V, along the column).
+  int slot[4] = {-1, -1, -1, -1};
+  double slot_px[4] = {0, 0, 0, 0};
+  const double reach = std::max(kEndReach * std::max(step_c, step_r), kMinEndReachPx);
+  context->ends->forEachNear(p, reach, [&](int id) {
+    const int s = id / 2;
+    const bool at_end = (id & 1) != 0;  // the segment ends at the corner: left or up
+    const EdgeSegment& seg = segments_[s];
+    const bool horizontal = isHorizontal(seg.edge_class);
+    if ((isPositive(seg.edge_class) == positive) != at_end) return;
+    const cv::Point2d& t = horizontal ? t_c : t_r;
+    const double step = horizontal ? step_c : step_r, across = horizontal ? step_r : step_c;
+    const cv::Point2d tip = at_end ? seg.end_px : seg.start_px;
+    const double along = (tip - p).dot(t);
+    if (std::fabs(along) > std::max(kEndReach * step, kMinEndReachPx) || seg.length_px > 1.2 * step + 1.0) return;
+    const double lateral = std::clamp(kLateral * across, kMinLateralPx, kMaxLateralPx);
+    if (std::fabs(cross(t, tip - p)) > lateral || std::fabs(cross(t, seg.centroid_px - p)) > lateral) return;
+    // The segment lies on the corner's side it stands for.
+    if ((at_end ? -1.0 : 1.0) * (seg.centroid_px - p).dot(t) <= 0.0) return;
+    const int k = (horizontal ? 0 : 2) + (at_end ? 0 : 1);
+    const double distance = cv::norm(tip - p);
+    if (slot[k] < 0 || distance < slot_px[k]) {
+      slot[k] = s;
+      slot_px[k] = distance;
+    }
+  });
+  if (!((slot[0] >= 0 && slot[1] >= 0) || (slot[2] >= 0 && slot[3] >= 0))) return false;
+  *candidate = CornerCandidate();
+  candidate->position_px = p;
+  candidate->left = slot[0];
+  candidate->right = slot[1];
+  candidate->up = slot[2];
+  candidate->down = slot[3];
+  candidate->positive = positive;
+  candidate->short_side_px = std::min(step_c, step_r);
+  return refiner_.refine(*candidate, out, context->ws);
+}
+
+}  // namespace oneshot_calib::core
