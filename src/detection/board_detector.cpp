@@ -229,7 +229,8 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
 
   assembleGrids(candidates, options_.min_rows, options_.min_cols, &ws.grid_buffers, &ws.grids);
   if (options_.complete_grids)
-    GridCompleter(segments, refiner).complete(&candidates, &refined, &dropped, &ws.grids, &ws.refiners[0]);
+    GridCompleter(gradients.smoothed, segments, refiner, options_.min_gradient)
+        .complete(&candidates, &refined, &dropped, &ws.grids, &ws.refiners[0]);
   std::vector<Board> boards;
   boards.reserve(ws.grids.size());
   for (const CornerGrid& grid : ws.grids) {

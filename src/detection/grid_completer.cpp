@@ -42,8 +42,26 @@ struct GridCompleter::Context {
   explicit Context(size_t n) : kept(kBucketCellPx, n) {}
 };
 
-GridCompleter::GridCompleter(const std::vector<EdgeSegment>& segments, const CornerRefiner& refiner)
-    : segments_(segments), refiner_(refiner) {}
+GridCompleter::GridCompleter(const cv::Mat& smoothed, const std::vector<EdgeSegment>& segments,
+                             const CornerRefiner& refiner, double min_contrast)
+    : smoothed_(smoothed), segments_(segments), refiner_(refiner), min_contrast_(min_contrast) {}
+
+bool GridCompleter::squaresAlternate(const cv::Point2d& p, bool positive, const cv::Point2d& along_c,
+                                     const cv::Point2d& along_r) const {
+  // The pixel nearest each square's centre: a cheap look before any segment is searched.
+  double value[4];  // top-left, top-right, bottom-left, bottom-right
+  for (int k = 0; k < 4; ++k) {
+    const cv::Point2d q = p + 0.5 * ((k & 1) ? along_c : -along_c) + 0.5 * ((k & 2) ? along_r : -along_r);
+    const int x = cvRound(q.x), y = cvRound(q.y);
+    if (x < 0 || y < 0 || x >= smoothed_.cols || y >= smoothed_.rows) return false;
+    value[k] = smoothed_.at<float>(y, x);
+  }
+  // positive: the top-left square is dark, so TL and BR are dark, TR and BL bright.
+  const double dark = positive ? std::max(value[0], value[3]) : std::max(value[1], value[2]);
+  const double bright = positive ? std::min(value[1], value[2]) : std::min(value[0], value[3]);
+  const double range = *std::max_element(value, value + 4) - *std::min_element(value, value + 4);
+  return bright - dark > std::max(min_contrast_, 0.25 * range);
+}
 
 void GridCompleter::complete(std::vector<CornerCandidate>* candidates, std::vector<RefinedCorner>* refined,
                              std::vector<char>* dropped, std::vector<CornerGrid>* grids,
@@ -123,7 +141,8 @@ bool GridCompleter::extend(CornerGrid* grid, int side, Context* context) const {
     if (found[k] >= 0) continue;
     RefinedCorner corner;
     CornerCandidate candidate;
-    if (!locate(p, positive, along_c, along_r, context, &corner, &candidate) || cv::norm(corner.position_px - p) > tolerance)
+    if (!squaresAlternate(p, positive, along_c, along_r) ||
+        !locate(p, positive, along_c, along_r, context, &corner, &candidate) || cv::norm(corner.position_px - p) > tolerance)
       return false;
     found[k] = -2 - static_cast<int>(located.size());
     located.emplace_back(candidate, corner);

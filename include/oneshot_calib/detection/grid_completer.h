@@ -21,7 +21,11 @@ namespace oneshot_calib::core {
 
 class GridCompleter {
  public:
-  GridCompleter(const std::vector<EdgeSegment>& segments, const CornerRefiner& refiner);
+  /// `smoothed`: the detector's smoothed image (ImageGradients::smoothed); `min_contrast`:
+  /// the least difference between the dark and the bright squares around a new corner
+  /// [grey levels] (DetectorOptions::min_gradient).
+  GridCompleter(const cv::Mat& smoothed, const std::vector<EdgeSegment>& segments, const CornerRefiner& refiner,
+                double min_contrast);
 
   /// Extends every grid of *grids while a side extends, largest grids first. Corners
   /// refined here are appended to *candidates, *refined and *dropped (as kept).
@@ -33,14 +37,20 @@ class GridCompleter {
   /// Extends `grid` by one row or column at `side` (0 top, 1 bottom, 2 left, 3 right);
   /// false (grid unchanged) unless every corner of it is found.
   bool extend(CornerGrid* grid, int side, Context* context) const;
+  /// Whether the four squares around `p` (their centres' nearest pixels) are dark and
+  /// bright as a corner of sign `positive` has them.
+  bool squaresAlternate(const cv::Point2d& p, bool positive, const cv::Point2d& along_c,
+                        const cv::Point2d& along_r) const;
   /// A corner of sign `positive` refined from the segments meeting at `p`; `along_c`,
   /// `along_r` the grid's steps to the next column and row there [px]. False if no
   /// collinear pair of segments meets there or the refiner rejects it.
   bool locate(const cv::Point2d& p, bool positive, const cv::Point2d& along_c, const cv::Point2d& along_r,
               Context* context, RefinedCorner* out, CornerCandidate* candidate) const;
 
+  const cv::Mat& smoothed_;
   const std::vector<EdgeSegment>& segments_;
   const CornerRefiner& refiner_;
+  double min_contrast_;
 };
 
 }  // namespace oneshot_calib::core
