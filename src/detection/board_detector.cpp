@@ -80,6 +80,7 @@ struct DetectorWorkspace {
   std::vector<bool> dropped_flags;                 ///< the same for linkCornerCandidates
   GridAssemblerBuffers grid_buffers;
   std::vector<CornerGrid> grids;
+  GridCompleterBuffers completer_buffers;
   std::vector<std::pair<int, int>> junction_jobs;  ///< (board, corner) of stage 7
   std::vector<JunctionFit> junction_fits;          ///< per job, written by the threads
   std::vector<char> junction_fitted;               ///< per job
@@ -229,8 +230,8 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
 
   assembleGrids(candidates, options_.min_rows, options_.min_cols, &ws.grid_buffers, &ws.grids);
   if (options_.complete_grids)
-    GridCompleter(gradients.smoothed, segments, refiner, options_.min_gradient)
-        .complete(&candidates, &refined, &dropped, &ws.grids, &ws.refiners[0]);
+    GridCompleter(gradients.smoothed, segments, refiner, options_)
+        .complete(&candidates, &refined, &dropped, &ws.grids, &ws.refiners[0], &ws.completer_buffers);
   std::vector<Board> boards;
   boards.reserve(ws.grids.size());
   for (const CornerGrid& grid : ws.grids) {

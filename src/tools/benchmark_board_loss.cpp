@@ -46,7 +46,7 @@ tools::ToolUsage usage() {
       "corners are lost in (docs/benchmarks.md).");
   usage.option("seeds", "N", "number of scenes", "5")
       .option("first-seed", "N", "seed of the first scene", "1")
-      .option("conditions", "LIST", "comma-separated subset of nominal,blurred,overexposed,rolled",
+      .option("conditions", "LIST", "comma-separated subset of nominal,blurred,overexposed,rolled,blur1 (blur 1.0 px)",
               "nominal,overexposed,blurred")
       .option("max-yaw", "DEG", "largest |yaw| of a board (scene_layout's max_yaw_deg)", "60")
       .option("min-square", "PX", "smallest mean square of a board (scene_layout's min_square_px)", "4")
@@ -178,7 +178,19 @@ struct ConditionTally {
   int false_boards = 0;
   std::vector<std::string> incomplete;
   std::vector<std::string> complete_small;  ///< complete boards of 4-7 px short sides, with their errors
+  /// Corners of complete boards (short side >= 4 px) that the detector without grid
+  /// completion does not return at all: added by it (or moved by grid consistency beside
+  /// an added one); their errors [px].
+  std::vector<double> completion_errors_px;
 };
+
+/// Whether `p` is, to 1e-9 px, a corner of one of `boards`.
+bool amongCorners(const cv::Point2d& p, const std::vector<core::Board>& boards) {
+  for (const core::Board& b : boards)
+    for (const cv::Point2d& q : b.corners_px)
+      if (std::fabs(p.x - q.x) < 1e-9 && std::fabs(p.y - q.y) < 1e-9) return true;
+  return false;
+}
 
 int run(const tools::CommandLine& args) {
   const int seeds = args.integer("seeds", 5, 1);
@@ -193,6 +205,9 @@ int run(const tools::CommandLine& args) {
   core::DetectorOptions options;
   args.apply(&options);
   const core::BoardDetector detector(options);
+  core::DetectorOptions without_completion = options;
+  without_completion.complete_grids = false;
+  const core::BoardDetector baseline(without_completion);
   std::map<std::string, ConditionTally> tallies;
   for (const tools::ImagingCondition& condition : conditions) {
     ConditionTally& tally = tallies[condition.name];
@@ -209,6 +224,8 @@ int run(const tools::CommandLine& args) {
         const core::DetectionEvaluation evaluation = core::evaluateDetections(frame.truth, detected);
         tally.false_boards += static_cast<int>(evaluation.false_boards.size());
         const StageOutput stages = runStages(frame.image, options);
+        const std::vector<core::Board> detected_before =
+            options.complete_grids ? baseline.detect(frame.image) : std::vector<core::Board>();
         for (size_t t = 0; t < frame.truth.size(); ++t) {
           const core::Board& truth = frame.truth[t];
           const auto [short_px, long_px] = squareSizesPx(truth);
@@ -219,6 +236,10 @@ int run(const tools::CommandLine& args) {
           if (complete)
             tally.corner_errors_px[bin].insert(tally.corner_errors_px[bin].end(), match->corner_errors_px.begin(),
                                                match->corner_errors_px.end());
+          if (complete && bin >= 0 && options.complete_grids)
+            for (size_t k = 0; k < match->detected_corners.size(); ++k)
+              if (!amongCorners(detected[match->detected_index].corners_px[match->detected_corners[k]], detected_before))
+                tally.completion_errors_px.push_back(match->corner_errors_px[k]);
           if (complete && bin >= 0 && bin + 1 < static_cast<int>(kBinEdges.size())) {
             const core::ErrorStats stats = core::errorStats(match->corner_errors_px);
             char line[160];
@@ -291,6 +312,15 @@ int run(const tools::CommandLine& args) {
                 tally.stage_boards["candidates"], tally.stage_boards["refiner"], tally.stage_boards["links"],
                 tally.stage_boards["assembly"], tally.corners.no_candidate, tally.corners.no_segments,
                 tally.corners.dropped, tally.corners.unlinked);
+  }
+  if (options.complete_grids) {
+    std::printf("\nCorners of complete boards (short side >= 4 px) that the detector without grid completion does "
+                "not return (added by it, or moved by grid consistency beside added ones):\n\n"
+                "| condition | corners | RMS [px] | max [px] |\n|---|---|---|---|\n");
+    for (const tools::ImagingCondition& condition : conditions) {
+      const core::ErrorStats stats = core::errorStats(tallies[condition.name].completion_errors_px);
+      std::printf("| %s | %zu | %.4f | %.4f |\n", condition.name.c_str(), stats.count, stats.rms_px, stats.max_px);
+    }
   }
   for (const tools::ImagingCondition& condition : conditions) {
     std::printf("\nIncomplete, %s (seed/camera: size, squares short x long, centroid u, losses; found as):\n",

@@ -19,18 +19,34 @@
 
 namespace oneshot_calib::core {
 
+/// What complete() works in, kept between calls by a detector (board_detector.cpp) so
+/// that a call allocates little once they have grown.
+struct GridCompleterBuffers {
+  std::vector<int> owner;    ///< per candidate, the grid holding it, -1 if none
+  std::vector<char> removed;  ///< per grid, absorbed by another
+  std::vector<int> order;    ///< the grids, largest first
+  /// Per corner of the line being added: the candidate found (-1 none, <= -2 the
+  /// located corner -2 - i), the prediction, the grid's steps to the next row and
+  /// column, the sign.
+  std::vector<int> found;
+  std::vector<cv::Point2d> predicted, steps_r, steps_c;
+  std::vector<char> positives;
+  std::vector<std::pair<CornerCandidate, RefinedCorner>> located;
+  std::vector<int> corners;  ///< the extended grid's corners
+};
+
 class GridCompleter {
  public:
-  /// `smoothed`: the detector's smoothed image (ImageGradients::smoothed); `min_contrast`:
-  /// the least difference between the dark and the bright squares around a new corner
-  /// [grey levels] (DetectorOptions::min_gradient).
+  /// `smoothed`: the detector's smoothed image (ImageGradients::smoothed); the dark and
+  /// the bright squares around a new corner differ by at least options.min_gradient.
   GridCompleter(const cv::Mat& smoothed, const std::vector<EdgeSegment>& segments, const CornerRefiner& refiner,
-                double min_contrast);
+                const DetectorOptions& options);
 
   /// Extends every grid of *grids while a side extends, largest grids first. Corners
   /// refined here are appended to *candidates, *refined and *dropped (as kept).
   void complete(std::vector<CornerCandidate>* candidates, std::vector<RefinedCorner>* refined,
-                std::vector<char>* dropped, std::vector<CornerGrid>* grids, CornerRefiner::Workspace* ws) const;
+                std::vector<char>* dropped, std::vector<CornerGrid>* grids, CornerRefiner::Workspace* ws,
+                GridCompleterBuffers* buffers) const;
 
  private:
   struct Context;
@@ -50,7 +66,7 @@ class GridCompleter {
   const cv::Mat& smoothed_;
   const std::vector<EdgeSegment>& segments_;
   const CornerRefiner& refiner_;
-  double min_contrast_;
+  const DetectorOptions& options_;
 };
 
 }  // namespace oneshot_calib::core

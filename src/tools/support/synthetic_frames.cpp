@@ -21,14 +21,20 @@ const std::vector<ImagingCondition>& standardImagingConditions() {
 }
 
 std::vector<ImagingCondition> imagingConditions(const std::string& names) {
+  // Selectable by name only (no standard condition of the benchmarks' tables).
+  static const std::vector<ImagingCondition> by_name_only = {
+      {"blur1", 1.0, 1.5, 1.0, 10.0},
+  };
   std::vector<ImagingCondition> selected;
   std::stringstream list(names);
   std::string name;
   while (std::getline(list, name, ',')) {
+    const auto named = [&](const ImagingCondition& c) { return c.name == name; };
     const std::vector<ImagingCondition>& all = standardImagingConditions();
-    const auto it = std::find_if(all.begin(), all.end(), [&](const ImagingCondition& c) { return c.name == name; });
-    if (it == all.end()) throw UsageError("unknown condition '" + name + "'");
-    selected.push_back(*it);
+    const auto it = std::find_if(all.begin(), all.end(), named);
+    const auto other = std::find_if(by_name_only.begin(), by_name_only.end(), named);
+    if (it == all.end() && other == by_name_only.end()) throw UsageError("unknown condition '" + name + "'");
+    selected.push_back(it != all.end() ? *it : *other);
   }
   if (selected.empty()) throw UsageError("--conditions needs at least one name");
   return selected;

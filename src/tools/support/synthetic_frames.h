@@ -29,7 +29,9 @@ struct ImagingCondition {
 const std::vector<ImagingCondition>& standardImagingConditions();
 
 /// The standard conditions named in a comma-separated list ("nominal,blurred"), in
-/// its order; throws UsageError naming an unknown one, or for an empty list.
+/// its order, and "blur1" (nominal with blur 1.0 px: the limit for complete
+/// foreshortened boards; by name only); throws UsageError naming an unknown one, or for
+/// an empty list.
 std::vector<ImagingCondition> imagingConditions(const std::string& names);
 
 /// One rendered camera view and the boards it shows.
