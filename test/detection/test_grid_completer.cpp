@@ -93,15 +93,19 @@ TEST_P(GridCompleterScenes, BoardFoundShortOfALineWithoutItIsComplete) {
   EXPECT_LT(added_rms, c.max_added_rms_px);
 }
 
-// Nominal, seed 7, left, a 7x5 board of 5.0 x 6.4 px squares, found 5x5: two corners whose
-// long edge's two segments are not paired into a junction (a pair meeting the prediction).
+// Nominal, seed 6, left, a 7x5 board of 5.3 x 6.1 px squares, found 7x4: one corner
+// dropped by the refiner (stage 6). (Until session 7 this case was seed 7's 7x5 board at
+// u 1240, found 5x5: two corners whose long edge's two segments were not paired into a
+// junction; on the renderer that blurs before pixel integration it is found complete
+// without grid completion.)
 // Over-exposed, seed 8, left, a 15x5 board of 4.8 x 6.3 px squares, found 8x4 and a second
 // part: a row short of the next part, the two partial grids joined. Blur 1.0 px, seed 7,
 // right, a 7x8 board of 4.7 x 7.2 px squares, found 7x5: a corner with one segment of its
 // long edge, located along the line through its neighbours on that edge.
 INSTANTIATE_TEST_SUITE_P(
     Causes, GridCompleterScenes,
-    ::testing::Values(SceneBoard{"no junction, nominal", 7, CameraId::kLeft, 1240.0, 0.7, 1.0, 0.05, 0.15, 0.05},
+    ::testing::Values(SceneBoard{"a corner dropped by the refiner, nominal", 6, CameraId::kLeft, 1297.0, 0.7, 1.0, 0.05, 0.15,
+                                 0.05},
                       SceneBoard{"two partial grids, over-exposed", 8, CameraId::kLeft, 142.0, 0.7, 1.6, 0.05, 0.15, 0.05},
                       SceneBoard{"one long-edge segment, blur 1.0", 7, CameraId::kRight, 964.0, 1.0, 1.0, 0.06, 0.2, 0.06}));
 

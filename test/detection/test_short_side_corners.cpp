@@ -114,20 +114,16 @@ TEST(ShortSideCorners, ShearedForeshortenedBoardFoundComplete) {
 /// board of 5.3 x 6.1 px squares (found 7x4: near-square squares, the neighbours across
 /// more than one long side apart, three-segment corners whose fits fail had no
 /// fallback); seed 9, right, a 7x5 board of 5.0 x 8.0 px squares (found 4x5: a corner
-/// matched with a stray edge's junction, its fallback fitting the stray edge). Since the
-/// renderer blurs before pixel integration (session 7) seed 6's board is found 7x4 again:
-/// one corner dropped by stage 6 (benchmark_board_loss), not investigated; the test keeps
-/// its rows and corner accuracy.
+/// matched with a stray edge's junction, its fallback fitting the stray edge).
 struct SceneBoard {
   std::uint64_t seed;
   CameraId camera;
   double centroid_u_px;
-  int min_cols;  ///< columns the detection has at least (the board's own where complete)
 };
 
 TEST(ShortSideCorners, BoardsOfTheKittiLikeScenesFoundComplete) {
-  for (const SceneBoard& c : {SceneBoard{1, CameraId::kLeft, 1200.0, 7}, SceneBoard{6, CameraId::kLeft, 1297.0, 4},
-                              SceneBoard{9, CameraId::kRight, 94.0, 5}}) {
+  for (const SceneBoard& c : {SceneBoard{1, CameraId::kLeft, 1200.0}, SceneBoard{6, CameraId::kLeft, 1297.0},
+                              SceneBoard{9, CameraId::kRight, 94.0}}) {
     SCOPED_TRACE("seed " + std::to_string(c.seed));
     LayoutOptions layout;
     layout.seed = c.seed;
@@ -145,18 +141,7 @@ TEST(ShortSideCorners, BoardsOfTheKittiLikeScenesFoundComplete) {
     std::printf("[ measured ] seed %lu: %dx%d board at u %.0f: %zu complete, corner RMS %.4f px, max %.4f px\n",
                 static_cast<unsigned long>(c.seed), truth[0].rows, truth[0].cols, c.centroid_u_px, e.matches.size(),
                 e.corners.rms_px, e.corners.max_px);
-    const bool complete = c.min_cols == truth[0].cols;
-    if (complete) EXPECT_EQ(e.matches.size(), 1u);
-    if (!complete && e.matches.empty()) {
-      ASSERT_EQ(e.partial.size(), 1u);
-      const Board& part = BoardDetector().detect(image)[static_cast<size_t>(e.partial[0].detected_index)];
-      EXPECT_EQ(std::max(part.rows, part.cols), std::max(truth[0].rows, truth[0].cols));
-      EXPECT_GE(std::min(part.rows, part.cols), c.min_cols);
-      double sum2 = 0.0;
-      for (const double d : e.partial[0].corner_errors_px) sum2 += d * d;
-      EXPECT_LT(std::sqrt(sum2 / e.partial[0].corner_errors_px.size()), 0.07);
-      continue;
-    }
+    EXPECT_EQ(e.matches.size(), 1u);
     if (e.matches.empty()) continue;
     EXPECT_LT(e.corners.rms_px, 0.07);
     EXPECT_LT(e.corners.max_px, 0.2);
