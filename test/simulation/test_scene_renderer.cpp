@@ -71,7 +71,7 @@ int greyAt(const cv::Mat& image, const Scene& scene, const BoardTarget& b, Camer
 TEST(SceneRenderer, EdgesSitAtTheirExactPositionToAFractionOfAPixel) {
   // The vertical edge between the top-left outer square (black) and its right
   // neighbour (white) at u0, and the horizontal one below it at v0. With 8x8
-  // sheared sub-samples the coverage is exact to 1/128 px, rounding adds < 0.003 px.
+  // lattice sub-samples the coverage is exact to 1/128 px, rounding adds < 0.003 px.
   RenderOptions o = exactOptions();
   for (double fraction : {0.0, 0.03, 0.11, 0.37, 0.5, 0.74, 0.93}) {
     SCOPED_TRACE("fraction " + std::to_string(fraction));

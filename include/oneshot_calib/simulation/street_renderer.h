@@ -1,6 +1,6 @@
 #pragma once
 /// Renders one camera's view of the synthetic street world: every pixel ray-cast with
-/// N x N sub-samples (sensor_model.h's sheared pattern) through the camera's lens model
+/// N x N sub-samples (sensor_model.h's rank-1 lattice) through the camera's lens model
 /// onto the terrain, the boxes and cylinders and the sky, then the sensor chain of
 /// sensor_model.h (blur, gain, noise, 8 bits). The undistorted ray of every sub-sample
 /// is computed once per camera; per frame only the objects whose clipped projection
