@@ -110,7 +110,10 @@ TEST(DetectorOptionsSchema, YamlFileLoadsAsTheDefaults) {
   core::DetectorOptions options;
   options.min_rows = 7;
   options.fit_curvature = false;
-  EXPECT_EQ(core::setOptions(options, core::readOptionFile("config/detector.yaml")), 31);
+  core::DetectorOptions defaults;
+  int fields = 0;
+  core::forEachOption(defaults, [&](const core::OptionSpec&, auto&) { ++fields; });
+  EXPECT_EQ(core::setOptions(options, core::readOptionFile("config/detector.yaml")), fields);
   EXPECT_EQ(options.min_rows, core::DetectorOptions().min_rows);
   EXPECT_TRUE(options.fit_curvature);
   EXPECT_EQ(options.gaussian_sigma_px, core::DetectorOptions().gaussian_sigma_px);
