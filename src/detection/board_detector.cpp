@@ -18,6 +18,7 @@
 #include "oneshot_calib/detection/edge_segments.h"
 #include "oneshot_calib/errors.h"
 #include "oneshot_calib/detection/grid_assembler.h"
+#include "oneshot_calib/detection/grid_completer.h"
 #include "oneshot_calib/detection/grid_consistency.h"
 #include "oneshot_calib/detection/image_gradients.h"
 #include "oneshot_calib/detection/junction_model_refiner.h"
@@ -79,6 +80,7 @@ struct DetectorWorkspace {
   std::vector<bool> dropped_flags;                 ///< the same for linkCornerCandidates
   GridAssemblerBuffers grid_buffers;
   std::vector<CornerGrid> grids;
+  GridCompleterBuffers completer_buffers;
   std::vector<std::pair<int, int>> junction_jobs;  ///< (board, corner) of stage 7
   std::vector<JunctionFit> junction_fits;          ///< per job, written by the threads
   std::vector<char> junction_fitted;               ///< per job
@@ -227,6 +229,9 @@ std::vector<Board> BoardDetector::detect(const cv::Mat& grey, DetectorTimings* t
   linkCornerCandidates(&candidates, ws.dropped_flags, segments.size());
 
   assembleGrids(candidates, options_.min_rows, options_.min_cols, &ws.grid_buffers, &ws.grids);
+  if (options_.complete_grids)
+    GridCompleter(gradients.smoothed, segments, refiner, options_)
+        .complete(&candidates, &refined, &dropped, &ws.grids, &ws.refiners[0], &ws.completer_buffers);
   std::vector<Board> boards;
   boards.reserve(ws.grids.size());
   for (const CornerGrid& grid : ws.grids) {
