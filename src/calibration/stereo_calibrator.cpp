@@ -214,7 +214,8 @@ bool samePlacements(const std::vector<CalibrationTarget>& targets, const Calibra
 /// nullopt when its solve passes the check against the mono solves.
 std::optional<PairRepair> repairOfOneShot(const CalibrationProblem& problem) {
   CalibrationStart one_shot = startCalibration(problem);
-  BundleAdjustment(one_shot.targets, problem.options, true, one_shot.weighted, &one_shot.parameters).solve();
+  BundleAdjustment adjustment(one_shot.targets, problem.options, true, one_shot.weighted, &one_shot.parameters);
+  solveWithReseededPoses(&adjustment, one_shot.targets, &one_shot.parameters);  // as solveFrom solves
   const double rms_px = cornerRmsPx(one_shot.targets, one_shot.parameters, problem);
   const std::optional<double> mono_rms_px = largerMonoRmsPx(problem);
   if (!mono_rms_px || fitsLikeMono(rms_px, *mono_rms_px)) return std::nullopt;
@@ -234,7 +235,8 @@ CalibrationStart startCalibration(const CalibrationProblem& problem) {
 
 CalibrationParameters solvedStartFrom(std::vector<CalibrationTarget>* targets, const CalibrationProblem& problem) {
   CalibrationParameters parameters = initialSolution(targets, problem);
-  BundleAdjustment(*targets, problem.options, problem.stereo, isWeighted(*targets, problem), &parameters).solve();
+  BundleAdjustment adjustment(*targets, problem.options, problem.stereo, isWeighted(*targets, problem), &parameters);
+  solveWithReseededPoses(&adjustment, *targets, &parameters);
   return parameters;
 }
 

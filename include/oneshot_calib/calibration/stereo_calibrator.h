@@ -29,7 +29,8 @@ CalibrationStart startCalibration(const CalibrationProblem& problem);
 
 /// The start of `problem` from the given targets instead of the matcher's (pairs split
 /// or re-paired, pair_repairer.h), computed as startCalibration computes it (sub-grids
-/// paired into *targets), then solved (Levenberg-Marquardt, no covariance). Throws
+/// paired into *targets), then solved (Levenberg-Marquardt, board poses reseeded after
+/// the solve as in every joint solve, board_pose_reseeder.h; no covariance). Throws
 /// CalibrationError as StereoCalibrator::calibrate.
 CalibrationParameters solvedStartFrom(std::vector<CalibrationTarget>* targets, const CalibrationProblem& problem);
 
