@@ -38,6 +38,10 @@ edge_model_error_px: 0.012
 # located along the long edge by the intensity's point symmetry [-].
 short_side_corners: true
 max_short_side_ratio: 1.2
+# Extend each grid by the rows and columns predicted from its corners, each corner a
+# kept candidate near the prediction or refined from the segments meeting there
+# (grid_completer.h) [-].
+complete_grids: true
 # Replace corners that disagree with their row and column neighbours by the grid's
 # prediction, and fuse imprecise corners with it (grid_consistency.h) [-].
 repair_grid_outliers: true

@@ -10,7 +10,8 @@
 ///                      [--NAME VALUE: detector options]
 /// Prints (Markdown) the completeness per condition and short-axis square size, the
 /// corner RMS of the complete boards per size, the losing stage of the incomplete boards, and the list of them, and
-/// the list of the complete boards of 4-7 px short sides with their corner errors (to compare two detectors). Figures:
+/// the list of the complete boards of 4-7 px short sides with their corner errors (to compare two detectors), and with
+/// complete_grids the errors of the corners grid completion adds (those the detector without it does not return). Figures:
 /// docs/benchmarks.md ("Foreshortened boards").
 #include <algorithm>
 #include <cmath>

@@ -110,7 +110,7 @@ TEST(DetectorOptionsSchema, YamlFileLoadsAsTheDefaults) {
   core::DetectorOptions options;
   options.min_rows = 7;
   options.fit_curvature = false;
-  EXPECT_EQ(core::setOptions(options, core::readOptionFile("config/detector.yaml")), 31);
+  EXPECT_EQ(core::setOptions(options, core::readOptionFile("config/detector.yaml")), 32);
   EXPECT_EQ(options.min_rows, core::DetectorOptions().min_rows);
   EXPECT_TRUE(options.fit_curvature);
   EXPECT_EQ(options.gaussian_sigma_px, core::DetectorOptions().gaussian_sigma_px);
