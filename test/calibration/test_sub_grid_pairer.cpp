@@ -194,9 +194,11 @@ static bool hasWarning(const CalibrationResult& result, const std::string& text)
 /// and the right one at (r0 + dr, c0 + dc) of the true grid; asserts that the matcher
 /// pairs them (at grid offset 0: every corner with its neighbour). Returns the views'
 /// ids (left, right).
-std::pair<int, int> cutApart(synthetic::SyntheticScene* scene, int board, int rows, int cols, int dr, int dc) {
+/// `right_turns`: the right view's corners re-indexed by that many quarter turns.
+std::pair<int, int> cutApart(synthetic::SyntheticScene* scene, int board, int rows, int cols, int dr, int dc,
+                             int right_turns = 0) {
   applyCut(scene, {board, CameraId::kLeft, 0, 0, rows, cols, 0});
-  applyCut(scene, {board, CameraId::kRight, dr, dc, rows, cols, 0});
+  applyCut(scene, {board, CameraId::kRight, dr, dc, rows, cols, right_turns});
   const int left_id = scene->frame.left[scene->left_of_board[board]].id;
   const int right_id = scene->frame.right[scene->right_of_board[board]].id;
   const BoardMatching matching = BoardMatcher().match(scene->frame.left, scene->frame.right);
@@ -252,6 +254,24 @@ TEST(SubGridPairer, SameSizeViewsOfDifferentPartsOfABoardAreRePairedAtTheirOffse
   EXPECT_NE(poseWith(warm, ids.first, ids.second), nullptr);
   EXPECT_NEAR(warm.rig.left.fx, repaired.rig.left.fx, 1e-3);
   EXPECT_NEAR(warm.rms_total_px, repaired.rms_total_px, 1e-6);
+}
+
+TEST(SubGridPairer, AMispairedViewIndexedFromTheOtherCornerIsRePaired) {
+  // As above, the right view's corners indexed from the opposite corner (a half turn,
+  // which a 6x5 grid allows): whichever turn the matcher pairs it at, the repair
+  // places it at its true corners.
+  synthetic::SyntheticScene scene = synthetic::makeKittiLikeScene(3, 0.03);
+  const CalibrationResult clean = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  const std::pair<int, int> ids = cutApart(&scene, 8, 6, 5, 1, 0, 2);
+  const CalibrationResult repaired = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  EXPECT_TRUE(hasWarning(repaired, "re-paired")) << (repaired.warnings.empty() ? "no warning" : repaired.warnings.front());
+  const BoardPoseEstimate* pose = poseWith(repaired, ids.first, ids.second);
+  ASSERT_NE(pose, nullptr) << "not re-paired";
+  EXPECT_EQ(pose->rows * pose->cols, 7 * 5);
+  const BoardResidual* right = residualOf(repaired, CameraId::kRight, ids.second);
+  ASSERT_NE(right, nullptr);
+  EXPECT_LT(right->rms_px, 0.1);
+  expectLikeClean(repaired, clean);
 }
 
 TEST(SubGridPairer, TwoMispairedBoardsAreBothRePaired) {
