@@ -1,5 +1,6 @@
 #include "oneshot_calib/calibration/bundle_adjustment.h"
 
+#include <cmath>
 #include <string>
 
 #include <ceres/ceres.h>
@@ -32,8 +33,33 @@ void holdFixedIntrinsics(ceres::Problem* problem, double* block, const CameraFix
     problem->SetManifold(block, new ceres::SubsetManifold(kNumIntrinsics, fixed));
 }
 
+namespace {
+
+/// The first corner whose residual cannot be evaluated at the current parameters (the
+/// solver's start when it failed there), with the count of such corners; empty if none.
+std::string unevaluableCorners(ceres::Problem* problem, const std::vector<ResidualOrigin>& origins) {
+  const ResidualOrigin* first = nullptr;
+  int count = 0;
+  for (const ResidualOrigin& origin : origins) {
+    double cost = 0.0, residuals[2];
+    if (problem->EvaluateResidualBlock(origin.block, false, &cost, residuals, nullptr) &&
+        std::isfinite(residuals[0]) && std::isfinite(residuals[1]))
+      continue;
+    if (count++ == 0) first = &origin;
+  }
+  if (first == nullptr) return "";
+  return std::to_string(count) + " corner residuals cannot be evaluated at the solver's start (the corner's point "
+         "is behind the camera, or a value is not finite), the first: corner " + std::to_string(first->corner) +
+         " (row " + std::to_string(first->corner / first->board_cols) + ", col " +
+         std::to_string(first->corner % first->board_cols) + ") of board " + std::to_string(first->board_id) +
+         " in the " + first->camera + " camera";
+}
+
+}  // namespace
+
 CalibrationSolveSummary solveCalibrationProblem(ceres::Problem* problem, const std::vector<double*>& board_blocks,
-                                                const CalibrationOptions& calibration_options) {
+                                                const CalibrationOptions& calibration_options,
+                                                const std::vector<ResidualOrigin>& origins) {
   ceres::Solver::Options options;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   options.linear_solver_type = board_blocks.size() <= 200 ? ceres::DENSE_SCHUR : ceres::SPARSE_SCHUR;
@@ -51,8 +77,10 @@ CalibrationSolveSummary solveCalibrationProblem(ceres::Problem* problem, const s
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(options, problem, &summary);
-  if (!summary.IsSolutionUsable() || !std::isfinite(summary.final_cost))
-    throw CalibrationError("the solver failed: " + summary.message);
+  if (!summary.IsSolutionUsable() || !std::isfinite(summary.final_cost)) {
+    const std::string corners = unevaluableCorners(problem, origins);
+    throw CalibrationError("the solver failed: " + (corners.empty() ? summary.message : corners));
+  }
   return {summary.num_successful_steps + summary.num_unsuccessful_steps, summary.termination_type == ceres::CONVERGENCE};
 }
 
@@ -133,23 +161,26 @@ BundleAdjustment::BundleAdjustment(const std::vector<CalibrationTarget>& targets
       const std::vector<cv::Point3d> points = observationPoints(target, CameraId::kLeft);
       for (size_t k = 0; k < points.size(); ++k) {
         const Eigen::Vector2d observed(target.left.corners_px[k].x, target.left.corners_px[k].y);
-        problem_->AddResidualBlock(
+        const ceres::ResidualBlockId block = problem_->AddResidualBlock(
             LeftReprojectionError::Create(observed, cornerWhitening(target.left, k, weight_by_covariances),
                                           Eigen::Vector3d(points[k].x, points[k].y, points[k].z)),
             loss, parameters->left.data(), pose);
         loss_owner.release();
+        origins_.push_back({block, cameraName(CameraId::kLeft), target.left.id, target.left.cols, static_cast<int>(k)});
       }
     }
     if (stereo && target.seenRight()) {
       const std::vector<cv::Point3d> points = observationPoints(target, CameraId::kRight);
       for (size_t k = 0; k < points.size(); ++k) {
         const Eigen::Vector2d observed(target.right.corners_px[k].x, target.right.corners_px[k].y);
-        problem_->AddResidualBlock(
+        const ceres::ResidualBlockId block = problem_->AddResidualBlock(
             RightReprojectionError::Create(observed, cornerWhitening(target.right, k, weight_by_covariances),
                                            Eigen::Vector3d(points[k].x, points[k].y, points[k].z)),
             loss, parameters->right.data(), pose, parameters->rotation_right_left.data(),
             parameters->direction_right_left.data(), parameters->baseline_m.data());
         loss_owner.release();
+        origins_.push_back(
+            {block, cameraName(CameraId::kRight), target.right.id, target.right.cols, static_cast<int>(k)});
       }
     }
     if (problem_->HasParameterBlock(pose)) board_blocks_.push_back(pose);
@@ -176,7 +207,7 @@ void BundleAdjustment::configureParameterBlocks() {
 }
 
 BundleAdjustment::SolveSummary BundleAdjustment::solve() {
-  return solveCalibrationProblem(problem_.get(), board_blocks_, options_);
+  return solveCalibrationProblem(problem_.get(), board_blocks_, options_, origins_);
 }
 
 Eigen::MatrixXd BundleAdjustment::blockCovariance() const {

@@ -65,6 +65,69 @@ RigidPose robustRightPose(const std::vector<RigidPose>& estimates) {
   return best;
 }
 
+/// Summed squared reprojection error [px^2] of the targets' observations in `camera`,
+/// each board posed by planar PnP with the intrinsics (no distortion).
+double reprojectionCost(const std::vector<CalibrationTarget>& targets, CameraId camera,
+                        const IntrinsicBlock& intrinsics) {
+  const CameraModel model = cameraFromBlock(intrinsics, cv::Size());
+  double cost = 0.0;
+  for (const CalibrationTarget& target : targets) {
+    if (!target.seen(camera)) continue;
+    const RigidPose pose = boardPose(target, camera, intrinsics);
+    cv::Matx33d R;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) R(r, c) = pose.R(r, c);
+    cv::Vec3d rvec;
+    cv::Rodrigues(R, rvec);
+    std::vector<cv::Point2d> projected;
+    cv::projectPoints(observationPoints(target, camera), rvec, cv::Vec3d(pose.t.x(), pose.t.y(), pose.t.z()),
+                      model.K(), model.D(), projected);
+    const std::vector<cv::Point2d>& observed = target.observation(camera).corners_px;
+    for (size_t k = 0; k < projected.size(); ++k) {
+      const cv::Point2d d = projected[k] - observed[k];
+      cost += d.dot(d);
+    }
+  }
+  return cost;
+}
+
+/// The range of plausible focal lengths [image widths] (a 157 to 11 deg horizontal
+/// field of view).
+constexpr double kMinFocalWidths = 0.2, kMaxFocalWidths = 5.0;
+
+/// The focal length [px] whose board poses reproject the observations best (no
+/// distortion), searched on a geometric grid over the plausible range and refined
+/// by golden section: the fallback when the homographies' orthogonality constraints
+/// give no positive 1/f^2 or a focal length outside the range (nearly fronto-parallel
+/// boards whose few foreshortened ones carry the perspective, under strong lens
+/// distortion: over-exposed seed 25 of benchmark_corner_bias, docs/benchmarks.md).
+double focalByReprojection(const std::vector<CalibrationTarget>& targets, CameraId camera, IntrinsicBlock block,
+                           double width_px) {
+  const auto cost = [&](double log_focal) {
+    block[0] = block[1] = std::exp(log_focal);
+    return reprojectionCost(targets, camera, block);
+  };
+  constexpr int kSteps = 40;
+  const double lo = std::log(kMinFocalWidths * width_px), hi = std::log(kMaxFocalWidths * width_px), step = (hi - lo) / kSteps;
+  int best = 0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= kSteps; ++i) {
+    const double c = cost(lo + i * step);
+    if (c < best_cost) best_cost = c, best = i;
+  }
+  double a = lo + std::max(0, best - 1) * step, b = lo + std::min(kSteps, best + 1) * step;
+  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = b - ratio * (b - a), x2 = a + ratio * (b - a), c1 = cost(x1), c2 = cost(x2);
+  while (b - a > 1e-4) {
+    if (c1 < c2) {
+      b = x2, x2 = x1, c2 = c1, x1 = b - ratio * (b - a), c1 = cost(x1);
+    } else {
+      a = x1, x1 = x2, c1 = c2, x2 = a + ratio * (b - a), c2 = cost(x2);
+    }
+  }
+  return std::exp(0.5 * (a + b));
+}
+
 }  // namespace
 
 std::vector<cv::Point3d> boardPoints(int rows, int cols, double square_m) {
@@ -125,9 +188,11 @@ IntrinsicBlock HomographyInitializer::initialIntrinsics(const std::vector<Calibr
     }
     try {
       focal = estimateFocalFromHomographies(homographies, {block[2], block[3]});
-    } catch (const CalibrationError& e) {
-      throw CalibrationError(std::string(cameraName(camera)) + " camera: " + e.what());
+    } catch (const CalibrationError&) {
+      focal = 0.0;
     }
+    if (!(focal >= kMinFocalWidths * size_px.width && focal <= kMaxFocalWidths * size_px.width))
+      focal = focalByReprojection(targets, camera, block, size_px.width);
   }
   if (!fx_fixed) block[0] = focal;
   if (!fy_fixed) block[1] = focal;

@@ -1,5 +1,7 @@
 #include "oneshot_calib/calibration/multi_camera_adjustment.h"
 
+#include <string>
+
 #include <ceres/ceres.h>
 
 #include "oneshot_calib/calibration/reprojection_error.h"
@@ -22,14 +24,14 @@ MultiCameraAdjustment::MultiCameraAdjustment(const std::vector<MultiCameraTarget
         const Eigen::Vector2d observed(view.board.corners_px[c].x, view.board.corners_px[c].y);
         const Eigen::Matrix2d whitening = cornerWhitening(view.board, c, weight_by_covariances);
         const Eigen::Vector3d X_board_m(view.points_m[c].x, view.points_m[c].y, view.points_m[c].z);
-        if (k == 0)
-          problem_->AddResidualBlock(LeftReprojectionError::Create(observed, whitening, X_board_m), loss,
-                                     parameters->intrinsics[0].data(), pose);
-        else
-          problem_->AddResidualBlock(RightReprojectionError::Create(observed, whitening, X_board_m), loss,
-                                     parameters->intrinsics[k].data(), pose, parameters->rotation[k].data(),
-                                     parameters->direction[k].data(), parameters->baseline_m[k].data());
+        const ceres::ResidualBlockId block =
+            k == 0 ? problem_->AddResidualBlock(LeftReprojectionError::Create(observed, whitening, X_board_m), loss,
+                                                parameters->intrinsics[0].data(), pose)
+                   : problem_->AddResidualBlock(RightReprojectionError::Create(observed, whitening, X_board_m), loss,
+                                                parameters->intrinsics[k].data(), pose, parameters->rotation[k].data(),
+                                                parameters->direction[k].data(), parameters->baseline_m[k].data());
         loss_owner.release();
+        origins_.push_back({block, "camera 0" + std::to_string(k), view.board.id, view.board.cols, static_cast<int>(c)});
       }
     }
     if (problem_->HasParameterBlock(pose)) board_blocks_.push_back(pose);
@@ -52,7 +54,7 @@ MultiCameraAdjustment::MultiCameraAdjustment(const std::vector<MultiCameraTarget
 MultiCameraAdjustment::~MultiCameraAdjustment() = default;
 
 CalibrationSolveSummary MultiCameraAdjustment::solve() {
-  return solveCalibrationProblem(problem_.get(), board_blocks_, options_);
+  return solveCalibrationProblem(problem_.get(), board_blocks_, options_, origins_);
 }
 
 Eigen::MatrixXd MultiCameraAdjustment::pairCovariance(int k) const {

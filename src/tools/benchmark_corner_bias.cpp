@@ -66,6 +66,7 @@ struct MatchedBoard {
 struct CalibrationErrors {
   bool ok = false;
   double fx = 0.0, cx = 0.0, cy = 0.0, baseline_mm = 0.0;
+  std::string failure;  ///< the calibrator's error when it failed
 };
 
 /// Bands of a board's mean square size [px] (the covariance model's tuning bands,
@@ -173,7 +174,8 @@ CalibrationErrors calibrate(const std::vector<MatchedBoard> matched[2], Variant 
     e.cy = std::max(std::abs(rig.left.cy - truth.left.cy), std::abs(rig.right.cy - truth.right.cy));
     e.baseline_mm = 1e3 * std::abs(rig.t_right_left_m.norm() - truth.t_right_left_m.norm());
     e.ok = true;
-  } catch (const core::Error&) {
+  } catch (const core::Error& error) {
+    e.failure = error.what();
   }
   return e;
 }
@@ -245,8 +247,9 @@ int run(const tools::CommandLine& args) {
         else
           ++tallies[ci].failures[v];
         if (per_seed)
-          std::printf("seed %d %s, %s: fx %.2f cx %.2f cy %.2f baseline %.3f mm%s\n", seed, condition.name.c_str(),
-                      kVariantNames[v], e.fx, e.cx, e.cy, e.baseline_mm, e.ok ? "" : " (failed)");
+          std::printf("seed %d %s, %s: fx %.2f cx %.2f cy %.2f baseline %.3f mm%s%s%s\n", seed,
+                      condition.name.c_str(), kVariantNames[v], e.fx, e.cx, e.cy, e.baseline_mm,
+                      e.ok ? "" : " (failed: ", e.failure.c_str(), e.ok ? "" : ")");
       }
     }
   }

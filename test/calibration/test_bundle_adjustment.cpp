@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <string>
+
 #include <Eigen/Dense>
 
 #include "oneshot_calib/calibration/bundle_adjustment.h"
@@ -63,6 +66,42 @@ TEST(BundleAdjustment, RankDeficientProblemHasNoCovariance) {
   CalibrationProblem fixed = frontoParallelProblem(0.0);
   fixed.options.fixed.left.fix(Intrinsic::fx, 984.2439).fix(Intrinsic::fy, 980.8141);
   EXPECT_NO_THROW(solvedCovariance(fixed, 7 + 5 * 6));
+}
+
+TEST(BundleAdjustment, ACornerThatCannotBeEvaluatedIsNamed) {
+  // A start with one board behind the camera: its corners' residuals cannot be
+  // evaluated, and the error names the first of them (before: Ceres' "Residual and
+  // Jacobian evaluation failed" and nothing else).
+  const CalibrationProblem problem = frontoParallelProblem(0.03);
+  const std::vector<CalibrationTarget> targets = buildCalibrationTargets(problem);
+  CalibrationParameters parameters =
+      HomographyInitializer(problem.options).initialize(targets, problem.frames[0].left_size_px, {}, false);
+  parameters.board_poses[2][5] = -parameters.board_poses[2][5];
+  BundleAdjustment adjustment(targets, problem.options, false, true, &parameters);
+  try {
+    adjustment.solve();
+    ADD_FAILURE() << "a solve from a board behind the camera";
+  } catch (const CalibrationError& e) {
+    const std::string expected = "35 corner residuals cannot be evaluated at the solver's start (the corner's point is "
+                                 "behind the camera, or a value is not finite), the first: corner 0 (row 0, col 0) of "
+                                 "board " + std::to_string(targets[2].left.id) + " in the left camera";
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+  // A corner whose observation is not finite is named the same way.
+  std::vector<CalibrationTarget> broken = targets;
+  broken[3].left.corners_px[8].x = std::numeric_limits<double>::quiet_NaN();
+  CalibrationParameters start =
+      HomographyInitializer(problem.options).initialize(targets, problem.frames[0].left_size_px, {}, false);
+  BundleAdjustment nan_adjustment(broken, problem.options, false, true, &start);
+  try {
+    nan_adjustment.solve();
+    ADD_FAILURE() << "a solve with a corner at NaN";
+  } catch (const CalibrationError& e) {
+    EXPECT_NE(std::string(e.what()).find("1 corner residuals cannot be evaluated"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("corner 8 (row 1, col 3) of board " + std::to_string(broken[3].left.id)),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 int main(int argc, char** argv) {

@@ -5,6 +5,7 @@
 /// length) and one 6-DoF pose per board placement. Fixed intrinsics are held by a
 /// SubsetManifold, a fixed baseline or right pose by constant blocks.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -16,6 +17,10 @@
 namespace ceres {
 class LossFunction;
 class Problem;
+namespace internal {
+class ResidualBlock;
+}
+using ResidualBlockId = internal::ResidualBlock*;
 }
 
 namespace oneshot_calib::core {
@@ -40,10 +45,23 @@ ceres::LossFunction* makeRobustLoss(const CalibrationOptions& options);
 /// Holds an intrinsic block's fixed entries (a SubsetManifold; constant when all are
 /// fixed); nothing when the block is not in the problem.
 void holdFixedIntrinsics(ceres::Problem* problem, double* block, const CameraFixes& fixes);
+/// Where a corner's residual block comes from: its camera ("left", "right", "camera 02"),
+/// board (the detection's id and inner-corner columns) and corner index.
+struct ResidualOrigin {
+  ceres::ResidualBlockId block = nullptr;
+  std::string camera;
+  int board_id = 0;
+  int board_cols = 1;
+  int corner = 0;
+};
+
 /// Levenberg-Marquardt, the board pose blocks eliminated first (Schur). Throws
-/// CalibrationError when the solver fails or ends in an unusable state.
+/// CalibrationError when the solver fails or ends in an unusable state; when a
+/// corner's residual cannot be evaluated at the start (its point behind the camera,
+/// or a value not finite), the error names the first such corner by its origin.
 CalibrationSolveSummary solveCalibrationProblem(ceres::Problem* problem, const std::vector<double*>& board_blocks,
-                                                const CalibrationOptions& options);
+                                                const CalibrationOptions& options,
+                                                const std::vector<ResidualOrigin>& origins);
 /// Covariance (unscaled, ambient coordinates) of the blocks, in their order. Throws
 /// CalibrationError when a block has no observation or the Jacobian is rank-deficient.
 Eigen::MatrixXd covarianceOfBlocks(ceres::Problem* problem, const std::vector<const double*>& blocks,
@@ -92,6 +110,7 @@ class BundleAdjustment {
   CalibrationParameters* parameters_;
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<double*> board_blocks_;
+  std::vector<ResidualOrigin> origins_;  ///< one per residual block, to name a failing corner
 };
 
 }  // namespace oneshot_calib::core

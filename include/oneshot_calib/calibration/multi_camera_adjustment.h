@@ -43,6 +43,7 @@ class MultiCameraAdjustment {
   MultiCameraParameters* parameters_;
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<double*> board_blocks_;
+  std::vector<ResidualOrigin> origins_;  ///< one per residual block, to name a failing corner
 };
 
 }  // namespace oneshot_calib::core
