@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "oneshot_calib/errors.h"
@@ -89,6 +90,31 @@ TEST(CalibrationDegenerate, AllBoardsFrontoParallel) {
   expectError<CalibrationError>(problem, "fronto-parallel");  // no focal estimate
   problem.options.initial_focal_px = 1000.0;
   expectError<CalibrationError>(problem, "all boards of the left camera are fronto-parallel");
+}
+
+TEST(CalibrationDegenerate, NearlyFrontoParallelBoardsUnderLensDistortion) {
+  // Boards tilted by a few degrees through KITTI's lens (k1 about -0.37): the closed-form
+  // focal length from the homographies (zero distortion) is no estimate here, and the
+  // start falls back to the focal length that reprojects the boards best.
+  std::vector<synthetic::SyntheticBoard> boards;
+  for (int i = 0; i < 8; ++i) {
+    synthetic::SyntheticBoard b;
+    const double tilt = (i % 2 == 0 ? 1.0 : -1.0) * (2.0 + 0.5 * i) * M_PI / 180.0;
+    b.R_0b = Eigen::AngleAxisd(tilt, (i % 3 == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()))
+                 .toRotationMatrix();
+    b.t_0b_m = Eigen::Vector3d(-2.6 + 0.7 * i, -0.9 + 0.5 * (i % 3), 4.5 + 0.3 * (i % 4));
+    boards.push_back(b);
+  }
+  const synthetic::SyntheticScene scene = sceneOf(boards);
+  // Before: "left camera: the focal length cannot be estimated from the board homographies".
+  const CalibrationResult result = StereoCalibrator().calibrate(synthetic::makeProblem(scene));
+  // The focal length is weak here (and flagged); it covers the truth within its reported sigma.
+  const double left_sigma = result.parameter("left.fx").reportedSigma();
+  const double right_sigma = result.parameter("right.fx").reportedSigma();
+  EXPECT_NEAR(result.rig.left.fx, scene.rig.left.fx, 3.0 * left_sigma);
+  EXPECT_NEAR(result.rig.right.fx, scene.rig.right.fx, 3.0 * right_sigma);
+  EXPECT_TRUE(result.parameter("left.fx").weakly_constrained);
+  EXPECT_NEAR(result.rig.left.cx, scene.rig.left.cx, 3.0 * result.parameter("left.cx").reportedSigma());
 }
 
 TEST(CalibrationDegenerate, AllBoardsInOnePlane) {
