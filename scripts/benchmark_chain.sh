@@ -19,7 +19,12 @@ for seed in $SEEDS; do
   dir="$OUT/seed$seed"
   rosrun oneshot_calib synth_scene --out "$dir" --seed "$seed" "${SYNTH_EXTRA[@]}" > /dev/null
   start=$(date +%s.%N)
-  rosrun oneshot_calib calibrate --left "$dir/left.png" --right "$dir/right.png" --square 0.06 --out "$dir/cal" "${CALIBRATE_EXTRA[@]}" > "$dir/calibrate.txt"
+  rm -f "$dir/compare.txt"
+  if ! rosrun oneshot_calib calibrate --left "$dir/left.png" --right "$dir/right.png" --square 0.06 --out "$dir/cal" "${CALIBRATE_EXTRA[@]}" > "$dir/calibrate.txt" 2> "$dir/calibrate.err"; then
+    # A failed seed is a row of the table (with the tool's error), not the end of the run.
+    printf '| %s | calibrate failed: %s |\n' "$seed" "$(tail -n 1 "$dir/calibrate.err")"
+    continue
+  fi
   end=$(date +%s.%N)
   rosrun oneshot_calib compare_calibration --truth "$dir/ground_truth.yaml" --report "$dir/cal/report.yaml" > "$dir/compare.txt"
   disparity=$(rosrun oneshot_calib rectification_error --truth "$dir/ground_truth.yaml" --calib "$dir/cal/calib_cam_to_cam.txt" | sed -n 's/.*RMS \([0-9.e+-]*\) px.*/\1/p')
@@ -31,5 +36,5 @@ for seed in $SEEDS; do
     END { printf "| %s | %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %.2f | %s | %.2f |\n", seed, rms, fx0, cx0, cy0, fx1, cx1, cy1, b, maxr, disp, secs }
   ' "$dir/compare.txt"
 done
-for seed in $SEEDS; do cat "$OUT/seed$seed/compare.txt"; done | awk '$1 ~ /^(left|right|extrinsics)\./ { n++; r = ($6 < 0 ? -$6 : $6); if (r <= 3) k++ }
+for seed in $SEEDS; do if [ -f "$OUT/seed$seed/compare.txt" ]; then cat "$OUT/seed$seed/compare.txt"; fi; done | awk '$1 ~ /^(left|right|extrinsics)\./ { n++; r = ($6 < 0 ? -$6 : $6); if (r <= 3) k++ }
   END { printf "\n%d of %d parameter estimates (%.1f %%) have |error/sigma| <= 3\n", k, n, 100 * k / n }'
