@@ -30,8 +30,8 @@ fit_curvature: true
 curvature_min_points: 6
 # Corner covariance model: each edge offset's least-squares variance times
 # edge_noise_correlation [-], plus edge_model_error_px [px] squared.
-edge_noise_correlation: 7.5
-edge_model_error_px: 0.002
+edge_noise_correlation: 4.0
+edge_model_error_px: 0.012
 # Corners of squares too small along one axis for their short sides' segments: from
 # the long sides' junctions (neighbours across the short side at most
 # max_short_side_ratio [-] times the long side, segments plus junction gap, apart),

@@ -64,8 +64,8 @@ struct DetectorOptions {
   /// filter, the fit counts them as independent), plus edge_model_error_px squared
   /// (what the edge model leaves: pixel phase, quantisation, the junction) [px].
   /// Measured against rendered truth, docs/detector.md.
-  double edge_noise_correlation = 7.5;
-  double edge_model_error_px = 0.002;
+  double edge_noise_correlation = 4.0;
+  double edge_model_error_px = 0.012;
   /// Corners of squares too small along one axis for their short sides' segments
   /// (short_side_corners.h): candidates from junctions of the long sides alone, linked
   /// to the junctions on the neighbouring parallel long edges at most
